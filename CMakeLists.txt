@@ -1,0 +1,49 @@
+cmake_minimum_required(VERSION 3.22)
+# C is needed by VTK's MPI dependency (Debian's VTK 9.1 config asks for MPI::MPI_C).
+project(Kinema VERSION 0.1.0 LANGUAGES C CXX)
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+
+option(KINEMA_BUILD_UI "Build the Qt/VTK desktop program and its tests" ON)
+option(KINEMA_BUILD_TESTS "Build the tests" ON)
+option(KINEMA_BUILD_BENCH "Build the benchmarks" ON)
+option(KINEMA_WERROR "Treat warnings as errors" OFF)
+option(KINEMA_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+
+find_program(CCACHE_PROGRAM ccache)
+if(CCACHE_PROGRAM)
+  set(CMAKE_CXX_COMPILER_LAUNCHER ${CCACHE_PROGRAM})
+  set(CMAKE_C_COMPILER_LAUNCHER ${CCACHE_PROGRAM})
+endif()
+
+add_library(kinema_warnings INTERFACE)
+target_compile_options(kinema_warnings INTERFACE -Wall -Wextra -Wpedantic $<$<BOOL:${KINEMA_WERROR}>:-Werror>)
+
+if(KINEMA_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+find_package(glm REQUIRED)
+find_package(nlohmann_json 3.10 REQUIRED)
+find_package(FastFloat REQUIRED)
+find_package(CLI11 REQUIRED)
+find_package(PkgConfig REQUIRED)
+
+enable_testing()
+
+add_subdirectory(core)
+add_subdirectory(io)
+if(KINEMA_BUILD_UI)
+  add_subdirectory(ui)
+endif()
+add_subdirectory(app)
+if(KINEMA_BUILD_TESTS)
+  add_subdirectory(tests)
+endif()
+if(KINEMA_BUILD_BENCH)
+  add_subdirectory(bench)
+endif()

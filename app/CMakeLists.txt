@@ -1,0 +1,12 @@
+file(GLOB KINEMA_CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli/*.cpp ${CMAKE_CURRENT_SOURCE_DIR}/cli/*.h)
+# The command-line front end as a library, so tests can call it in-process.
+add_library(kinema_cli STATIC ${KINEMA_CLI_SOURCES})
+target_include_directories(kinema_cli PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(kinema_cli PUBLIC kinema_io CLI11::CLI11 PRIVATE kinema_warnings)
+
+add_executable(kinema main.cpp)
+target_link_libraries(kinema PRIVATE kinema_cli kinema_warnings)
+if(KINEMA_BUILD_UI)
+  target_link_libraries(kinema PRIVATE kinema_ui)
+  target_compile_definitions(kinema PRIVATE KINEMA_HAVE_UI=1)
+endif()

@@ -1,0 +1,42 @@
+#pragma once
+// The command-line face of Kinema: `kinema <command> [options]`. Exit codes: 0 success, 1 bad input
+// (message on stderr), 2 usage error.
+
+#include <functional>
+#include <memory>
+#include <ostream>
+#include <string>
+#include <utility>
+#include <vector>
+
+namespace CLI {
+class App;
+}
+
+namespace kinema::cli {
+
+inline constexpr int kExitOk = 0;
+inline constexpr int kExitBadInput = 1;
+inline constexpr int kExitUsage = 2;
+
+/// Runs one command; args excludes the program name. Never throws.
+int runCli(const std::vector<std::string>& args, std::ostream& out, std::ostream& err);
+
+/// True when `firstArg` names a command of the command line (so main() should not start the GUI).
+bool isCliCommand(const std::string& firstArg);
+
+/// What a command does once its options are parsed; returns the exit code. May throw kinema::Error
+/// (reported as bad input, exit 1).
+using Action = std::function<int(std::ostream& out, std::ostream& err)>;
+
+/// The commands registered so far: each add*Command below creates a subcommand and its action.
+struct Commands {
+    std::vector<std::pair<CLI::App*, Action>> actions;
+};
+
+// One function per command (app/cli/Cmd<Name>.cpp).
+void addInfoCommand(CLI::App& app, Commands& commands);
+void addPositionsCommand(CLI::App& app, Commands& commands);
+void addConvertCommand(CLI::App& app, Commands& commands);
+
+}  // namespace kinema::cli

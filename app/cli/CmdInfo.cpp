@@ -1,0 +1,75 @@
+// kinema info FILE: what a BVH file holds.
+
+#include <CLI/CLI.hpp>
+#include <cstdio>
+#include <map>
+#include <memory>
+
+#include "app/cli/Cli.h"
+#include "core/SkeletonMetrics.h"
+#include "io/Bvh.h"
+
+namespace kinema::cli {
+
+void addInfoCommand(CLI::App& app, Commands& commands) {
+    auto file = std::make_shared<std::string>();
+    auto joints = std::make_shared<bool>(false);
+    CLI::App* sub = app.add_subcommand("info", "Joints, channels, rotation orders, frames, rate, units and warnings of a BVH file");
+    sub->add_option("FILE", *file, "BVH file")->required();
+    sub->add_flag("--joints", *joints, "List every joint with its channels");
+    commands.actions.emplace_back(sub, [file, joints](std::ostream& out, std::ostream&) {
+        const io::BvhDocument doc = io::readBvhFile(*file);
+        const core::Skeleton& s = doc.skeleton;
+        const core::Motion& m = doc.motion;
+        int endSites = 0;
+        std::map<std::string, int> orders;
+        std::map<int, int> channelCounts;
+        for (const core::Joint& j : s.joints()) {
+            if (j.isEndSite) {
+                ++endSites;
+                continue;
+            }
+            ++channelCounts[static_cast<int>(j.channels.size())];
+            if (j.rotationOrder) ++orders[std::string(core::toString(*j.rotationOrder))];
+            else if (j.rotationCount > 0) ++orders["partial"];
+        }
+        char buf[256];
+        out << "file:           " << *file << "\n";
+        out << "joints:         " << s.realJointCount() << " (+" << endSites << " End Sites, " << s.jointCount()
+            << " in all)\n";
+        out << "roots:          " << s.roots().size() << "\n";
+        out << "channels:       " << s.channelCount() << " per frame (";
+        bool first = true;
+        for (const auto& [n, count] : channelCounts) {
+            out << (first ? "" : ", ") << count << " joints with " << n;
+            first = false;
+        }
+        out << ")\n";
+        out << "rotation order:";
+        for (const auto& [name, count] : orders) out << " " << name << " x" << count;
+        out << "\n";
+        out << "frames:         " << m.frameCount() << " present, " << doc.declaredFrames << " declared\n";
+        const double rate = 1.0 / m.frameTimeSeconds();
+        std::snprintf(buf, sizeof buf, "frame time:     %.9g s (%.6g fps exact, nearest common rate %g fps)\n",
+                      m.frameTimeSeconds(), rate, core::nearestCommonFrameRate(m.frameTimeSeconds()));
+        out << buf;
+        std::snprintf(buf, sizeof buf, "duration:       %.3f s\n", m.durationSeconds());
+        out << buf;
+        const core::HeightEstimate h = core::estimateHeight(s);
+        out << "units:          " << h.explanation << "\n";
+        out << "warnings:       " << doc.warnings.size() << "\n";
+        for (const std::string& w : doc.warnings) out << "  " << w << "\n";
+        if (*joints) {
+            out << "joint list (index parent name: channels):\n";
+            for (int i = 0; i < s.jointCount(); ++i) {
+                const core::Joint& j = s.joint(i);
+                out << "  " << i << " " << j.parent << " " << j.name << (j.isEndSite ? " [End Site]" : "") << ":";
+                for (core::Channel c : j.channels) out << " " << core::toString(c);
+                out << "\n";
+            }
+        }
+        return kExitOk;
+    });
+}
+
+}  // namespace kinema::cli

@@ -1,0 +1,10 @@
+find_package(benchmark REQUIRED)
+# Each bench/*.cpp is one Google Benchmark executable: kinema_bench_<name>.
+file(GLOB bench_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
+foreach(src ${bench_sources})
+  get_filename_component(name ${src} NAME_WE)
+  add_executable(kinema_bench_${name} ${src})
+  target_include_directories(kinema_bench_${name} PRIVATE ${PROJECT_SOURCE_DIR})
+  target_link_libraries(kinema_bench_${name} PRIVATE kinema_cli benchmark::benchmark kinema_warnings)
+  target_compile_definitions(kinema_bench_${name} PRIVATE KINEMA_SHARED_DATA_DIR="${PROJECT_SOURCE_DIR}/../shared/data")
+endforeach()

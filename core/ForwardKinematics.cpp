@@ -1,0 +1,94 @@
+#include "core/ForwardKinematics.h"
+
+#include <cmath>
+
+#include "core/Error.h"
+
+namespace kinema::core {
+namespace {
+
+constexpr double kHalfDegToRad = 3.14159265358979323846 / 360.0;
+
+// q * (cos h, sin h * axis): the product with an axis rotation, written out (a third of a full product).
+inline glm::dquat mulAxis(const glm::dquat& q, Axis axis, double angleDeg) {
+    const double h = angleDeg * kHalfDegToRad;
+    const double c = std::cos(h), s = std::sin(h);
+    switch (axis) {
+        case Axis::X:
+            return glm::dquat(q.w * c - q.x * s, q.w * s + q.x * c, q.y * c + q.z * s, q.z * c - q.y * s);
+        case Axis::Y:
+            return glm::dquat(q.w * c - q.y * s, q.x * c - q.z * s, q.w * s + q.y * c, q.z * c + q.x * s);
+        case Axis::Z:
+        default:
+            return glm::dquat(q.w * c - q.z * s, q.x * c + q.y * s, q.y * c - q.x * s, q.w * s + q.z * c);
+    }
+}
+
+// Local rotation with the parent's world rotation folded in: parentWorld * R(c1) * R(c2) * R(c3).
+inline glm::dquat applyLocalRotation(glm::dquat q, const Joint& joint, const double* row) {
+    for (int k = 0; k < joint.rotationCount; ++k) {
+        const auto kk = static_cast<std::size_t>(k);
+        q = mulAxis(q, joint.rotationAxes[kk], row[joint.rotationColumn[kk]]);
+    }
+    return q;
+}
+
+}  // namespace
+
+glm::dquat localRotation(const Joint& joint, const double* frameRow) {
+    const glm::dquat identity(1.0, 0.0, 0.0, 0.0);
+    return frameRow ? applyLocalRotation(identity, joint, frameRow) : identity;
+}
+
+glm::dvec3 localTranslation(const Joint& joint, const double* frameRow) {
+    glm::dvec3 t = joint.offset;
+    if (frameRow)
+        for (int a = 0; a < 3; ++a)
+            if (joint.positionColumn[static_cast<std::size_t>(a)] >= 0)
+                t[a] = frameRow[joint.positionColumn[static_cast<std::size_t>(a)]];
+    return t;
+}
+
+void computeWorldPose(const Skeleton& skeleton, const double* frameRow, glm::dvec3* positions,
+                      glm::dquat* rotations) {
+    const auto& joints = skeleton.joints();
+    const glm::dquat identity(1.0, 0.0, 0.0, 0.0);
+    for (std::size_t i = 0; i < joints.size(); ++i) {
+        const Joint& j = joints[i];
+        const glm::dvec3 t = localTranslation(j, frameRow);
+        if (j.parent < 0) {
+            positions[i] = t;
+            rotations[i] = frameRow ? applyLocalRotation(identity, j, frameRow) : identity;
+        } else {
+            const auto p = static_cast<std::size_t>(j.parent);
+            const glm::dquat& pq = rotations[p];
+            positions[i] = positions[p] + pq * t;
+            rotations[i] = frameRow ? applyLocalRotation(pq, j, frameRow) : pq;
+        }
+    }
+}
+
+PoseCache::PoseCache(const Skeleton& skeleton, const Motion& motion, const ProgressCallback& progress)
+    : m_jointCount(skeleton.jointCount()), m_frameCount(motion.frameCount()) {
+    if (motion.channelCount() != static_cast<std::size_t>(skeleton.channelCount()))
+        throw Error("motion has " + std::to_string(motion.channelCount()) + " channels, skeleton " +
+                    std::to_string(skeleton.channelCount()));
+    m_positions.resize(m_frameCount * stride());
+    m_rotations.resize(m_frameCount * stride());
+    constexpr std::size_t kChunk = 4096;
+    for (std::size_t first = 0; first < m_frameCount; first += kChunk) {
+        const std::size_t last = std::min(m_frameCount, first + kChunk);
+        update(skeleton, motion, first, last);
+        if (progress && !progress(static_cast<double>(last) / static_cast<double>(m_frameCount)))
+            throw CancelledError();
+    }
+}
+
+void PoseCache::update(const Skeleton& skeleton, const Motion& motion, std::size_t first, std::size_t last) {
+    const bool hasChannels = motion.channelCount() > 0;
+    for (std::size_t f = first; f < last && f < m_frameCount; ++f)
+        computeWorldPose(skeleton, hasChannels ? motion.frame(f) : nullptr, m_positions.data() + f * stride(),
+                         m_rotations.data() + f * stride());
+}
+
+}  // namespace kinema::core

@@ -1,0 +1,86 @@
+#include "core/SkeletonMetrics.h"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <cstdio>
+
+#include "core/ForwardKinematics.h"
+
+namespace kinema::core {
+
+Bounds restPoseBounds(const Skeleton& skeleton) {
+    Bounds b;
+    if (skeleton.jointCount() == 0) return b;
+    std::vector<glm::dvec3> positions(static_cast<std::size_t>(skeleton.jointCount()));
+    std::vector<glm::dquat> rotations(positions.size());
+    computeWorldPose(skeleton, nullptr, positions.data(), rotations.data());
+    b.min = b.max = positions[0];
+    for (const auto& p : positions) {
+        b.min = glm::min(b.min, p);
+        b.max = glm::max(b.max, p);
+    }
+    return b;
+}
+
+std::string toString(LengthUnit unit) {
+    switch (unit) {
+        case LengthUnit::Millimetres: return "millimetres";
+        case LengthUnit::Centimetres: return "centimetres";
+        case LengthUnit::Metres: return "metres";
+        case LengthUnit::Inches: return "inches";
+        case LengthUnit::CmuUnits: return "CMU units (1/0.45 inch)";
+        case LengthUnit::Unknown: break;
+    }
+    return "unknown";
+}
+
+HeightEstimate estimateHeight(const Skeleton& skeleton) {
+    HeightEstimate e;
+    const Bounds b = restPoseBounds(skeleton);
+    // A rest pose stands along Y in nearly every exporter; fall back to the largest extent otherwise.
+    const glm::dvec3 size = b.max - b.min;
+    e.heightFileUnits = size.y >= 0.5 * std::max(size.x, size.z) ? size.y : std::max({size.x, size.y, size.z});
+    // Adult and child heights span about 1.0-2.1 m: pick the unit that puts the figure there.
+    struct Candidate { LengthUnit unit; double metres; };
+    // CMU's ASF skeletons (and the cgspeed BVH made from them) use 1/0.45 inch (5.64 cm).
+    const std::array<Candidate, 5> candidates = {{{LengthUnit::Metres, 1.0},
+                                                  {LengthUnit::Centimetres, 0.01},
+                                                  {LengthUnit::Millimetres, 0.001},
+                                                  {LengthUnit::Inches, 0.0254},
+                                                  {LengthUnit::CmuUnits, 0.0254 / 0.45}}};
+    double best = 1e300;
+    for (const auto& c : candidates) {
+        const double metres = e.heightFileUnits * c.metres;
+        const double score = std::abs(std::log(metres / 1.6));
+        if (metres > 0.5 && metres < 2.6 && score < best) {
+            best = score;
+            e.unit = c.unit;
+            e.metresPerUnit = c.metres;
+        }
+    }
+    char text[160];
+    if (e.unit == LengthUnit::Unknown)
+        std::snprintf(text, sizeof text, "rest height %.4g units: no common unit gives a human height",
+                      e.heightFileUnits);
+    else
+        std::snprintf(text, sizeof text, "rest height %.4g units: probably %s (%.2f m)", e.heightFileUnits,
+                      toString(e.unit).c_str(), e.heightFileUnits * e.metresPerUnit);
+    e.explanation = text;
+    return e;
+}
+
+double nearestCommonFrameRate(double frameTimeSeconds) {
+    if (!(frameTimeSeconds > 0.0)) return 0.0;
+    const double rate = 1.0 / frameTimeSeconds;
+    static constexpr std::array<double, 20> kRates = {10, 12, 15, 24, 25, 30, 48, 50, 60, 72, 90,
+                                                      100, 120, 125, 150, 200, 240, 250, 360, 480};
+    for (double r : kRates)
+        if (std::abs(rate - r) <= 0.005 * r) return r;
+    // 23.976 and friends.
+    for (double r : {23.976, 29.97, 59.94, 119.88})
+        if (std::abs(rate - r) <= 0.0005 * r) return r;
+    return rate;
+}
+
+}  // namespace kinema::core
