@@ -11,6 +11,7 @@ void registerAll(CLI::App& app, Commands& commands) {
     addInfoCommand(app, commands);
     addPositionsCommand(app, commands);
     addConvertCommand(app, commands);
+    addDemoCommand(app, commands);
 }
 
 }  // namespace

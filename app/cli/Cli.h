@@ -38,5 +38,6 @@ struct Commands {
 void addInfoCommand(CLI::App& app, Commands& commands);
 void addPositionsCommand(CLI::App& app, Commands& commands);
 void addConvertCommand(CLI::App& app, Commands& commands);
+void addDemoCommand(CLI::App& app, Commands& commands);
 
 }  // namespace kinema::cli

@@ -1,0 +1,120 @@
+// The foundation commands as a user runs them: info, positions, convert, exit codes and --help.
+
+#include <gtest/gtest.h>
+
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <sstream>
+
+#include "app/cli/Cli.h"
+#include "app/cli/FrameSelection.h"
+#include "core/Error.h"
+#include "io/Bvh.h"
+#include "support/CliRun.h"
+#include "support/TestData.h"
+
+namespace {
+
+using kinema::test::CliRun;
+CliRun run(const std::vector<std::string>& args) { return kinema::test::runKinema(args); }
+
+std::string realFile(const std::string& name) { return (kinema::test::sharedDataDir() / "bvh" / name).string(); }
+
+TEST(FoundationCli, EveryCommandHasHelp) {
+    for (const char* cmd : {"info", "positions", "convert", "demo"}) {
+        const CliRun r = run({cmd, "--help"});
+        EXPECT_EQ(r.code, 0) << cmd;
+        EXPECT_NE(r.out.find("Usage:"), std::string::npos) << cmd << ": " << r.out;
+    }
+    const CliRun top = run({"--help"});
+    EXPECT_EQ(top.code, 0);
+    EXPECT_NE(top.out.find("positions"), std::string::npos);
+}
+
+TEST(FoundationCli, UsageErrorsExitWithTwo) {
+    EXPECT_EQ(run({}).code, 2);
+    EXPECT_EQ(run({"nonsense"}).code, 2);
+    EXPECT_EQ(run({"info"}).code, 2);
+    const CliRun r = run({"positions", realFile("cmu_mixed_rotorder_jumping_jacks.bvh"), "--format", "xml"});
+    EXPECT_EQ(r.code, 2);
+    EXPECT_NE(r.err.find("--format"), std::string::npos) << r.err;
+}
+
+TEST(FoundationCli, BadInputExitsWithOneAndNamesTheProblem) {
+    const CliRun missing = run({"info", "/nonexistent/walk.bvh"});
+    EXPECT_EQ(missing.code, 1);
+    EXPECT_NE(missing.err.find("/nonexistent/walk.bvh"), std::string::npos) << missing.err;
+
+    const auto dir = kinema::test::scratchDir("FoundationCliBad");
+    const auto bad = (dir / "walk.bvh").string();
+    std::ofstream(bad) << "HIERARCHY\nROOT Hips\n{\n  OFFSET 0 0 0\n  CHANNELS 3 Zrotation Xrotation Yrotation\n}\n"
+                          "MOTION\nFrames: 1\nFrame Time: 0.01\n0.0 0.0-7.5 1\n";
+    const CliRun r = run({"info", bad});
+    EXPECT_EQ(r.code, 1);
+    EXPECT_NE(r.err.find(bad + ":10:5: expected a number for channel Xrotation of joint Hips"), std::string::npos)
+        << r.err;
+}
+
+TEST(FoundationCli, InfoReportsJointsFramesAndOrders) {
+    const CliRun r = run({"info", realFile("assimp_Boxing_Toes_100fps_frames_mismatch.bvh")});
+    ASSERT_EQ(r.code, 0) << r.err;
+    EXPECT_NE(r.out.find("3070 present, 3069 declared"), std::string::npos) << r.out;
+    EXPECT_NE(r.out.find("ZXY x21"), std::string::npos) << r.out;
+    EXPECT_NE(r.out.find("nearest common rate 100 fps"), std::string::npos) << r.out;
+    EXPECT_NE(r.out.find("warnings:       1"), std::string::npos) << r.out;
+}
+
+TEST(FoundationCli, PositionsJsonHasTheReferenceShape) {
+    const std::string file = realFile("cmu_mixed_rotorder_jumping_jacks.bvh");
+    const CliRun r = run({"positions", file, "--frames", "0,10,-1", "--format", "json"});
+    ASSERT_EQ(r.code, 0) << r.err;
+    const auto j = nlohmann::json::parse(r.out);
+    ASSERT_TRUE(j.contains("frames"));
+    EXPECT_EQ(j["frames"].size(), 3u);
+    EXPECT_TRUE(j["frames"].contains("124")) << "-1 is the last row";
+    const auto& hips = j["frames"]["0"]["Hips"];
+    ASSERT_EQ(hips.size(), 3u);
+    // Row 0 root position is the first three channel values of the file.
+    EXPECT_DOUBLE_EQ(hips[0].get<double>(), -1.9935);
+    EXPECT_DOUBLE_EQ(hips[1].get<double>(), 17.6817);
+    EXPECT_FALSE(j["end_sites"].empty());
+    EXPECT_TRUE(j["frames"]["0"].contains(j["end_sites"][0].get<std::string>()));
+}
+
+TEST(FoundationCli, PositionsCsvHasHeaderAndOneRowPerFrameAndJoint) {
+    const std::string file = realFile("cmu_mixed_rotorder_jumping_jacks.bvh");
+    const CliRun r = run({"positions", file, "--frames", "2:4"});
+    ASSERT_EQ(r.code, 0) << r.err;
+    const auto doc = kinema::io::readBvhFile(file);
+    std::istringstream in(r.out);
+    std::string line;
+    std::getline(in, line);
+    EXPECT_EQ(line, "frame,joint,x,y,z");
+    int rows = 0;
+    while (std::getline(in, line)) ++rows;
+    EXPECT_EQ(rows, 2 * doc.skeleton.jointCount());
+}
+
+TEST(FoundationCli, ConvertRoundTripsExactly) {
+    const std::string file = realFile("fair_dab_xyz_mixed_thumbs.bvh");
+    const auto out = (kinema::test::scratchDir("FoundationCliConvert") / "dab.bvh").string();
+    const CliRun r = run({"convert", file, "-o", out});
+    ASSERT_EQ(r.code, 0) << r.err;
+    const auto a = kinema::io::readBvhFile(file);
+    const auto b = kinema::io::readBvhFile(out);
+    EXPECT_EQ(a.skeleton, b.skeleton);
+    EXPECT_EQ(a.motion, b.motion);
+}
+
+TEST(FrameSelection, ListsRangesAndNegativeRows) {
+    using kinema::cli::parseFrameSelection;
+    EXPECT_EQ(parseFrameSelection("0,10,-1", 20), (std::vector<std::size_t>{0, 10, 19}));
+    EXPECT_EQ(parseFrameSelection("3:6", 20), (std::vector<std::size_t>{3, 4, 5}));
+    EXPECT_EQ(parseFrameSelection("18:", 20), (std::vector<std::size_t>{18, 19}));
+    EXPECT_EQ(parseFrameSelection("", 3).size(), 3u);
+    EXPECT_THROW(parseFrameSelection("20", 20), kinema::Error);
+    EXPECT_THROW(parseFrameSelection("-21", 20), kinema::Error);
+    EXPECT_THROW(parseFrameSelection("1,x", 20), kinema::Error);
+}
+
+}  // namespace
