@@ -2,12 +2,97 @@
 // A small lexer over BVH text that tracks line and column for messages (used by the BVH reader).
 
 #include <cstddef>
+#include <cstdint>
+#include <cstring>
 #include <string>
 #include <string_view>
 
 #include "core/Error.h"
 
+static_assert(__BYTE_ORDER__ == __ORDER_LITTLE_ENDIAN__, "BvhLexer's digit parsing assumes a little-endian CPU");
+
 namespace kinema::io::detail {
+
+/// True for the separators of BVH text: space, tab, line ends, form feed, vertical tab.
+inline bool isBvhSpace(char c) { return c == ' ' || c == '\t' || c == '\n' || c == '\r' || c == '\f' || c == '\v'; }
+
+/// The leading decimal digits of the 8 bytes at p (which must all be readable): returns how many there
+/// are (0..8) and sets `value` to the number they spell. SWAR: one load, a mask of the non-digit bytes,
+/// and the three-multiply conversion of fast_float's parse_eight_digits_unrolled.
+inline int leadingDigits8(const char* p, std::uint64_t& value) {
+    std::uint64_t bytes;
+    std::memcpy(&bytes, p, 8);
+    const std::uint64_t t = bytes ^ 0x3030303030303030ull;  // a digit byte becomes 0..9
+    const std::uint64_t nonDigit = (t & 0xF0F0F0F0F0F0F0F0ull) | ((t + 0x0606060606060606ull) & 0x1010101010101010ull);
+    const int n = nonDigit ? (__builtin_ctzll(nonDigit) >> 3) : 8;
+    if (n == 0) {
+        value = 0;
+        return 0;
+    }
+    std::uint64_t x = t << (8 * (8 - n));  // the n digits in the high bytes, zeros (leading digits) below
+    x = x * 10 + (x >> 8);
+    x = (((x & 0x000000FF000000FFull) * (100 + (1000000ull << 32))) +
+         (((x >> 16) & 0x000000FF000000FFull) * (1 + (10000ull << 32)))) >> 32;
+    value = static_cast<std::uint32_t>(x);
+    return n;
+}
+
+/// Parses the common plain decimal `[+-]digits[.digits]` (at least one digit) at p when it is followed
+/// by a separator or the end, and returns the end; returns nullptr for anything else (exponents, long
+/// mantissas, "nan", "0.0-7.5"), which the caller hands to the general parser. The result is the
+/// correctly rounded double, the same one fast_float gives: the mantissa is below 2^53 and 10^k is
+/// exact for k <= 22, so mantissa / 10^k is one correctly rounded IEEE division (Clinger's fast path).
+inline const char* parseSimpleDecimal(const char* p, const char* end, double& value) {
+    static constexpr double kPowersOfTen[23] = {1e0,  1e1,  1e2,  1e3,  1e4,  1e5,  1e6,  1e7,
+                                                1e8,  1e9,  1e10, 1e11, 1e12, 1e13, 1e14, 1e15,
+                                                1e16, 1e17, 1e18, 1e19, 1e20, 1e21, 1e22};
+    static constexpr std::uint64_t kIntPowersOfTen[9] = {1, 10, 100, 1000, 10000, 100000, 1000000, 10000000,
+                                                         100000000};
+    bool negative = false;
+    if (p < end && (*p == '-' || *p == '+')) {
+        negative = *p == '-';
+        ++p;
+    }
+    std::uint64_t mantissa = 0;
+    int digits = 0;
+    int fraction = 0;
+    // Digits of one part (before or after the point); false when the number is too long for this path.
+    auto readDigits = [&](int& count) {
+        count = 0;
+        for (;;) {
+            if (end - p >= 8) {
+                std::uint64_t chunk;
+                const int n = leadingDigits8(p, chunk);
+                mantissa = mantissa * kIntPowersOfTen[n] + chunk;
+                p += n;
+                count += n;
+                if (count + digits > 19) return false;
+                if (n < 8) return true;
+            } else {
+                while (p < end && static_cast<unsigned>(*p - '0') < 10u) {
+                    mantissa = mantissa * 10u + static_cast<unsigned>(*p - '0');
+                    ++p;
+                    if (++count + digits > 19) return false;
+                }
+                return true;
+            }
+        }
+    };
+    int integer = 0;
+    if (!readDigits(integer)) return nullptr;
+    digits = integer;
+    if (p < end && *p == '.') {
+        ++p;
+        if (!readDigits(fraction)) return nullptr;
+        digits += fraction;
+    }
+    if (digits == 0 || fraction > 22 || mantissa > (std::uint64_t{1} << 53)) return nullptr;
+    if (p < end && !isBvhSpace(*p)) return nullptr;
+    double d = static_cast<double>(mantissa);
+    if (fraction > 0) d /= kPowersOfTen[fraction];
+    value = negative ? -d : d;
+    return p;
+}
 
 /// Cursor over [begin, end) counting lines: LF, CRLF and lone CR all end a line.
 class BvhLexer {
@@ -89,7 +174,7 @@ public:
         return "\"" + std::string(w) + "\"";
     }
 
-    static bool isSpace(char c) { return c == ' ' || c == '\t' || c == '\n' || c == '\r' || c == '\f' || c == '\v'; }
+    static bool isSpace(char c) { return isBvhSpace(c); }
 
 private:
     void newLine() {

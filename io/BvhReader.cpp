@@ -4,8 +4,10 @@
 #include <algorithm>
 #include <cerrno>
 #include <cmath>
+#include <cstdint>
 #include <cstring>
 #include <functional>
+#include <unordered_set>
 
 #include <fast_float/fast_float.h>
 #include <fcntl.h>
@@ -30,9 +32,10 @@ bool equalsIgnoreCase(std::string_view a, std::string_view b) {
            });
 }
 
-// Parses one number at p (an optional '+' is accepted); returns the end or nullptr when there is none.
-// The number must be followed by whitespace or the end of the text.
+// Parses one number at p: the plain-decimal fast path, else fast_float (an optional '+' is accepted).
+// Returns the end, or nullptr when there is no number there or it is not followed by a separator.
 inline const char* parseNumber(const char* p, const char* end, double& value) {
+    if (const char* e = detail::parseSimpleDecimal(p, end, value)) return e;
     const char* start = p;
     if (p < end && *p == '+' && p + 1 < end && (std::isdigit(static_cast<unsigned char>(p[1])) || p[1] == '.')) ++p;
     const auto result = fast_float::from_chars(p, end, value);
@@ -40,6 +43,21 @@ inline const char* parseNumber(const char* p, const char* end, double& value) {
     if (result.ptr < end && !BvhLexer::isSpace(*result.ptr)) return nullptr;
     return result.ptr;
 }
+
+// Asks for transparent huge pages on the aligned interior of a large buffer: a 100 MB motion array
+// then costs a few dozen page faults instead of tens of thousands. Only advice; failures are ignored.
+void adviseHugePages(void* data, std::size_t bytes) {
+    constexpr std::uintptr_t kHuge = std::uintptr_t{2} << 20;
+    if (bytes < 2 * kHuge) return;
+    const auto begin = (reinterpret_cast<std::uintptr_t>(data) + kHuge - 1) & ~(kHuge - 1);
+    const auto end = (reinterpret_cast<std::uintptr_t>(data) + bytes) & ~(kHuge - 1);
+    if (end > begin) ::madvise(reinterpret_cast<void*>(begin), end - begin, MADV_HUGEPAGE);
+}
+
+// Deeper nesting than this is refused (real skeletons stay below 40 levels); it bounds the recursion.
+constexpr int kMaxDepth = 256;
+// Frame counts above 2^53 cannot be real and would not convert exactly.
+constexpr double kMaxDeclaredFrames = 9007199254740992.0;
 
 class Parser {
 public:
@@ -54,7 +72,7 @@ public:
         m_lex.skipSpace();
         while (equalsIgnoreCase(m_lex.peekWord(), "ROOT")) {
             m_lex.word();
-            parseJoint(-1);
+            parseJoint(-1, 0);
             m_lex.skipSpace();
         }
         if (m_joints.empty()) m_lex.fail("ROOT");
@@ -68,7 +86,7 @@ public:
 private:
     void expectKeyword(std::string_view keyword) {
         m_lex.skipSpace();
-        if (!equalsIgnoreCase(m_lex.peekWord(), keyword)) m_lex.fail(std::string(keyword));
+        if (!equalsIgnoreCase(m_lex.peekWord(), keyword)) m_lex.fail(keyword == "{" ? "\"{\"" : std::string(keyword));
         m_lex.word();
     }
 
@@ -77,39 +95,42 @@ private:
         double v = 0.0;
         const char* e = parseNumber(m_lex.position(), m_lex.end(), v);
         if (!e) m_lex.fail(what);
-        if (!std::isfinite(v)) m_lex.failMessage("expected a finite number for " + what + ", found " + m_lex.describeHere());
+        if (!std::isfinite(v)) m_lex.fail("a finite number for " + what.substr(what.rfind(" for ") + 5));
         m_lex.setPosition(e);
         return v;
     }
 
-    std::string uniqueName(std::string name) {
-        if (std::none_of(m_joints.begin(), m_joints.end(), [&](const Joint& j) { return j.name == name; }))
-            return name;
-        for (int k = 2;; ++k) {
-            std::string candidate = name + "_" + std::to_string(k);
-            if (std::none_of(m_joints.begin(), m_joints.end(), [&](const Joint& j) { return j.name == candidate; }))
-                return candidate;
-        }
+    void warn(std::size_t line, const std::string& message) {
+        m_doc.warnings.push_back(m_lex.file() + ":" + std::to_string(line) + ": " + message);
     }
 
-    // After ROOT/JOINT: name, then { OFFSET, CHANNELS, children }.
-    void parseJoint(int parent) {
+    // Adds a joint, keeping names unique for lookups: a repeated name is warned about; End Sites that
+    // would collide get a numeric suffix.
+    int addJoint(Joint joint) {
+        if (joint.isEndSite && m_names.count(joint.name)) {
+            const std::string base = joint.name;
+            for (int k = 2; m_names.count(joint.name); ++k) joint.name = base + "_" + std::to_string(k);
+        }
+        m_names.insert(joint.name);
+        m_joints.push_back(std::move(joint));
+        return static_cast<int>(m_joints.size()) - 1;
+    }
+
+    // After ROOT/JOINT: name (the rest of the line, trimmed), then { OFFSET, CHANNELS, children }.
+    void parseJoint(int parent, int depth) {
+        if (depth >= kMaxDepth)
+            m_lex.failMessage("the hierarchy is nested more than " + std::to_string(kMaxDepth) + " joints deep");
         const std::size_t nameLine = m_lex.line();
         std::string name(m_lex.restOfLine());
         if (name.empty()) m_lex.fail("a joint name");
-        if (m_lex.line() != nameLine) m_lex.fail("a joint name");
-        if (std::any_of(m_joints.begin(), m_joints.end(), [&](const Joint& j) { return j.name == name; }))
-            m_doc.warnings.push_back(m_lex.file() + ":" + std::to_string(nameLine) + ": joint name \"" + name +
-                                     "\" is used twice");
+        if (m_names.count(name)) warn(nameLine, "joint name \"" + name + "\" is used twice");
         Joint joint;
-        joint.name = name;
+        joint.name = std::move(name);
         joint.parent = parent;
-        const int index = static_cast<int>(m_joints.size());
-        m_joints.push_back(joint);
-        parseBody(index, false);
+        parseBody(addJoint(std::move(joint)), false, depth);
     }
 
-    void parseBody(int index, bool endSite) {
+    void parseBody(int index, bool endSite, int depth) {
         expectKeyword("{");
         bool haveOffset = false;
         for (;;) {
@@ -125,32 +146,30 @@ private:
                 for (int a = 0; a < 3; ++a) o[a] = expectNumber("a number for OFFSET of " + describeJoint(index, endSite));
                 m_joints[static_cast<std::size_t>(index)].offset = o;
                 haveOffset = true;
-            } else if (equalsIgnoreCase(w, "CHANNELS")) {
-                if (endSite) m_lex.fail("OFFSET or \"}\" in an End Site");
+            } else if (!endSite && equalsIgnoreCase(w, "CHANNELS")) {
                 m_lex.word();
                 parseChannels(index);
-            } else if (equalsIgnoreCase(w, "JOINT")) {
-                if (endSite) m_lex.fail("OFFSET or \"}\" in an End Site");
+            } else if (!endSite && equalsIgnoreCase(w, "JOINT")) {
                 m_lex.word();
-                parseJoint(index);
-            } else if (equalsIgnoreCase(w, "End")) {
-                if (endSite) m_lex.fail("OFFSET or \"}\" in an End Site");
+                parseJoint(index, depth + 1);
+            } else if (!endSite && equalsIgnoreCase(w, "End")) {
                 m_lex.word();
-                if (!equalsIgnoreCase(m_lex.word(), "Site")) m_lex.fail("\"Site\" after \"End\"");
+                m_lex.skipBlanks();
+                if (!equalsIgnoreCase(m_lex.peekWord(), "Site")) m_lex.fail("\"Site\" after \"End\"");
+                m_lex.word();
                 Joint site;
                 site.parent = index;
                 site.isEndSite = true;
-                site.name = uniqueName(m_joints[static_cast<std::size_t>(index)].name + "/End");
-                const int siteIndex = static_cast<int>(m_joints.size());
-                m_joints.push_back(site);
-                parseBody(siteIndex, true);
+                site.name = m_joints[static_cast<std::size_t>(index)].name + "/End";
+                parseBody(addJoint(std::move(site)), true, depth + 1);
             } else {
-                m_lex.fail(endSite ? "OFFSET or \"}\"" : "OFFSET, CHANNELS, JOINT, End Site or \"}\"");
+                m_lex.fail(endSite ? "OFFSET or \"}\" in the End Site of joint " +
+                                         m_joints[static_cast<std::size_t>(m_joints[static_cast<std::size_t>(index)].parent)].name
+                                   : "OFFSET, CHANNELS, JOINT, End Site or \"}\" in joint " +
+                                         m_joints[static_cast<std::size_t>(index)].name);
             }
         }
-        if (!haveOffset)
-            m_doc.warnings.push_back(m_lex.file() + ":" + std::to_string(m_lex.line()) + ": " +
-                                     describeJoint(index, endSite) + " has no OFFSET; using 0 0 0");
+        if (!haveOffset) warn(m_lex.line(), describeJoint(index, endSite) + " has no OFFSET; using 0 0 0");
     }
 
     std::string describeJoint(int index, bool endSite) const {
@@ -159,80 +178,83 @@ private:
                        : "joint " + j.name;
     }
 
+    static bool atLineEnd(const BvhLexer& lex) {
+        return lex.atEnd() || *lex.position() == '\n' || *lex.position() == '\r';
+    }
+
     void parseChannels(int index) {
         Joint& joint = m_joints[static_cast<std::size_t>(index)];
         m_lex.skipSpace();
         const std::size_t line = m_lex.line();
-        const double count = expectNumber("a channel count");
+        const std::size_t countColumn = m_lex.column();
+        const std::string countText(m_lex.peekWord());
+        const double count = expectNumber("a channel count for joint " + joint.name);
         if (count < 0 || count > 6 || count != std::floor(count)) {
-            m_lex.failMessage("expected a channel count from 0 to 6 for joint " + joint.name + ", found " +
-                              std::to_string(count));
+            throw ParseError(m_lex.file(), line, countColumn,
+                             "expected a channel count from 0 to 6 for joint " + joint.name + ", found \"" +
+                                 countText + "\"");
         }
+        const int n = static_cast<int>(count);
         joint.channels.clear();
-        for (int i = 0; i < static_cast<int>(count); ++i) {
+        for (int i = 0; i < n; ++i) {
             m_lex.skipBlanks();
-            if (m_lex.line() != line || m_lex.atEnd() || *m_lex.position() == '\n' || *m_lex.position() == '\r')
-                m_lex.failMessage("expected " + std::to_string(static_cast<int>(count)) + " channel names for joint " +
-                                  joint.name + ", found " + std::to_string(i) + " before the end of the line");
+            if (atLineEnd(m_lex))
+                m_lex.failMessage("expected " + std::to_string(n) + " channel names for joint " + joint.name +
+                                  " (CHANNELS " + std::to_string(n) + "), found " + std::to_string(i));
             const auto ch = core::channelFromString(m_lex.peekWord());
             if (!ch) m_lex.fail("a channel name (Xposition ... Zrotation) for joint " + joint.name);
             if (std::find(joint.channels.begin(), joint.channels.end(), *ch) != joint.channels.end())
-                m_lex.failMessage("channel " + std::string(core::toString(*ch)) + " is listed twice for joint " + joint.name);
+                m_lex.failMessage("channel " + std::string(core::toString(*ch)) + " is listed twice for joint " +
+                                  joint.name);
             joint.channels.push_back(*ch);
             m_lex.word();
         }
         m_lex.skipBlanks();
-        if (!m_lex.atEnd() && *m_lex.position() != '\n' && *m_lex.position() != '\r' &&
-            core::channelFromString(m_lex.peekWord()))
-            m_lex.failMessage("CHANNELS " + std::to_string(static_cast<int>(count)) + " of joint " + joint.name +
-                              " is followed by more channel names: the count does not match the names");
+        if (!atLineEnd(m_lex))
+            m_lex.fail("the end of the line after " + std::to_string(n) + " channel names for joint " + joint.name +
+                       " (CHANNELS " + std::to_string(n) + ")");
+    }
+
+    // Accepts "Keyword:", "Keyword :" and "Keyword:value" (any case).
+    void expectLabel(std::string_view label) {
+        m_lex.skipBlanks();
+        const std::string_view w = m_lex.peekWord();
+        const std::string withColon = std::string(label) + ":";
+        if (equalsIgnoreCase(w, withColon)) {
+            m_lex.word();
+        } else if (w.size() > withColon.size() && equalsIgnoreCase(w.substr(0, withColon.size()), withColon)) {
+            m_lex.advance(withColon.size());
+        } else if (equalsIgnoreCase(w, label)) {
+            m_lex.word();
+            m_lex.skipBlanks();
+            if (m_lex.peekWord() != ":") m_lex.fail("\"" + withColon + "\"");
+            m_lex.word();
+        } else {
+            m_lex.fail("\"" + withColon + "\"");
+        }
     }
 
     void parseMotionHeader() {
         m_lex.skipSpace();
-        std::string_view w = m_lex.word();
-        if (equalsIgnoreCase(w, "Frames")) {
-            m_lex.skipBlanks();
-            if (m_lex.peekWord() != ":") m_lex.fail("\"Frames:\"");
-            m_lex.word();
-        } else if (!equalsIgnoreCase(w, "Frames:")) {
-            if (w.size() > 7 && equalsIgnoreCase(w.substr(0, 7), "Frames:")) {
-                m_lex.setPosition(m_lex.position() - (w.size() - 7));
-            } else {
-                m_lex.setPosition(m_lex.position() - w.size());
-                m_lex.fail("\"Frames:\"");
-            }
-        }
+        expectLabel("Frames");
         m_lex.skipBlanks();
         m_framesLine = m_lex.line();
+        const std::size_t framesColumn = m_lex.column();
+        const std::string framesText(m_lex.peekWord());
         const double frames = expectNumber("the frame count after \"Frames:\"");
-        if (frames < 0 || frames != std::floor(frames))
-            m_lex.failMessage("expected a whole number of frames, found " + std::to_string(frames));
+        if (frames < 0 || frames != std::floor(frames) || frames > kMaxDeclaredFrames)
+            throw ParseError(m_lex.file(), m_framesLine, framesColumn,
+                             "expected a whole number of frames after \"Frames:\", found \"" + framesText + "\"");
         m_doc.declaredFrames = static_cast<std::size_t>(frames);
         expectKeyword("Frame");
+        expectLabel("Time");
         m_lex.skipBlanks();
-        w = m_lex.peekWord();
-        if (equalsIgnoreCase(w, "Time:")) {
-            m_lex.word();
-        } else if (w.size() > 5 && equalsIgnoreCase(w.substr(0, 5), "Time:")) {
-            m_lex.advance(5);
-        } else if (equalsIgnoreCase(w, "Time")) {
-            m_lex.word();
-            m_lex.skipBlanks();
-            if (m_lex.peekWord() != ":") m_lex.fail("\"Time:\"");
-            m_lex.word();
-        } else {
-            m_lex.fail("\"Time:\"");
-        }
-        m_lex.skipBlanks();
-        const char* at = m_lex.position();
-        const std::size_t col = m_lex.column();
+        const std::size_t line = m_lex.line();
+        const std::size_t column = m_lex.column();
+        const std::string text(m_lex.peekWord());
         const double frameTime = expectNumber("the frame time in seconds");
-        if (!(frameTime > 0.0)) {
-            throw ParseError(m_lex.file(), m_lex.line(), col,
-                             "expected a positive frame time, found \"" +
-                                 std::string(at, static_cast<std::size_t>(m_lex.position() - at)) + "\"");
-        }
+        if (!(frameTime > 0.0))
+            throw ParseError(m_lex.file(), line, column, "expected a positive frame time in seconds, found \"" + text + "\"");
         m_doc.motion.setFrameTimeSeconds(frameTime);
     }
 
@@ -243,29 +265,41 @@ private:
             if (column >= first && column < first + j.channels.size())
                 return "channel " + std::string(core::toString(j.channels[column - first])) + " of joint " + j.name;
         }
-        return "column " + std::to_string(column);
+        return "column " + std::to_string(column + 1);
     }
 
+    [[noreturn]] void failValue(const char* p, std::size_t line, const char* lineStart, std::size_t column,
+                                bool parsed) {
+        m_lex.setPosition(p);
+        throw ParseError(m_lex.file(), line, static_cast<std::size_t>(p - lineStart) + 1,
+                         std::string(parsed ? "expected a finite number for " : "expected a number for ") +
+                             describeColumn(column) + ", found " + m_lex.describeHere());
+    }
+
+    // The hot loop: a flat stream of numbers, whitespace and line ends counted for messages.
     void parseFrames() {
         const std::size_t channels = static_cast<std::size_t>(m_doc.skeleton.channelCount());
+        const bool keep = !m_options.hierarchyOnly;
         const char* p = m_lex.position();
         const char* const end = m_lex.end();
-        std::vector<double>& values = m_doc.motion.values();
-        const std::size_t bytesLeft = static_cast<std::size_t>(end - p);
-        if (channels > 0 && !m_options.hierarchyOnly) {
-            // Reserved but untouched capacity costs no memory; a number takes at least two bytes.
-            const std::size_t byDeclared = (m_doc.declaredFrames + 64) * channels;
-            values.reserve(std::min(bytesLeft / 2 + channels, byDeclared));
+        std::vector<double> values;
+        if (channels > 0 && keep) {
+            // Untouched capacity costs no memory; a value takes at least two bytes. A little slack above
+            // the declared count avoids a reallocation when Frames: is one short (Boxing_Toes.bvh).
+            const std::size_t byBytes = static_cast<std::size_t>(end - p) / 2 + 1;
+            const std::size_t declaredRows = std::min(m_doc.declaredFrames, byBytes / channels + 1);
+            const std::size_t byDeclared = (declaredRows + declaredRows / 64 + 16) * channels;
+            values.reserve(std::min(byBytes, byDeclared));
+            adviseHugePages(values.data(), values.capacity() * sizeof(double));
         }
         std::size_t line = m_lex.line();
         const char* lineStart = p - (m_lex.column() - 1);
-        std::size_t count = 0;     // numbers read
-        std::size_t rowsDone = 0;  // complete rows (hierarchyOnly)
-        std::size_t lastRowLine = line;
+        std::size_t column = 0;  // channel index within the current row
+        std::size_t rows = 0;
+        std::size_t rowLine = line;  // line where the current row started
         const char* nextReport = p + kReportBytes;
         double v = 0.0;
         for (;;) {
-            // Skip whitespace, counting lines.
             while (p < end) {
                 const char c = *p;
                 if (c == ' ' || c == '\t') {
@@ -286,58 +320,43 @@ private:
                 }
             }
             if (p >= end) break;
-            if (channels == 0) {
-                throw ParseError(m_lex.file(), line, static_cast<std::size_t>(p - lineStart) + 1,
-                                 "expected the end of the file (the skeleton has no channels), found a value");
-            }
-            const char* e = parseNumber(p, end, v);
-            if (!e || !std::isfinite(v)) {
-                const std::size_t column = count % channels;
-                m_lex.setPosition(p);
-                const std::string what = (e ? "a finite number for " : "a number for ") + describeColumn(column);
-                throw ParseError(m_lex.file(), line, static_cast<std::size_t>(p - lineStart) + 1,
-                                 "expected " + what + " in frame row " + std::to_string(count / channels) +
-                                     ", found " + m_lex.describeHere());
-            }
-            p = e;
-            if (m_options.hierarchyOnly) {
-                if (++count == channels) {
-                    count = 0;
-                    ++rowsDone;
-                    lastRowLine = line;
-                }
-            } else {
-                values.push_back(v);
-                ++count;
-                if (count % channels == 0) lastRowLine = line;
-            }
             if (p >= nextReport) {
                 nextReport = p + kReportBytes;
                 report(p);
             }
+            if (channels == 0) {
+                throw ParseError(m_lex.file(), line, static_cast<std::size_t>(p - lineStart) + 1,
+                                 "expected the end of the file (the skeleton has no channels), found " +
+                                     (m_lex.setPosition(p), m_lex.describeHere()));
+            }
+            const char* e = detail::parseSimpleDecimal(p, end, v);
+            if (!e) {
+                e = parseNumber(p, end, v);
+                if (!e || !std::isfinite(v)) failValue(p, line, lineStart, column, e != nullptr);
+            }
+            p = e;
+            if (keep) values.push_back(v);
+            if (column == 0) rowLine = line;
+            if (++column == channels) {
+                column = 0;
+                ++rows;
+            }
         }
         report(end);
-        std::size_t rows = m_options.hierarchyOnly ? rowsDone : count / channels;
-        const std::size_t leftover = m_options.hierarchyOnly ? count : (channels ? count % channels : 0);
         if (channels == 0) rows = m_doc.declaredFrames;
-        if (leftover > 0) {
-            if (!m_options.hierarchyOnly) values.resize(rows * channels);
-            m_doc.warnings.push_back(m_lex.file() + ":" + std::to_string(lastRowLine + 1) + ": the last frame row has " +
-                                     std::to_string(leftover) + " of " + std::to_string(channels) +
-                                     " values; it was dropped");
+        if (column > 0) {
+            if (keep) values.resize(rows * channels);
+            warn(rowLine, "the last frame row has " + std::to_string(column) + " of " + std::to_string(channels) +
+                              " values; it was dropped");
         }
         if (rows != m_doc.declaredFrames) {
-            m_doc.warnings.push_back(m_lex.file() + ":" + std::to_string(m_framesLine) + ": declares Frames: " +
-                                     std::to_string(m_doc.declaredFrames) + " but has " + std::to_string(rows) +
-                                     " complete frame rows; all " + std::to_string(rows) + " were loaded");
+            warn(m_framesLine, "declares Frames: " + std::to_string(m_doc.declaredFrames) + " but has " +
+                                   std::to_string(rows) + " complete frame rows; all " + std::to_string(rows) +
+                                   " were loaded");
         }
-        if (m_options.hierarchyOnly) {
-            m_doc.motion = core::Motion(std::vector<double>(), channels, m_doc.motion.frameTimeSeconds());
-            m_doc.motion.setZeroChannelFrames(rows);
-        } else {
-            m_doc.motion = core::Motion(std::move(values), channels, m_doc.motion.frameTimeSeconds());
-            if (channels == 0) m_doc.motion.setZeroChannelFrames(rows);
-        }
+        const double frameTime = m_doc.motion.frameTimeSeconds();
+        m_doc.motion = core::Motion(std::move(values), channels, frameTime);
+        if (channels == 0 || !keep) m_doc.motion.setZeroChannelFrames(rows);
     }
 
     void report(const char* p) {
@@ -349,18 +368,21 @@ private:
         }
     }
 
-    static constexpr std::ptrdiff_t kReportBytes = 4 << 20;
+    static constexpr std::ptrdiff_t kReportBytes = 1 << 20;
 
     BvhLexer m_lex;
     const BvhReadOptions& m_options;
     std::function<void(const char*)> m_consumed;
     std::vector<Joint> m_joints;
+    std::unordered_set<std::string> m_names;
     BvhDocument m_doc;
     std::size_t m_framesLine = 0;
 };
 
-// A read-only mapping of a whole file; pages already parsed are released early so that the
-// text and all the numbers are not resident at once.
+// A read-only mapping of a whole file, walked as a window: the pages ahead of the parser are
+// prefaulted in one call (MADV_POPULATE_READ, no page fault per 4 KiB), the pages behind it are
+// dropped from this process (MADV_DONTNEED; they stay in the page cache), so the text and all the
+// numbers are never resident at once.
 class MappedFile {
 public:
     explicit MappedFile(const std::filesystem::path& path) {
@@ -380,6 +402,8 @@ public:
             }
             m_data = static_cast<const char*>(m);
             ::madvise(m, m_size, MADV_SEQUENTIAL);
+            m_page = static_cast<std::size_t>(::sysconf(_SC_PAGESIZE));
+            prefault(kWindowBytes);
         }
     }
     ~MappedFile() {
@@ -391,22 +415,40 @@ public:
 
     const char* data() const { return m_data ? m_data : ""; }
     std::size_t size() const { return m_size; }
-    /// Drops the pages before `upTo` from this process (they stay in the page cache).
-    void release(const char* upTo) {
+    /// The parser has consumed everything before `upTo`: drop those pages, prefault the next window.
+    void consumed(const char* upTo) {
         if (!m_data) return;
-        const std::size_t page = static_cast<std::size_t>(::sysconf(_SC_PAGESIZE));
-        const std::size_t done = static_cast<std::size_t>(upTo - m_data) / page * page;
+        const std::size_t offset = static_cast<std::size_t>(upTo - m_data);
+        const std::size_t done = offset / m_page * m_page;
         if (done > m_released) {
             ::madvise(const_cast<char*>(m_data) + m_released, done - m_released, MADV_DONTNEED);
             m_released = done;
         }
+        prefault(offset + kWindowBytes);
     }
+    std::size_t releasedBytes() const { return m_released; }
 
 private:
+    void prefault(std::size_t upTo) {
+#ifdef MADV_POPULATE_READ
+        upTo = std::min(upTo, m_size);
+        if (upTo > m_populated) {
+            const std::size_t from = m_populated / m_page * m_page;
+            ::madvise(const_cast<char*>(m_data) + from, upTo - from, MADV_POPULATE_READ);  // advice only
+            m_populated = upTo;
+        }
+#else
+        (void)upTo;
+#endif
+    }
+
+    static constexpr std::size_t kWindowBytes = 2u << 20;
     int m_fd = -1;
     const char* m_data = nullptr;
     std::size_t m_size = 0;
+    std::size_t m_page = 4096;
     std::size_t m_released = 0;
+    std::size_t m_populated = 0;
 };
 
 }  // namespace
@@ -418,7 +460,8 @@ BvhDocument readBvhText(std::string_view text, const std::string& name, const Bv
 BvhDocument readBvhFile(const std::filesystem::path& path, const BvhReadOptions& options) {
     MappedFile file(path);
     const std::string name = path.string();
-    return Parser(file.data(), file.data() + file.size(), name, options, [&file](const char* p) { file.release(p); })
+    return Parser(file.data(), file.data() + file.size(), name, options,
+                  [&file](const char* p) { file.consumed(p); })
         .parse();
 }
 

@@ -13,7 +13,7 @@ echo "== tests"
 xvfb-run -a -s "-screen 0 1600x1000x24" ctest --test-dir build/default --output-on-failure -j 2 --timeout 600
 
 echo "== build (preset asan: core and io under ASan+UBSan)"
-bash tools/build.sh asan kinema_core_tests kinema_io_tests
+bash tools/build.sh asan
 echo "== tests under ASan+UBSan"
 ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
   ctest --test-dir build/asan --output-on-failure -j 2 -L 'core|io' --timeout 900
