@@ -7,7 +7,23 @@
 
 #include "app/cli/Cli.h"
 
+#ifdef KINEMA_HAVE_UI
+#include <QApplication>
+#include <QSurfaceFormat>
+#include <QVTKOpenGLNativeWidget.h>
+
+#include "ui/DesktopApp.h"
+#endif
+
 int main(int argc, char** argv) {
     std::vector<std::string> args(argv + 1, argv + argc);
+#ifdef KINEMA_HAVE_UI
+    if (args.empty() || !kinema::cli::isCliCommand(args.front())) {
+        QSurfaceFormat::setDefaultFormat(QVTKOpenGLNativeWidget::defaultFormat());
+        QApplication app(argc, argv);
+        const QStringList rest = QApplication::arguments().mid(1);
+        return kinema::ui::runDesktop(rest.isEmpty() ? QString() : rest.front());
+    }
+#endif
     return kinema::cli::runCli(args, std::cout, std::cerr);
 }

@@ -24,7 +24,9 @@ struct BvhDocument {
 struct BvhReadOptions {
     /// Called with the fraction of bytes read; return false to cancel (throws kinema::CancelledError).
     core::ProgressCallback progress;
-    /// Only read the hierarchy and count the frame rows (no values kept): for quick inspection.
+    /// Only read the hierarchy and count the frame rows, keeping no values: for quick inspection. The
+    /// motion then has no channels (channelCount() == 0) and frameCount() is the complete rows present;
+    /// the values are still checked, so the same errors are thrown as by a full read.
     bool hierarchyOnly = false;
 };
 

@@ -14,7 +14,9 @@ static_assert(__BYTE_ORDER__ == __ORDER_LITTLE_ENDIAN__, "BvhLexer's digit parsi
 namespace kinema::io::detail {
 
 /// True for the separators of BVH text: space, tab, line ends, form feed, vertical tab.
-inline bool isBvhSpace(char c) { return c == ' ' || c == '\t' || c == '\n' || c == '\r' || c == '\f' || c == '\v'; }
+inline bool isBvhSpace(char c) {
+    return c == ' ' || static_cast<unsigned char>(c - '\t') <= static_cast<unsigned char>('\r' - '\t');  // \t \n \v \f \r
+}
 
 /// The leading decimal digits of the 8 bytes at p (which must all be readable): returns how many there
 /// are (0..8) and sets `value` to the number they spell. SWAR: one load, a mask of the non-digit bytes,
@@ -90,6 +92,36 @@ inline const char* parseSimpleDecimal(const char* p, const char* end, double& va
     if (p < end && !isBvhSpace(*p)) return nullptr;
     double d = static_cast<double>(mantissa);
     if (fraction > 0) d /= kPowersOfTen[fraction];
+    value = negative ? -d : d;
+    return p;
+}
+
+/// Bytes parseShortDecimal may read from its start.
+inline constexpr std::ptrdiff_t kShortDecimalReadBytes = 17;
+
+/// The hot case of frame rows, `[-]d{1,7}` or `[-]d{1,7}.d{0,7}` followed by a separator, with two
+/// 8-byte loads and no loop; nullptr for anything else. The caller guarantees kShortDecimalReadBytes
+/// readable bytes at p. Same double as parseSimpleDecimal (at most 14 digits, below 2^53).
+inline const char* parseShortDecimal(const char* p, double& value) {
+    static constexpr double kPowersOfTen[8] = {1e0, 1e1, 1e2, 1e3, 1e4, 1e5, 1e6, 1e7};
+    static constexpr std::uint64_t kIntPowersOfTen[8] = {1, 10, 100, 1000, 10000, 100000, 1000000, 10000000};
+    const bool negative = *p == '-';
+    p += negative ? 1 : 0;
+    std::uint64_t integer;
+    const int n = leadingDigits8(p, integer);
+    if (n == 0 || n == 8) return nullptr;
+    p += n;
+    double d;
+    if (*p == '.') {
+        std::uint64_t fraction;
+        const int m = leadingDigits8(p + 1, fraction);
+        if (m == 8) return nullptr;
+        p += 1 + m;
+        d = static_cast<double>(integer * kIntPowersOfTen[m] + fraction) / kPowersOfTen[m];
+    } else {
+        d = static_cast<double>(integer);
+    }
+    if (!isBvhSpace(*p)) return nullptr;
     value = negative ? -d : d;
     return p;
 }

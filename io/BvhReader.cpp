@@ -276,7 +276,69 @@ private:
                              describeColumn(column) + ", found " + m_lex.describeHere());
     }
 
-    // The hot loop: a flat stream of numbers, whitespace and line ends counted for messages.
+    // Skips separators from p, counting line ends.
+    static const char* skipSeparators(const char* p, const char* end, std::size_t& line, const char*& lineStart) {
+        while (p < end) {
+            const char c = *p;
+            if (c == ' ' || c == '\t' || c == '\f' || c == '\v') {
+                ++p;
+            } else if (c == '\n') {
+                ++p;
+                ++line;
+                lineStart = p;
+            } else if (c == '\r') {
+                ++p;
+                if (p < end && *p == '\n') ++p;
+                ++line;
+                lineStart = p;
+            } else {
+                break;
+            }
+        }
+        return p;
+    }
+
+    // The hot loop: a flat stream of numbers read row by row (a row may wrap over lines), line ends
+    // counted for messages. Returns the complete rows; `column` is left at the values of a short last row.
+    template <bool kKeep>
+    std::size_t readRows(const char*& p, std::size_t& line, const char*& lineStart, std::size_t& column,
+                         std::size_t& rowLine, std::vector<double>& values) {
+        const std::size_t channels = static_cast<std::size_t>(m_doc.skeleton.channelCount());
+        const char* const end = m_lex.end();
+        const char* nextReport = p + kReportBytes;
+        std::size_t rows = 0;
+        double v = 0.0;
+        for (;;) {
+            p = skipSeparators(p, end, line, lineStart);
+            if (p >= end) return rows;
+            if (p >= nextReport) {
+                nextReport = p + kReportBytes;
+                report(p);
+            }
+            rowLine = line;
+            for (column = 0; column < channels; ++column) {
+                if (column > 0) {
+                    // One space then a non-separator (every byte above ' ') is the common case.
+                    if (end - p >= 2 && p[0] == ' ' && static_cast<unsigned char>(p[1]) > ' ') {
+                        ++p;
+                    } else {
+                        p = skipSeparators(p, end, line, lineStart);
+                        if (p >= end) return rows;
+                    }
+                }
+                const char* e = end - p >= detail::kShortDecimalReadBytes ? detail::parseShortDecimal(p, v) : nullptr;
+                if (!e) {
+                    e = parseNumber(p, end, v);
+                    if (!e || !std::isfinite(v)) failValue(p, line, lineStart, column, e != nullptr);
+                }
+                p = e;
+                if (kKeep) values.push_back(v);
+            }
+            column = 0;
+            ++rows;
+        }
+    }
+
     void parseFrames() {
         const std::size_t channels = static_cast<std::size_t>(m_doc.skeleton.channelCount());
         const bool keep = !m_options.hierarchyOnly;
@@ -294,56 +356,24 @@ private:
         }
         std::size_t line = m_lex.line();
         const char* lineStart = p - (m_lex.column() - 1);
-        std::size_t column = 0;  // channel index within the current row
+        std::size_t column = 0;
+        std::size_t rowLine = line;
         std::size_t rows = 0;
-        std::size_t rowLine = line;  // line where the current row started
-        const char* nextReport = p + kReportBytes;
-        double v = 0.0;
-        for (;;) {
-            while (p < end) {
-                const char c = *p;
-                if (c == ' ' || c == '\t') {
-                    ++p;
-                } else if (c == '\n') {
-                    ++p;
-                    ++line;
-                    lineStart = p;
-                } else if (c == '\r') {
-                    ++p;
-                    if (p < end && *p == '\n') ++p;
-                    ++line;
-                    lineStart = p;
-                } else if (c == '\f' || c == '\v') {
-                    ++p;
-                } else {
-                    break;
-                }
-            }
-            if (p >= end) break;
-            if (p >= nextReport) {
-                nextReport = p + kReportBytes;
-                report(p);
-            }
-            if (channels == 0) {
+        if (channels == 0) {
+            p = skipSeparators(p, end, line, lineStart);
+            if (p < end) {
+                m_lex.setPosition(p);
                 throw ParseError(m_lex.file(), line, static_cast<std::size_t>(p - lineStart) + 1,
                                  "expected the end of the file (the skeleton has no channels), found " +
-                                     (m_lex.setPosition(p), m_lex.describeHere()));
+                                     m_lex.describeHere());
             }
-            const char* e = detail::parseSimpleDecimal(p, end, v);
-            if (!e) {
-                e = parseNumber(p, end, v);
-                if (!e || !std::isfinite(v)) failValue(p, line, lineStart, column, e != nullptr);
-            }
-            p = e;
-            if (keep) values.push_back(v);
-            if (column == 0) rowLine = line;
-            if (++column == channels) {
-                column = 0;
-                ++rows;
-            }
+            rows = m_doc.declaredFrames;
+        } else if (keep) {
+            rows = readRows<true>(p, line, lineStart, column, rowLine, values);
+        } else {
+            rows = readRows<false>(p, line, lineStart, column, rowLine, values);
         }
         report(end);
-        if (channels == 0) rows = m_doc.declaredFrames;
         if (column > 0) {
             if (keep) values.resize(rows * channels);
             warn(rowLine, "the last frame row has " + std::to_string(column) + " of " + std::to_string(channels) +
@@ -355,7 +385,8 @@ private:
                                    " were loaded");
         }
         const double frameTime = m_doc.motion.frameTimeSeconds();
-        m_doc.motion = core::Motion(std::move(values), channels, frameTime);
+        // hierarchyOnly keeps no values: a Motion without channels whose frameCount() is the rows present.
+        m_doc.motion = core::Motion(std::move(values), keep ? channels : 0, frameTime);
         if (channels == 0 || !keep) m_doc.motion.setZeroChannelFrames(rows);
     }
 

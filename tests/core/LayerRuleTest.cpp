@@ -4,14 +4,26 @@
 
 #include <filesystem>
 #include <fstream>
-#include <regex>
 #include <string>
 
 #include "support/TestData.h"
 
 namespace {
 
-std::vector<std::string> forbiddenIncludes(const std::filesystem::path& dir, const std::regex& forbidden) {
+// True when `line` is an #include whose target starts with one of `prefixes`.
+bool includesOneOf(const std::string& line, const std::vector<std::string>& prefixes) {
+    const auto hash = line.find_first_not_of(" \t");
+    if (hash == std::string::npos || line[hash] != '#') return false;
+    const auto word = line.find_first_not_of(" \t", hash + 1);
+    if (word == std::string::npos || line.compare(word, 7, "include") != 0) return false;
+    const auto open = line.find_first_of("<\"", word + 7);
+    if (open == std::string::npos) return false;
+    for (const std::string& p : prefixes)
+        if (line.compare(open + 1, p.size(), p) == 0) return true;
+    return false;
+}
+
+std::vector<std::string> forbiddenIncludes(const std::filesystem::path& dir, const std::vector<std::string>& forbidden) {
     std::vector<std::string> hits;
     for (const auto& entry : std::filesystem::recursive_directory_iterator(dir)) {
         if (!entry.is_regular_file()) continue;
@@ -22,14 +34,14 @@ std::vector<std::string> forbiddenIncludes(const std::filesystem::path& dir, con
         int n = 0;
         while (std::getline(in, line)) {
             ++n;
-            if (std::regex_search(line, forbidden))
+            if (includesOneOf(line, forbidden))
                 hits.push_back(entry.path().filename().string() + ":" + std::to_string(n) + ": " + line);
         }
     }
     return hits;
 }
 
-const std::regex kCoreForbidden(R"(#\s*include\s*[<"](Q[A-Za-z]|qt|vtk|hidapi|nlohmann|OpenImageIO|CLI/))");
+const std::vector<std::string> kCoreForbidden = {"Q", "qt", "vtk", "hidapi", "nlohmann", "OpenImageIO", "CLI/"};
 
 TEST(LayerRule, CoreIncludesNoQtVtkHidapiOrJson) {
     const auto hits = forbiddenIncludes(kinema::test::sourceDir() / "core", kCoreForbidden);
@@ -44,7 +56,7 @@ TEST(LayerRule, CheckerFindsAForbiddenInclude) {
 }
 
 TEST(LayerRule, OnlyTheHidapiTransportIncludesHidapi) {
-    const std::regex hid(R"(#\s*include\s*[<"]hidapi)");
+    const std::vector<std::string> hid = {"hidapi"};
     std::size_t n = 0;
     for (const char* layer : {"core", "io", "ui", "app"})
         if (std::filesystem::exists(kinema::test::sourceDir() / layer))
