@@ -30,7 +30,7 @@ enum class Interpolation { Cubic, Linear, Constant };
 /// Time axis of a curve.
 enum class TimeBase {
     GaitCyclePercent,  ///< periodic over [0, 100) %: the last segment wraps to the first key + 100 %
-    ClipSeconds,       ///< a whole clip in seconds, constant extrapolation before the first/after the last key
+    ClipSeconds,  ///< a whole clip in seconds, constant extrapolation before the first/after the last key
 };
 
 /// How handle lengths are treated.
@@ -47,12 +47,12 @@ struct HandleOffset {
 
 /// One key of a curve. `in` has dx ≤ 0, `out` has dx ≥ 0.
 struct Key {
-    std::uint32_t id = 0;     ///< stable identity across edits; 0 asks the Curve to assign one
-    double time = 0.0;        ///< % of cycle or seconds
-    double value = 0.0;       ///< degrees
+    std::uint32_t id = 0;  ///< stable identity across edits; 0 asks the Curve to assign one
+    double time = 0.0;     ///< % of cycle or seconds
+    double value = 0.0;    ///< degrees
     HandleType handleType = HandleType::AutoClamped;
-    HandleOffset in{};        ///< offset of the incoming handle (ignored and recomputed for automatic types)
-    HandleOffset out{};       ///< offset of the outgoing handle
+    HandleOffset in{};   ///< offset of the incoming handle (ignored and recomputed for automatic types)
+    HandleOffset out{};  ///< offset of the outgoing handle
     Interpolation interpolation = Interpolation::Cubic;  ///< of the segment that leaves this key
 };
 
