@@ -7,12 +7,58 @@
 namespace kinema::core {
 namespace {
 
-constexpr double kHalfDegToRad = 3.14159265358979323846 / 360.0;
+// sin and cos of an angle in degrees. The quadrant is removed in degrees (exact for any angle a file
+// can hold), then Taylor series on |x| <= pi/4 (next terms below 5e-17): faster than std::sin plus
+// std::cos, and as accurate (about 1 ulp); multiples of 90 degrees come out exact.
+inline void sinCosDeg(double deg, double& s, double& c) {
+    constexpr double kDegToRad = 3.14159265358979323846 / 180.0;
+    const double quadrants = std::nearbyint(deg / 90.0);
+    if (!(std::abs(quadrants) < 1e15)) {  // huge or not finite: leave it to the library
+        s = std::sin(deg * kDegToRad);
+        c = std::cos(deg * kDegToRad);
+        return;
+    }
+    const double x = (deg - 90.0 * quadrants) * kDegToRad;
+    const double x2 = x * x;
+    const double sx =
+        x * (1.0 + x2 * (-1.0 / 6 +
+                         x2 * (1.0 / 120 +
+                               x2 * (-1.0 / 5040 +
+                                     x2 * (1.0 / 362880 +
+                                           x2 * (-1.0 / 39916800 +
+                                                 x2 * (1.0 / 6227020800 + x2 * (-1.0 / 1307674368000))))))));
+    const double cx =
+        1.0 +
+        x2 * (-0.5 + x2 * (1.0 / 24 +
+                           x2 * (-1.0 / 720 +
+                                 x2 * (1.0 / 40320 +
+                                       x2 * (-1.0 / 3628800 +
+                                             x2 * (1.0 / 479001600 + x2 * (-1.0 / 87178291200 +
+                                                                           x2 * (1.0 / 20922789888000))))))));
+    switch (static_cast<long long>(quadrants) & 3) {
+        case 0:
+            s = sx;
+            c = cx;
+            break;
+        case 1:
+            s = cx;
+            c = -sx;
+            break;
+        case 2:
+            s = -sx;
+            c = -cx;
+            break;
+        default:
+            s = -cx;
+            c = sx;
+            break;
+    }
+}
 
 // q * (cos h, sin h * axis): the product with an axis rotation, written out (a third of a full product).
 inline glm::dquat mulAxis(const glm::dquat& q, Axis axis, double angleDeg) {
-    const double h = angleDeg * kHalfDegToRad;
-    const double c = std::cos(h), s = std::sin(h);
+    double s, c;
+    sinCosDeg(0.5 * angleDeg, s, c);
     switch (axis) {
         case Axis::X:
             return glm::dquat(q.w * c - q.x * s, q.w * s + q.x * c, q.y * c + q.z * s, q.z * c - q.y * s);

@@ -43,6 +43,7 @@ BvhDocument readBvhText(std::string_view text, const std::string& name = "<memor
 std::string writeBvhText(const core::Skeleton& skeleton, const core::Motion& motion);
 
 /// Writes atomically (temporary beside the target, flush, rename). Throws kinema::IoError.
-void writeBvhFile(const std::filesystem::path& path, const core::Skeleton& skeleton, const core::Motion& motion);
+void writeBvhFile(const std::filesystem::path& path, const core::Skeleton& skeleton,
+                  const core::Motion& motion);
 
 }  // namespace kinema::io

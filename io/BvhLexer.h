@@ -9,13 +9,15 @@
 
 #include "core/Error.h"
 
-static_assert(__BYTE_ORDER__ == __ORDER_LITTLE_ENDIAN__, "BvhLexer's digit parsing assumes a little-endian CPU");
+static_assert(__BYTE_ORDER__ == __ORDER_LITTLE_ENDIAN__,
+              "BvhLexer's digit parsing assumes a little-endian CPU");
 
 namespace kinema::io::detail {
 
 /// True for the separators of BVH text: space, tab, line ends, form feed, vertical tab.
 inline bool isBvhSpace(char c) {
-    return c == ' ' || static_cast<unsigned char>(c - '\t') <= static_cast<unsigned char>('\r' - '\t');  // \t \n \v \f \r
+    return c == ' ' ||
+           static_cast<unsigned char>(c - '\t') <= static_cast<unsigned char>('\r' - '\t');  // \t \n \v \f \r
 }
 
 /// The leading decimal digits of the 8 bytes at p (which must all be readable): returns how many there
@@ -25,7 +27,8 @@ inline int leadingDigits8(const char* p, std::uint64_t& value) {
     std::uint64_t bytes;
     std::memcpy(&bytes, p, 8);
     const std::uint64_t t = bytes ^ 0x3030303030303030ull;  // a digit byte becomes 0..9
-    const std::uint64_t nonDigit = (t & 0xF0F0F0F0F0F0F0F0ull) | ((t + 0x0606060606060606ull) & 0x1010101010101010ull);
+    const std::uint64_t nonDigit =
+        (t & 0xF0F0F0F0F0F0F0F0ull) | ((t + 0x0606060606060606ull) & 0x1010101010101010ull);
     const int n = nonDigit ? (__builtin_ctzll(nonDigit) >> 3) : 8;
     if (n == 0) {
         value = 0;
@@ -34,7 +37,8 @@ inline int leadingDigits8(const char* p, std::uint64_t& value) {
     std::uint64_t x = t << (8 * (8 - n));  // the n digits in the high bytes, zeros (leading digits) below
     x = x * 10 + (x >> 8);
     x = (((x & 0x000000FF000000FFull) * (100 + (1000000ull << 32))) +
-         (((x >> 16) & 0x000000FF000000FFull) * (1 + (10000ull << 32)))) >> 32;
+         (((x >> 16) & 0x000000FF000000FFull) * (1 + (10000ull << 32)))) >>
+        32;
     value = static_cast<std::uint32_t>(x);
     return n;
 }
@@ -48,8 +52,8 @@ inline const char* parseSimpleDecimal(const char* p, const char* end, double& va
     static constexpr double kPowersOfTen[23] = {1e0,  1e1,  1e2,  1e3,  1e4,  1e5,  1e6,  1e7,
                                                 1e8,  1e9,  1e10, 1e11, 1e12, 1e13, 1e14, 1e15,
                                                 1e16, 1e17, 1e18, 1e19, 1e20, 1e21, 1e22};
-    static constexpr std::uint64_t kIntPowersOfTen[9] = {1, 10, 100, 1000, 10000, 100000, 1000000, 10000000,
-                                                         100000000};
+    static constexpr std::uint64_t kIntPowersOfTen[9] = {1,      10,      100,      1000,     10000,
+                                                         100000, 1000000, 10000000, 100000000};
     bool negative = false;
     if (p < end && (*p == '-' || *p == '+')) {
         negative = *p == '-';

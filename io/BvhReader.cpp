@@ -7,6 +7,7 @@
 #include <cstdint>
 #include <cstring>
 #include <functional>
+#include <unordered_map>
 #include <unordered_set>
 
 #include <fast_float/fast_float.h>
@@ -22,13 +23,14 @@
 namespace kinema::io {
 namespace {
 
-using detail::BvhLexer;
 using core::Channel;
 using core::Joint;
+using detail::BvhLexer;
 
 bool equalsIgnoreCase(std::string_view a, std::string_view b) {
     return a.size() == b.size() && std::equal(a.begin(), a.end(), b.begin(), [](char x, char y) {
-               return std::tolower(static_cast<unsigned char>(x)) == std::tolower(static_cast<unsigned char>(y));
+               return std::tolower(static_cast<unsigned char>(x)) ==
+                      std::tolower(static_cast<unsigned char>(y));
            });
 }
 
@@ -37,7 +39,9 @@ bool equalsIgnoreCase(std::string_view a, std::string_view b) {
 inline const char* parseNumber(const char* p, const char* end, double& value) {
     if (const char* e = detail::parseSimpleDecimal(p, end, value)) return e;
     const char* start = p;
-    if (p < end && *p == '+' && p + 1 < end && (std::isdigit(static_cast<unsigned char>(p[1])) || p[1] == '.')) ++p;
+    if (p < end && *p == '+' && p + 1 < end &&
+        (std::isdigit(static_cast<unsigned char>(p[1])) || p[1] == '.'))
+        ++p;
     const auto result = fast_float::from_chars(p, end, value);
     if (result.ec != std::errc() || result.ptr == start) return nullptr;
     if (result.ptr < end && !BvhLexer::isSpace(*result.ptr)) return nullptr;
@@ -86,16 +90,29 @@ public:
 private:
     void expectKeyword(std::string_view keyword) {
         m_lex.skipSpace();
-        if (!equalsIgnoreCase(m_lex.peekWord(), keyword)) m_lex.fail(keyword == "{" ? "\"{\"" : std::string(keyword));
+        if (!equalsIgnoreCase(m_lex.peekWord(), keyword))
+            m_lex.fail(keyword == "{" ? "\"{\"" : std::string(keyword));
         m_lex.word();
     }
 
-    double expectNumber(const std::string& what) {
-        m_lex.skipSpace();
+    static bool atLineEnd(const BvhLexer& lex) {
+        return lex.atEnd() || *lex.position() == '\n' || *lex.position() == '\r';
+    }
+
+    // A number after optional separators; with `sameLine`, it must be on the current line.
+    double expectNumber(const std::string& what, bool sameLine = false) {
+        if (sameLine) {
+            m_lex.skipBlanks();
+            if (atLineEnd(m_lex)) m_lex.fail(what);
+        } else {
+            m_lex.skipSpace();
+        }
         double v = 0.0;
         const char* e = parseNumber(m_lex.position(), m_lex.end(), v);
         if (!e) m_lex.fail(what);
-        if (!std::isfinite(v)) m_lex.fail("a finite number for " + what.substr(what.rfind(" for ") + 5));
+        if (!std::isfinite(v))
+            m_lex.fail(what.compare(0, 2, "a ") == 0 ? "a finite " + what.substr(2)
+                                                     : "a finite number for " + what);
         m_lex.setPosition(e);
         return v;
     }
@@ -109,7 +126,10 @@ private:
     int addJoint(Joint joint) {
         if (joint.isEndSite && m_names.count(joint.name)) {
             const std::string base = joint.name;
-            for (int k = 2; m_names.count(joint.name); ++k) joint.name = base + "_" + std::to_string(k);
+            int& k = m_nextSuffix.try_emplace(base, 2).first->second;  // amortised O(1) per End Site
+            for (; m_names.count(joint.name = base + "_" + std::to_string(k)); ++k) {
+            }
+            ++k;
         }
         m_names.insert(joint.name);
         m_joints.push_back(std::move(joint));
@@ -119,7 +139,8 @@ private:
     // After ROOT/JOINT: name (the rest of the line, trimmed), then { OFFSET, CHANNELS, children }.
     void parseJoint(int parent, int depth) {
         if (depth >= kMaxDepth)
-            m_lex.failMessage("the hierarchy is nested more than " + std::to_string(kMaxDepth) + " joints deep");
+            m_lex.failMessage("the hierarchy is nested more than " + std::to_string(kMaxDepth) +
+                              " joints deep");
         const std::size_t nameLine = m_lex.line();
         std::string name(m_lex.restOfLine());
         if (name.empty()) m_lex.fail("a joint name");
@@ -143,7 +164,8 @@ private:
             if (equalsIgnoreCase(w, "OFFSET")) {
                 m_lex.word();
                 glm::dvec3 o;
-                for (int a = 0; a < 3; ++a) o[a] = expectNumber("a number for OFFSET of " + describeJoint(index, endSite));
+                for (int a = 0; a < 3; ++a)
+                    o[a] = expectNumber("a number for OFFSET of " + describeJoint(index, endSite));
                 m_joints[static_cast<std::size_t>(index)].offset = o;
                 haveOffset = true;
             } else if (!endSite && equalsIgnoreCase(w, "CHANNELS")) {
@@ -164,7 +186,9 @@ private:
                 parseBody(addJoint(std::move(site)), true, depth + 1);
             } else {
                 m_lex.fail(endSite ? "OFFSET or \"}\" in the End Site of joint " +
-                                         m_joints[static_cast<std::size_t>(m_joints[static_cast<std::size_t>(index)].parent)].name
+                                         m_joints[static_cast<std::size_t>(
+                                                      m_joints[static_cast<std::size_t>(index)].parent)]
+                                             .name
                                    : "OFFSET, CHANNELS, JOINT, End Site or \"}\" in joint " +
                                          m_joints[static_cast<std::size_t>(index)].name);
             }
@@ -176,10 +200,6 @@ private:
         const Joint& j = m_joints[static_cast<std::size_t>(index)];
         return endSite ? "the End Site of joint " + m_joints[static_cast<std::size_t>(j.parent)].name
                        : "joint " + j.name;
-    }
-
-    static bool atLineEnd(const BvhLexer& lex) {
-        return lex.atEnd() || *lex.position() == '\n' || *lex.position() == '\r';
     }
 
     void parseChannels(int index) {
@@ -204,15 +224,15 @@ private:
             const auto ch = core::channelFromString(m_lex.peekWord());
             if (!ch) m_lex.fail("a channel name (Xposition ... Zrotation) for joint " + joint.name);
             if (std::find(joint.channels.begin(), joint.channels.end(), *ch) != joint.channels.end())
-                m_lex.failMessage("channel " + std::string(core::toString(*ch)) + " is listed twice for joint " +
-                                  joint.name);
+                m_lex.failMessage("channel " + std::string(core::toString(*ch)) +
+                                  " is listed twice for joint " + joint.name);
             joint.channels.push_back(*ch);
             m_lex.word();
         }
         m_lex.skipBlanks();
         if (!atLineEnd(m_lex))
-            m_lex.fail("the end of the line after " + std::to_string(n) + " channel names for joint " + joint.name +
-                       " (CHANNELS " + std::to_string(n) + ")");
+            m_lex.fail("the end of the line after " + std::to_string(n) + " channel names for joint " +
+                       joint.name + " (CHANNELS " + std::to_string(n) + ")");
     }
 
     // Accepts "Keyword:", "Keyword :" and "Keyword:value" (any case).
@@ -222,7 +242,8 @@ private:
         const std::string withColon = std::string(label) + ":";
         if (equalsIgnoreCase(w, withColon)) {
             m_lex.word();
-        } else if (w.size() > withColon.size() && equalsIgnoreCase(w.substr(0, withColon.size()), withColon)) {
+        } else if (w.size() > withColon.size() &&
+                   equalsIgnoreCase(w.substr(0, withColon.size()), withColon)) {
             m_lex.advance(withColon.size());
         } else if (equalsIgnoreCase(w, label)) {
             m_lex.word();
@@ -241,10 +262,11 @@ private:
         m_framesLine = m_lex.line();
         const std::size_t framesColumn = m_lex.column();
         const std::string framesText(m_lex.peekWord());
-        const double frames = expectNumber("the frame count after \"Frames:\"");
+        const double frames = expectNumber("the frame count after \"Frames:\"", true);
         if (frames < 0 || frames != std::floor(frames) || frames > kMaxDeclaredFrames)
-            throw ParseError(m_lex.file(), m_framesLine, framesColumn,
-                             "expected a whole number of frames after \"Frames:\", found \"" + framesText + "\"");
+            throw ParseError(
+                m_lex.file(), m_framesLine, framesColumn,
+                "expected a whole number of frames after \"Frames:\", found \"" + framesText + "\"");
         m_doc.declaredFrames = static_cast<std::size_t>(frames);
         expectKeyword("Frame");
         expectLabel("Time");
@@ -252,9 +274,10 @@ private:
         const std::size_t line = m_lex.line();
         const std::size_t column = m_lex.column();
         const std::string text(m_lex.peekWord());
-        const double frameTime = expectNumber("the frame time in seconds");
+        const double frameTime = expectNumber("the frame time in seconds", true);
         if (!(frameTime > 0.0))
-            throw ParseError(m_lex.file(), line, column, "expected a positive frame time in seconds, found \"" + text + "\"");
+            throw ParseError(m_lex.file(), line, column,
+                             "expected a positive frame time in seconds, found \"" + text + "\"");
         m_doc.motion.setFrameTimeSeconds(frameTime);
     }
 
@@ -263,7 +286,8 @@ private:
         for (const Joint& j : m_doc.skeleton.joints()) {
             const auto first = static_cast<std::size_t>(j.firstChannel);
             if (column >= first && column < first + j.channels.size())
-                return "channel " + std::string(core::toString(j.channels[column - first])) + " of joint " + j.name;
+                return "channel " + std::string(core::toString(j.channels[column - first])) + " of joint " +
+                       j.name;
         }
         return "column " + std::to_string(column + 1);
     }
@@ -277,7 +301,8 @@ private:
     }
 
     // Skips separators from p, counting line ends.
-    static const char* skipSeparators(const char* p, const char* end, std::size_t& line, const char*& lineStart) {
+    static const char* skipSeparators(const char* p, const char* end, std::size_t& line,
+                                      const char*& lineStart) {
         while (p < end) {
             const char c = *p;
             if (c == ' ' || c == '\t' || c == '\f' || c == '\v') {
@@ -326,7 +351,8 @@ private:
                         if (p >= end) return rows;
                     }
                 }
-                const char* e = end - p >= detail::kShortDecimalReadBytes ? detail::parseShortDecimal(p, v) : nullptr;
+                const char* e =
+                    end - p >= detail::kShortDecimalReadBytes ? detail::parseShortDecimal(p, v) : nullptr;
                 if (!e) {
                     e = parseNumber(p, end, v);
                     if (!e || !std::isfinite(v)) failValue(p, line, lineStart, column, e != nullptr);
@@ -376,13 +402,13 @@ private:
         report(end);
         if (column > 0) {
             if (keep) values.resize(rows * channels);
-            warn(rowLine, "the last frame row has " + std::to_string(column) + " of " + std::to_string(channels) +
-                              " values; it was dropped");
+            warn(rowLine, "the last frame row has " + std::to_string(column) + " of " +
+                              std::to_string(channels) + " values; it was dropped");
         }
         if (rows != m_doc.declaredFrames) {
             warn(m_framesLine, "declares Frames: " + std::to_string(m_doc.declaredFrames) + " but has " +
-                                   std::to_string(rows) + " complete frame rows; all " + std::to_string(rows) +
-                                   " were loaded");
+                                   std::to_string(rows) + " complete frame rows; all " +
+                                   std::to_string(rows) + " were loaded");
         }
         const double frameTime = m_doc.motion.frameTimeSeconds();
         // hierarchyOnly keeps no values: a Motion without channels whose frameCount() is the rows present.
@@ -406,6 +432,7 @@ private:
     std::function<void(const char*)> m_consumed;
     std::vector<Joint> m_joints;
     std::unordered_set<std::string> m_names;
+    std::unordered_map<std::string, int> m_nextSuffix;  // next "_k" to try for a repeated End Site name
     BvhDocument m_doc;
     std::size_t m_framesLine = 0;
 };

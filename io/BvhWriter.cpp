@@ -16,10 +16,12 @@ void appendNumber(std::string& out, double v) {
     out.append(buffer, result.ptr);
 }
 
-void appendIndent(std::string& out, int depth) { out.append(static_cast<std::size_t>(depth), '\t'); }
+void appendIndent(std::string& out, int depth) {
+    out.append(static_cast<std::size_t>(depth), '\t');
+}
 
-void writeJoint(std::string& out, const core::Skeleton& skeleton, const std::vector<std::vector<int>>& children,
-                int index, int depth) {
+void writeJoint(std::string& out, const core::Skeleton& skeleton,
+                const std::vector<std::vector<int>>& children, int index, int depth) {
     const core::Joint& j = skeleton.joint(index);
     appendIndent(out, depth);
     if (j.isEndSite) {
@@ -48,7 +50,8 @@ void writeJoint(std::string& out, const core::Skeleton& skeleton, const std::vec
         }
         out += '\n';
     }
-    for (int child : children[static_cast<std::size_t>(index)]) writeJoint(out, skeleton, children, child, depth + 1);
+    for (int child : children[static_cast<std::size_t>(index)])
+        writeJoint(out, skeleton, children, child, depth + 1);
     appendIndent(out, depth);
     out += "}\n";
 }
@@ -62,7 +65,8 @@ std::string writeBvhText(const core::Skeleton& skeleton, const core::Motion& mot
     out.reserve(4096 + frames * channels * 10);
     std::vector<std::vector<int>> children(static_cast<std::size_t>(skeleton.jointCount()));
     for (int i = 0; i < skeleton.jointCount(); ++i)
-        if (skeleton.joint(i).parent >= 0) children[static_cast<std::size_t>(skeleton.joint(i).parent)].push_back(i);
+        if (skeleton.joint(i).parent >= 0)
+            children[static_cast<std::size_t>(skeleton.joint(i).parent)].push_back(i);
     out += "HIERARCHY\n";
     for (int root : skeleton.roots()) writeJoint(out, skeleton, children, root, 0);
     out += "MOTION\nFrames: ";
@@ -81,7 +85,8 @@ std::string writeBvhText(const core::Skeleton& skeleton, const core::Motion& mot
     return out;
 }
 
-void writeBvhFile(const std::filesystem::path& path, const core::Skeleton& skeleton, const core::Motion& motion) {
+void writeBvhFile(const std::filesystem::path& path, const core::Skeleton& skeleton,
+                  const core::Motion& motion) {
     writeFileAtomically(path, writeBvhText(skeleton, motion));
 }
 

@@ -20,6 +20,16 @@ function(kinema_test_suite folder)
     KINEMA_SHARED_DATA_DIR="${KINEMA_SHARED_DATA_DIR}"
     KINEMA_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
     KINEMA_TEST_OUTPUT_DIR="${CMAKE_CURRENT_BINARY_DIR}/output")
+  if(folder STREQUAL "ui")
+    # Widget tests run on the offscreen platform; tests named Gl* need OpenGL: run them under xvfb-run -a.
+    # One label each ("ui-gl" matches both `ctest -L ui` and `ctest -L gl`): a list value would be split
+    # by the discovery script.
+    target_link_libraries(${target} PRIVATE PkgConfig::OIIO Qt5::Test)
+    gtest_discover_tests(${target} TEST_FILTER "-Gl*" DISCOVERY_TIMEOUT 60
+      PROPERTIES LABELS "ui" ENVIRONMENT "QT_QPA_PLATFORM=offscreen")
+    gtest_discover_tests(${target} TEST_FILTER "Gl*" DISCOVERY_TIMEOUT 60 PROPERTIES LABELS "ui-gl")
+    return()
+  endif()
   gtest_discover_tests(${target} PROPERTIES LABELS "${folder};${ARG_LABELS}" DISCOVERY_TIMEOUT 60)
 endfunction()
 
@@ -28,5 +38,8 @@ kinema_test_suite(io LIBS kinema_io)
 kinema_test_suite(cli LIBS kinema_cli)
 kinema_test_suite(realdata LIBS kinema_cli LABELS real-data)
 if(KINEMA_BUILD_UI)
+  # OpenImageIO through pkg-config (its CMake config names a missing /usr/include/opencv4).
+  pkg_check_modules(OIIO REQUIRED IMPORTED_TARGET OpenImageIO)
+  find_package(Qt5 5.15 REQUIRED COMPONENTS Test)
   kinema_test_suite(ui LIBS kinema_ui)
 endif()

@@ -12,6 +12,9 @@ void registerAll(CLI::App& app, Commands& commands) {
     addPositionsCommand(app, commands);
     addConvertCommand(app, commands);
     addDemoCommand(app, commands);
+    addAnglesCommand(app, commands);
+    addAnalyzeCommand(app, commands);
+    addNormsCommand(app, commands);
 }
 
 }  // namespace

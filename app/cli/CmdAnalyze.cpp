@@ -1,0 +1,279 @@
+// kinema analyze FILE [--norms NAME|FILE] [--from S --to S] [--format table|csv|json]: the deviation table of
+// the clinical angles against a range-of-motion norm set (docs/angles.md, docs/file-formats.md).
+
+#include <CLI/CLI.hpp>
+#include <cmath>
+#include <cstdio>
+#include <memory>
+#include <nlohmann/json.hpp>
+
+#include "app/cli/Cli.h"
+#include "core/DeviationAnalysis.h"
+#include "core/Error.h"
+#include "io/Bvh.h"
+#include "io/NormSetFile.h"
+
+namespace kinema::cli {
+namespace detail {
+struct AngleInput {
+    io::BvhDocument doc;
+    core::SegmentCalibration calibration;
+    core::ClinicalAngleSeries series;
+};
+AngleInput loadAngleInput(const std::string& file, const std::string& mapping, long referenceFrame,
+                          std::ostream& err);
+}  // namespace detail
+
+namespace {
+
+using Json = nlohmann::ordered_json;
+
+Json optionalJson(const std::optional<double>& v) {
+    return v ? Json(*v) : Json(nullptr);
+}
+
+std::string fmt(const std::optional<double>& v, int width = 8) {
+    char buf[64];
+    if (v)
+        std::snprintf(buf, sizeof buf, "%*.1f", width, *v);
+    else
+        std::snprintf(buf, sizeof buf, "%*s", width, "-");
+    return buf;
+}
+
+Json normsJson(const core::NormSet& n) {
+    Json j;
+    j["id"] = n.id;
+    j["name"] = n.name;
+    j["citation"] = n.citation;
+    j["zero_tolerance_deg"] = n.zeroToleranceDeg;
+    if (!n.published.empty()) {
+        Json rows = Json::object();
+        for (const core::PublishedNormValue& v : n.published) {
+            Json values = Json::array();
+            for (const auto& x : v.values) values.push_back(optionalJson(x));
+            rows[v.joint][v.column] = values;
+        }
+        j["published"] = {{"columns", n.publishedColumns}, {"rows", rows}};
+    }
+    return j;
+}
+
+Json rowJson(const core::DeviationRow& r, double frameTime) {
+    Json j;
+    j["joint"] = std::string(core::toString(r.dof.joint));
+    j["side"] = std::string(core::toString(r.dof.side));
+    j["dof"] = std::string(core::dofName(r.dof.joint, r.dof.slot));
+    j["min"] = r.minDeg;
+    j["max"] = r.maxDeg;
+    j["range"] = r.rangeDeg;
+    j["normal_min"] = optionalJson(r.normal.minDeg);
+    j["normal_max"] = optionalJson(r.normal.maxDeg);
+    j["effective_min"] = optionalJson(r.effective.minDeg);
+    j["effective_max"] = optionalJson(r.effective.maxDeg);
+    j["frames_outside"] = r.framesOutside;
+    j["frames_outside_pct"] = r.framesOutsidePct;
+    j["worst_exceedance_deg"] = r.worstExceedanceDeg;
+    j["worst_frame"] = r.worstExceedanceDeg > 0 ? Json(r.worstFrame) : Json(nullptr);
+    j["worst_time_s"] = r.worstExceedanceDeg > 0 ? Json(r.worstTimeSeconds) : Json(nullptr);
+    j["severity"] = std::string(core::toString(r.severity));
+    Json eps = Json::array();
+    for (const core::DeviationEpisode& e : r.episodes)
+        eps.push_back({{"start_frame", e.startFrame},
+                       {"end_frame", e.endFrame},
+                       {"start_s", static_cast<double>(e.startFrame) * frameTime},
+                       {"end_s", static_cast<double>(e.endFrame) * frameTime},
+                       {"peak_frame", e.peakFrame},
+                       {"peak_deg", e.peakValueDeg},
+                       {"peak_exceedance_deg", e.peakExceedanceDeg}});
+    j["episodes"] = eps;
+    return j;
+}
+
+std::size_t secondsToFrame(double s, double frameTime) {
+    return s <= 0.0 ? 0 : static_cast<std::size_t>(std::llround(s / frameTime));
+}
+
+}  // namespace
+
+void addAnalyzeCommand(CLI::App& app, Commands& commands) {
+    struct Options {
+        std::string file, norms = "aaos", format = "table", mapping;
+        double from = -1.0, to = -1.0, margin = 5.0, tolerance = -1.0;
+        long referenceFrame = -1;
+        bool keepReference = false;
+    };
+    auto o = std::make_shared<Options>();
+    CLI::App* sub =
+        app.add_subcommand("analyze", "Deviation of the clinical angles from a range-of-motion norm set");
+    sub->add_option("FILE", o->file, "BVH file")->required();
+    sub->add_option("--norms", o->norms,
+                    "Norm set: a built-in id (see 'kinema norms --list') or a JSON file (default aaos)");
+    sub->add_option(
+        "--from", o->from,
+        "Start of the analysed range, seconds (default: first frame after any leading reference pose)");
+    sub->add_option("--to", o->to, "End of the analysed range, seconds, inclusive (default: last frame)");
+    sub->add_option("--format", o->format, "table, csv or json")
+        ->check(CLI::IsMember({"table", "csv", "json"}));
+    sub->add_option("--margin", o->margin,
+                    "Borderline margin, degrees: outside by at most this is 'borderline' (default 5)")
+        ->check(CLI::NonNegativeNumber);
+    sub->add_option("--tolerance", o->tolerance,
+                    "Tolerance for (0, 0) 'no motion expected' entries, degrees (default: the norm set's)")
+        ->check(CLI::NonNegativeNumber);
+    sub->add_option("--mapping", o->mapping, "Joint mapping JSON overriding the roles found from names");
+    sub->add_option("--reference-frame", o->referenceFrame,
+                    "Frame (0-based) taken as zero instead of the rest pose");
+    sub->add_flag("--keep-reference-frames", o->keepReference,
+                  "Analyse leading reference-pose (T-pose) frames too");
+    commands.actions.emplace_back(sub, [o](std::ostream& out, std::ostream& err) {
+        core::NormSet norms = io::loadNormSet(o->norms);
+        if (o->tolerance >= 0.0) norms.zeroToleranceDeg = o->tolerance;
+        const detail::AngleInput in = detail::loadAngleInput(o->file, o->mapping, o->referenceFrame, err);
+        const double ft = in.doc.motion.frameTimeSeconds();
+        const std::size_t skipped =
+            o->keepReference ? 0 : core::countLeadingReferenceFrames(in.doc.skeleton, in.doc.motion);
+        core::DeviationOptions opt;
+        opt.borderlineMarginDeg = o->margin;
+        opt.firstFrame = o->from >= 0.0 ? secondsToFrame(o->from, ft) : skipped;
+        if (o->to >= 0.0) opt.lastFrame = secondsToFrame(o->to, ft) + 1;
+        const core::DeviationReport rep = core::analyzeDeviations(in.series, norms, opt);
+        const std::string zero = in.calibration.referenceFrame
+                                     ? "frame " + std::to_string(*in.calibration.referenceFrame)
+                                     : "rest pose";
+
+        if (o->format == "json") {
+            Json j;
+            j["file"] = o->file;
+            j["norms"] = normsJson(norms);
+            j["frames"] = {{"first", rep.firstFrame},
+                           {"last", rep.lastFrame - 1},
+                           {"count", rep.lastFrame - rep.firstFrame},
+                           {"from_s", static_cast<double>(rep.firstFrame) * ft},
+                           {"to_s", static_cast<double>(rep.lastFrame - 1) * ft},
+                           {"leading_reference_frames", skipped}};
+            j["zero"] = zero;
+            j["borderline_margin_deg"] = rep.borderlineMarginDeg;
+            j["zero_tolerance_deg"] = rep.zeroToleranceDeg;
+            Json rows = Json::array();
+            for (const auto& r : rep.rows) rows.push_back(rowJson(r, ft));
+            j["rows"] = rows;
+            Json sums = Json::array();
+            for (const auto& s : rep.summaries)
+                sums.push_back({{"joint", std::string(core::toString(s.joint))},
+                                {"side", std::string(core::toString(s.side))},
+                                {"worst_dof", std::string(core::dofName(s.joint, s.worstSlot))},
+                                {"severity", std::string(core::toString(s.severity))},
+                                {"worst_exceedance_deg", s.worstExceedanceDeg},
+                                {"frames_outside_pct", s.framesOutsidePct}});
+            j["summaries"] = sums;
+            Json asym = Json::array();
+            for (const auto& a : rep.asymmetries)
+                asym.push_back({{"joint", std::string(core::toString(a.joint))},
+                                {"dof", std::string(core::dofName(a.joint, a.slot))},
+                                {"range_left", a.rangeLeftDeg},
+                                {"range_right", a.rangeRightDeg},
+                                {"range_diff", a.rangeDiffDeg},
+                                {"peak_left", a.peakLeftDeg},
+                                {"peak_right", a.peakRightDeg},
+                                {"peak_diff", a.peakDiffDeg}});
+            j["asymmetry"] = asym;
+            Json un = Json::array();
+            for (const auto& r : rep.unassessed)
+                un.push_back({{"joint", std::string(core::toString(r.dof.joint))},
+                              {"side", std::string(core::toString(r.dof.side))},
+                              {"dof", std::string(core::dofName(r.dof.joint, r.dof.slot))},
+                              {"min", r.minDeg},
+                              {"max", r.maxDeg}});
+            j["unassessed"] = un;
+            j["messages"] = in.calibration.messages;
+            out << j.dump(1) << "\n";
+            return kExitOk;
+        }
+        if (o->format == "csv") {
+            std::string text =
+                "joint,side,dof,min,max,range,normal_min,normal_max,effective_min,effective_max,frames_"
+                "outside,"
+                "frames_outside_pct,worst_exceedance_deg,worst_frame,worst_time_s,episodes,severity\n";
+            auto num = [](double v) {
+                char buf[32];
+                std::snprintf(buf, sizeof buf, "%.4f", v);
+                return std::string(buf);
+            };
+            auto opt = [&num](const std::optional<double>& v) { return v ? num(*v) : std::string(); };
+            for (const auto& r : rep.rows) {
+                text +=
+                    std::string(core::toString(r.dof.joint)) + "," + std::string(core::toString(r.dof.side)) +
+                    "," + std::string(core::dofName(r.dof.joint, r.dof.slot)) + "," + num(r.minDeg) + "," +
+                    num(r.maxDeg) + "," + num(r.rangeDeg) + "," + opt(r.normal.minDeg) + "," +
+                    opt(r.normal.maxDeg) + "," + opt(r.effective.minDeg) + "," + opt(r.effective.maxDeg) +
+                    "," + std::to_string(r.framesOutside) + "," + num(r.framesOutsidePct) + "," +
+                    num(r.worstExceedanceDeg) + "," +
+                    (r.worstExceedanceDeg > 0 ? std::to_string(r.worstFrame) : "") + "," +
+                    (r.worstExceedanceDeg > 0 ? num(r.worstTimeSeconds) : "") + "," +
+                    std::to_string(r.episodes.size()) + "," + std::string(core::toString(r.severity)) + "\n";
+            }
+            out << text;
+            return kExitOk;
+        }
+        char line[512];
+        out << "file:       " << o->file << "\n";
+        out << "norm set:   " << norms.name << " [" << norms.id << "]\n";
+        out << "citation:   " << norms.citation << "\n";
+        std::snprintf(line, sizeof line,
+                      "frames:     %zu-%zu (%.3f-%.3f s), %zu leading reference frames excluded\n",
+                      rep.firstFrame, rep.lastFrame - 1, static_cast<double>(rep.firstFrame) * ft,
+                      static_cast<double>(rep.lastFrame - 1) * ft, o->from >= 0.0 ? std::size_t{0} : skipped);
+        out << line;
+        std::snprintf(line, sizeof line,
+                      "zero:       %s; tolerance for (0, 0) entries %.1f deg; borderline margin %.1f deg\n",
+                      zero.c_str(), rep.zeroToleranceDeg, rep.borderlineMarginDeg);
+        out << line << "\n";
+        std::snprintf(line, sizeof line, "%-9s %-6s %-18s %8s %8s %8s %8s %8s %9s %9s %7s %9s %4s  %s\n",
+                      "joint", "side", "dof", "min", "max", "range", "norm_min", "norm_max", "outside%",
+                      "worst_deg", "frame", "time_s", "eps", "severity");
+        out << line;
+        for (const auto& r : rep.rows) {
+            const bool any = r.worstExceedanceDeg > 0;
+            std::snprintf(
+                line, sizeof line, "%-9s %-6s %-18s %8.1f %8.1f %8.1f %s %s %9.1f %9.1f %7s %9s %4zu  %s%s\n",
+                std::string(core::toString(r.dof.joint)).c_str(),
+                std::string(core::toString(r.dof.side)).c_str(),
+                std::string(core::dofName(r.dof.joint, r.dof.slot)).c_str(), r.minDeg, r.maxDeg, r.rangeDeg,
+                fmt(r.normal.minDeg).c_str(), fmt(r.normal.maxDeg).c_str(), r.framesOutsidePct,
+                r.worstExceedanceDeg, any ? std::to_string(r.worstFrame).c_str() : "-",
+                any ? fmt(r.worstTimeSeconds, 9).substr(0).c_str() : "-", r.episodes.size(),
+                std::string(core::toString(r.severity)).c_str(),
+                r.normal.isZero() ? " (0,0 +- tolerance)" : "");
+            out << line;
+        }
+        out << "\nper joint (worst DOF):\n";
+        for (const auto& s : rep.summaries) {
+            std::snprintf(
+                line, sizeof line, "  %-9s %-6s %-10s worst %-18s %6.1f deg beyond, %5.1f%% of frames\n",
+                std::string(core::toString(s.joint)).c_str(), std::string(core::toString(s.side)).c_str(),
+                std::string(core::toString(s.severity)).c_str(),
+                std::string(core::dofName(s.joint, s.worstSlot)).c_str(), s.worstExceedanceDeg,
+                s.framesOutsidePct);
+            out << line;
+        }
+        out << "\nleft-right asymmetry (left minus right):\n";
+        for (const auto& a : rep.asymmetries) {
+            std::snprintf(line, sizeof line,
+                          "  %-9s %-18s range %6.1f vs %6.1f (%+6.1f)  peak %6.1f vs %6.1f (%+6.1f)\n",
+                          std::string(core::toString(a.joint)).c_str(),
+                          std::string(core::dofName(a.joint, a.slot)).c_str(), a.rangeLeftDeg,
+                          a.rangeRightDeg, a.rangeDiffDeg, a.peakLeftDeg, a.peakRightDeg, a.peakDiffDeg);
+            out << line;
+        }
+        if (!rep.unassessed.empty()) {
+            out << "\nno norm in this set for:";
+            for (const auto& r : rep.unassessed) out << " " << core::columnName(r.dof);
+            out << "\n";
+        }
+        for (const std::string& m : in.calibration.messages) out << "note: " << m << "\n";
+        return kExitOk;
+    });
+}
+
+}  // namespace kinema::cli

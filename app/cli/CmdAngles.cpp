@@ -1,0 +1,183 @@
+// kinema angles FILE [--joints hip,knee] [--format csv|json] [--mapping FILE] [--reference-frame N] [--raw]:
+// per-frame clinical joint angles (docs/angles.md, docs/file-formats.md).
+
+#include <CLI/CLI.hpp>
+#include <charconv>
+#include <cmath>
+#include <memory>
+#include <nlohmann/json.hpp>
+
+#include "app/cli/Cli.h"
+#include "core/ClinicalAngles.h"
+#include "core/Error.h"
+#include "io/Bvh.h"
+#include "io/JointMappingFile.h"
+
+namespace kinema::cli {
+namespace detail {
+
+/// A BVH file with its roles, calibration and clinical angles (shared by `angles` and `analyze`).
+struct AngleInput {
+    io::BvhDocument doc;
+    core::SegmentCalibration calibration;
+    core::ClinicalAngleSeries series;
+};
+
+AngleInput loadAngleInput(const std::string& file, const std::string& mapping, long referenceFrame,
+                          std::ostream& err) {
+    AngleInput in;
+    in.doc = io::readBvhFile(file);
+    for (const std::string& w : in.doc.warnings) err << "warning: " << w << "\n";
+    const core::Skeleton& s = in.doc.skeleton;
+    core::JointRoleMap roles = core::findJointRoles(s);
+    if (!mapping.empty()) io::applyJointMappingFile(mapping, s, roles);
+    const core::Motion& m = in.doc.motion;
+    if (referenceFrame >= 0) {
+        if (static_cast<std::size_t>(referenceFrame) >= m.frameCount())
+            throw Error("--reference-frame " + std::to_string(referenceFrame) +
+                        " is beyond the last frame (" + std::to_string(m.frameCount()) + " frames)");
+        in.calibration = core::calibrateSegments(s, roles, m.frame(static_cast<std::size_t>(referenceFrame)),
+                                                 static_cast<std::size_t>(referenceFrame));
+    } else {
+        in.calibration = core::calibrateSegments(s, roles);
+    }
+    for (const std::string& msg : in.calibration.messages) err << "warning: " << msg << "\n";
+    const core::PoseCache cache(s, m);
+    in.series = core::computeClinicalAngleSeries(in.calibration, cache, m.frameTimeSeconds());
+    for (core::ClinicalJoint j : core::kAllClinicalJoints)
+        for (core::Side side : core::kBothSides)
+            if (const std::size_t n = in.series.singularFrames(j, side))
+                err << "warning: " << core::toString(j) << " " << core::toString(side) << ": " << n
+                    << " frames within " << core::kSingularityMarginDeg
+                    << " deg of the Z-X-Y gimbal lock (abduction near +-90): flexion and rotation are "
+                       "unreliable there\n";
+    return in;
+}
+
+void appendNumber(std::string& out, double v) {
+    char buf[32];
+    out.append(buf, std::to_chars(buf, buf + sizeof buf, v, std::chars_format::fixed, 4).ptr);
+}
+
+}  // namespace detail
+
+void addAnglesCommand(CLI::App& app, Commands& commands) {
+    struct Options {
+        std::string file, joints, format = "csv", mapping;
+        long referenceFrame = -1;
+        bool raw = false;
+    };
+    auto o = std::make_shared<Options>();
+    CLI::App* sub = app.add_subcommand("angles", "Clinical joint angles per frame (degrees; docs/angles.md)");
+    sub->add_option("FILE", o->file, "BVH file")->required();
+    sub->add_option("--joints", o->joints,
+                    "Joints to print: hip,knee,ankle,shoulder,elbow (default all found)");
+    sub->add_option("--format", o->format, "csv (one row per frame) or json")
+        ->check(CLI::IsMember({"csv", "json"}));
+    sub->add_option("--mapping", o->mapping, "Joint mapping JSON overriding the roles found from names");
+    sub->add_option("--reference-frame", o->referenceFrame,
+                    "Frame (0-based) taken as zero instead of the rest pose");
+    sub->add_flag("--raw", o->raw, "Also print the raw BVH rotation channels of the joints used");
+    commands.actions.emplace_back(sub, [o](std::ostream& out, std::ostream& err) {
+        const detail::AngleInput in = detail::loadAngleInput(o->file, o->mapping, o->referenceFrame, err);
+        std::vector<bool> wanted(core::kClinicalJointCount, o->joints.empty());
+        if (!o->joints.empty()) {
+            std::size_t start = 0;
+            while (start <= o->joints.size()) {
+                const std::size_t comma = std::min(o->joints.find(',', start), o->joints.size());
+                const std::string name = o->joints.substr(start, comma - start);
+                const auto j = core::clinicalJointFromString(name);
+                if (!j)
+                    throw Error("--joints: unknown joint '" + name +
+                                "' (expected hip, knee, ankle, shoulder, elbow)");
+                wanted[static_cast<std::size_t>(*j)] = true;
+                start = comma + 1;
+            }
+        }
+        std::vector<int> columns;
+        for (int c = 0; c < core::kAngleColumnCount; ++c) {
+            const core::DofId d = core::dofOfColumn(c);
+            if (wanted[static_cast<std::size_t>(d.joint)] && in.series.available(d.joint, d.side))
+                columns.push_back(c);
+        }
+        const core::Skeleton& s = in.doc.skeleton;
+        std::vector<std::pair<std::string, int>> rawColumns;  // name, motion column
+        if (o->raw)
+            for (core::ClinicalJoint j : core::kAllClinicalJoints)
+                for (core::Side side : core::kBothSides) {
+                    const int cj = core::channelJoint(in.calibration, j, side);
+                    if (cj < 0 || !wanted[static_cast<std::size_t>(j)]) continue;
+                    const core::Joint& joint = s.joint(cj);
+                    for (int k = 0; k < joint.rotationCount; ++k)
+                        rawColumns.emplace_back(
+                            "raw_" + joint.name + "_" +
+                                std::string(core::toString(core::Channel(
+                                    3 + static_cast<int>(joint.rotationAxes[static_cast<std::size_t>(k)])))),
+                            joint.rotationColumn[static_cast<std::size_t>(k)]);
+                }
+        const core::Motion& m = in.doc.motion;
+        const std::size_t frames = in.series.frameCount();
+        if (o->format == "csv") {
+            std::string text = "frame,time_s";
+            for (int c : columns) text += "," + core::columnName(core::dofOfColumn(c));
+            for (const auto& rc : rawColumns) text += "," + rc.first;
+            text += "\n";
+            for (std::size_t f = 0; f < frames; ++f) {
+                text += std::to_string(f);
+                text += ',';
+                detail::appendNumber(text, static_cast<double>(f) * m.frameTimeSeconds());
+                for (int c : columns) {
+                    text += ',';
+                    detail::appendNumber(text, in.series.value(f, c));
+                }
+                for (const auto& rc : rawColumns) {
+                    text += ',';
+                    detail::appendNumber(text, m.value(f, static_cast<std::size_t>(rc.second)));
+                }
+                text += '\n';
+                if (text.size() > (1u << 16)) {
+                    out << text;
+                    text.clear();
+                }
+            }
+            out << text;
+            return kExitOk;
+        }
+        nlohmann::ordered_json j;
+        j["file"] = o->file;
+        j["frame_time_s"] = m.frameTimeSeconds();
+        j["frame_count"] = frames;
+        j["zero"] = in.calibration.referenceFrame
+                        ? nlohmann::ordered_json({{"reference_frame", *in.calibration.referenceFrame}})
+                        : nlohmann::ordered_json("rest_pose");
+        nlohmann::ordered_json roles = nlohmann::ordered_json::object();
+        for (const core::RoleKey& k : core::allRoleKeys()) {
+            const int idx = in.calibration.roles.joint(k);
+            roles[core::roleKeyName(k)] =
+                idx >= 0 ? nlohmann::ordered_json(s.joint(idx).name) : nlohmann::ordered_json(nullptr);
+        }
+        j["roles"] = roles;
+        j["messages"] = in.calibration.messages;
+        nlohmann::ordered_json angles = nlohmann::ordered_json::object();
+        for (int c : columns) {
+            std::vector<double> v(frames);
+            for (std::size_t f = 0; f < frames; ++f) v[f] = in.series.value(f, c);
+            angles[core::columnName(core::dofOfColumn(c))] = std::move(v);
+        }
+        j["angles"] = std::move(angles);
+        if (!rawColumns.empty()) {
+            nlohmann::ordered_json raw = nlohmann::ordered_json::object();
+            for (const auto& rc : rawColumns) {
+                std::vector<double> v(frames);
+                for (std::size_t f = 0; f < frames; ++f)
+                    v[f] = m.value(f, static_cast<std::size_t>(rc.second));
+                raw[rc.first] = std::move(v);
+            }
+            j["raw"] = std::move(raw);
+        }
+        out << j.dump() << "\n";
+        return kExitOk;
+    });
+}
+
+}  // namespace kinema::cli

@@ -1,0 +1,221 @@
+#include "core/ClinicalAngles.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include "core/Error.h"
+
+namespace kinema::core {
+namespace {
+
+constexpr double kPi = 3.14159265358979323846;
+constexpr double kRadToDeg = 180.0 / kPi;
+constexpr double kDegToRad = kPi / 180.0;
+constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+
+constexpr std::array<std::array<std::string_view, 3>, kClinicalJointCount> kDofNames = {{
+    {"flexion", "abduction", "internal_rotation"},
+    {"flexion", "abduction", "internal_rotation"},
+    {"dorsiflexion", "inversion", "internal_rotation"},
+    {"flexion", "abduction", "internal_rotation"},
+    {"flexion", "abduction", "pronation"},
+}};
+
+// Signs for the right side; the left side flips slots 1 and 2 (mirror about the sagittal plane).
+constexpr std::array<std::array<double, 3>, kClinicalJointCount> kRightSigns = {{
+    {1.0, -1.0, 1.0},   // hip: flexion about +Z(right), abduction moves the thigh to the right = -X rotation
+    {-1.0, -1.0, 1.0},  // knee: flexion takes the shank backwards
+    {1.0, 1.0, 1.0},    // ankle: dorsiflexion lifts the toes, inversion turns the sole to the left (medial)
+    {1.0, -1.0, 1.0},   // shoulder: as the hip
+    {1.0, -1.0, 1.0},   // elbow: flexion takes the hand forward; pronation = internal rotation of the forearm
+}};
+
+inline double nearestEquivalent(double angle, double reference) {
+    const double d = reference - angle;
+    return (d > -180.0 && d <= 180.0) ? angle : angle + 360.0 * std::round(d / 360.0);
+}
+
+constexpr double kCosSingularityMargin = 0.98480775301220802;  // cos(kSingularityMarginDeg)
+static_assert(kSingularityMarginDeg == 10.0, "update kCosSingularityMargin");
+
+// Z-X-Y Cardan angles (radians) of a unit quaternion: R = Rz(a) Rx(b) Ry(c).
+inline glm::dvec3 cardanZXY(const glm::dquat& q, bool& nearLock) {
+    const double w = q.w, x = q.x, y = q.y, z = q.z;
+    const double r21 = 2.0 * (y * z + w * x);
+    const double r01 = 2.0 * (x * y - w * z), r11 = 1.0 - 2.0 * (x * x + z * z);
+    const double r20 = 2.0 * (x * z - w * y), r22 = 1.0 - 2.0 * (x * x + y * y);
+    const double sb = std::clamp(r21, -1.0, 1.0);
+    const double cb = std::sqrt(r01 * r01 + r11 * r11);
+    nearLock = std::abs(sb) > kCosSingularityMargin;
+    if (cb > 1e-12) return {std::atan2(-r01, r11), std::atan2(sb, cb), std::atan2(-r20, r22)};
+    const double r10 = 2.0 * (x * y + w * z), r00 = 1.0 - 2.0 * (y * y + z * z);
+    return {std::atan2(r10, r00), std::asin(sb), 0.0};
+}
+
+inline glm::dquat axisQuat(int axis, double angleDeg) {
+    const double h = 0.5 * angleDeg * kDegToRad;
+    glm::dvec3 v(0.0);
+    v[axis] = std::sin(h);
+    return glm::dquat(std::cos(h), v.x, v.y, v.z);
+}
+
+// World rotation of `joint` for one row, walking up the parent chain (no allocation).
+glm::dquat worldRotation(const Skeleton& s, const double* row, int joint) {
+    glm::dquat q(1.0, 0.0, 0.0, 0.0);
+    for (int j = joint; j >= 0; j = s.joint(j).parent) q = localRotation(s.joint(j), row) * q;
+    return q;
+}
+
+// Proximal and distal segment indices per joint-side (index joint * 2 + side), as
+// proximalSegment/distalSegment.
+constexpr std::array<std::array<std::uint8_t, 2>, kClinicalJointCount* 2> kSegmentsOf = {
+    {{0, 2}, {0, 3}, {2, 4}, {3, 5}, {4, 6}, {5, 7}, {1, 8}, {1, 9}, {8, 10}, {9, 11}}};
+
+std::size_t pairIndex(ClinicalJoint joint, Side side) {
+    return static_cast<std::size_t>(joint) * 2 + static_cast<std::size_t>(side);
+}
+
+}  // namespace
+
+DofId dofOfColumn(int column) {
+    DofId d;
+    d.slot = column % 3;
+    d.side = static_cast<Side>((column / 3) % 2);
+    d.joint = static_cast<ClinicalJoint>(column / 6);
+    return d;
+}
+
+std::string_view dofName(ClinicalJoint joint, int slot) {
+    return kDofNames[static_cast<std::size_t>(joint)][static_cast<std::size_t>(slot)];
+}
+
+std::optional<int> dofSlotFromName(ClinicalJoint joint, std::string_view name) {
+    for (int k = 0; k < 3; ++k)
+        if (dofName(joint, k) == name) return k;
+    return std::nullopt;
+}
+
+std::string columnName(DofId dof) {
+    return std::string(toString(dof.joint)) + "_" + std::string(toString(dof.side)) + "_" +
+           std::string(dofName(dof.joint, dof.slot));
+}
+
+double clinicalSign(ClinicalJoint joint, Side side, int slot) {
+    const double s = kRightSigns[static_cast<std::size_t>(joint)][static_cast<std::size_t>(slot)];
+    return (side == Side::Left && slot > 0) ? -s : s;
+}
+
+unsigned computeClinicalAngles(const SegmentCalibration& cal, const glm::dquat* world, const double* previous,
+                               double* out) {
+    unsigned lockMask = 0;
+    for (ClinicalJoint joint : kAllClinicalJoints)
+        for (Side side : kBothSides) {
+            const int col = angleColumn(joint, side, 0);
+            if (!cal.isAvailable(joint, side)) {
+                out[col] = out[col + 1] = out[col + 2] = kNaN;
+                continue;
+            }
+            const auto& pd = kSegmentsOf[pairIndex(joint, side)];
+            const SegmentFrame& p = cal.segments[pd[0]];
+            const SegmentFrame& d = cal.segments[pd[1]];
+            const glm::dquat rel =
+                glm::conjugate(world[p.joint] * p.anatomical) * (world[d.joint] * d.anatomical);
+            bool nearLock = false;
+            const glm::dvec3 cardan = cardanZXY(rel, nearLock) * kRadToDeg;
+            if (nearLock) lockMask |= 1u << pairIndex(joint, side);
+            glm::dvec3 chosen = cardan;
+            if (previous && !std::isnan(previous[col])) {
+                // Of the two equivalent Cardan triples, the one nearest to the previous frame (each angle
+                // also +-360): continuous through |frontal| = 90 (e.g. shoulder abduction past 90 degrees).
+                glm::dvec3 prev;
+                for (int k = 0; k < 3; ++k) prev[k] = clinicalSign(joint, side, k) * previous[col + k];
+                glm::dvec3 a = cardan;
+                if (!nearLock && std::abs(cardan[1]) < 45.0 && std::abs(prev[1]) < 45.0) {
+                    // Far from the lock the other triple (|frontal| > 90) cannot be nearer: skip it.
+                    for (int k = 0; k < 3; ++k) a[k] = nearestEquivalent(a[k], prev[k]);
+                    for (int k = 0; k < 3; ++k) out[col + k] = clinicalSign(joint, side, k) * a[k];
+                    continue;
+                }
+                glm::dvec3 b(cardan[0] + 180.0, 180.0 - cardan[1], cardan[2] + 180.0);
+                // Near gimbal lock flexion and rotation swing fast in opposite senses: keep them in
+                // (-180, 180] there instead of following them round (which would pile up turns).
+                for (int k = 0; k < 3; ++k) {
+                    const double ref = nearLock ? 0.0 : prev[k];
+                    a[k] = nearestEquivalent(a[k], ref), b[k] = nearestEquivalent(b[k], ref);
+                }
+                if (nearLock) b[1] = nearestEquivalent(b[1], prev[1]);
+                const glm::dvec3 da = a - prev, db = b - prev;
+                chosen = glm::dot(da, da) <= glm::dot(db, db) ? a : b;
+            }
+            for (int k = 0; k < 3; ++k) out[col + k] = clinicalSign(joint, side, k) * chosen[k];
+        }
+    return lockMask;
+}
+
+void ClinicalAngleSeries::addSingularMask(unsigned mask) {
+    for (std::size_t i = 0; i < m_singular.size(); ++i)
+        if (mask & (1u << i)) ++m_singular[i];
+}
+
+ClinicalAngleSeries computeClinicalAngleSeries(const SegmentCalibration& cal, const PoseCache& cache,
+                                               double frameTimeSeconds) {
+    ClinicalAngleSeries series(cache.frameCount(), frameTimeSeconds);
+    for (ClinicalJoint j : kAllClinicalJoints)
+        for (Side s : kBothSides) series.setAvailable(j, s, cal.isAvailable(j, s));
+    for (std::size_t f = 0; f < cache.frameCount(); ++f) {
+        const unsigned mask = computeClinicalAngles(cal, cache.rotations(f),
+                                                    f ? series.frame(f - 1) : nullptr, series.frame(f));
+        if (mask) series.addSingularMask(mask);
+    }
+    return series;
+}
+
+int channelJoint(const SegmentCalibration& cal, ClinicalJoint joint, Side side) {
+    return cal.isAvailable(joint, side) ? cal.segment(distalSegment(joint, side)).joint : -1;
+}
+
+std::array<double, 3> solveRotationChannels(const Skeleton& s, const SegmentCalibration& cal,
+                                            const double* row, ClinicalJoint joint, Side side,
+                                            const glm::dvec3& desiredDeg) {
+    if (!cal.isAvailable(joint, side))
+        throw Error("no clinical angles for the " + std::string(toString(side)) + " " +
+                    std::string(toString(joint)) + " (its joints were not found)");
+    const SegmentFrame& p = cal.segment(proximalSegment(joint, side));
+    const SegmentFrame& d = cal.segment(distalSegment(joint, side));
+    const Joint& dj = s.joint(d.joint);
+    if (!dj.rotationOrder)
+        throw Error("joint " + dj.name + " has " + std::to_string(dj.rotationCount) +
+                    " rotation channels; setting the " + std::string(toString(joint)) +
+                    " angles needs three");
+    glm::dvec3 cardan;
+    for (int k = 0; k < 3; ++k) cardan[k] = clinicalSign(joint, side, k) * desiredDeg[k];
+    const glm::dquat rel = axisQuat(2, cardan[0]) * axisQuat(0, cardan[1]) * axisQuat(1, cardan[2]);
+    const glm::dquat proxWorld = worldRotation(s, row, p.joint) * p.anatomical;
+    const glm::dquat distJointWorld = proxWorld * rel * glm::conjugate(d.anatomical);
+    const glm::dquat parentWorld =
+        dj.parent >= 0 ? worldRotation(s, row, dj.parent) : glm::dquat(1.0, 0.0, 0.0, 0.0);
+    const glm::dquat local = glm::normalize(glm::conjugate(parentWorld) * distJointWorld);
+    glm::dvec3 current;
+    for (int k = 0; k < 3; ++k) current[k] = row[dj.rotationColumn[static_cast<std::size_t>(k)]];
+    const glm::dvec3 e = matrixToEulerNear(*dj.rotationOrder, glm::mat3_cast(local), current);
+    return {e[0], e[1], e[2]};
+}
+
+void setClinicalAngles(const Skeleton& s, const SegmentCalibration& cal, double* row, ClinicalJoint joint,
+                       Side side, const glm::dvec3& desiredDeg) {
+    const std::array<double, 3> v = solveRotationChannels(s, cal, row, joint, side, desiredDeg);
+    const Joint& dj = s.joint(channelJoint(cal, joint, side));
+    for (std::size_t k = 0; k < 3; ++k) row[dj.rotationColumn[k]] = v[k];
+}
+
+void setClinicalAngles(const Skeleton& s, const SegmentCalibration& cal, Motion& motion, std::size_t first,
+                       std::size_t count, ClinicalJoint joint, Side side, const glm::dvec3* desiredDeg) {
+    if (first + count > motion.frameCount())
+        throw Error("frames " + std::to_string(first) + ".." + std::to_string(first + count) +
+                    " beyond the motion's " + std::to_string(motion.frameCount()));
+    for (std::size_t i = 0; i < count; ++i)
+        setClinicalAngles(s, cal, motion.frame(first + i), joint, side, desiredDeg[i]);
+}
+
+}  // namespace kinema::core

@@ -1,0 +1,56 @@
+#include "io/JointMappingFile.h"
+
+#include <nlohmann/json.hpp>
+
+#include "core/Error.h"
+#include "io/AtomicFile.h"
+
+namespace kinema::io {
+
+void applyJointMappingJson(const std::string& text, const std::string& path, const core::Skeleton& skeleton,
+                           core::JointRoleMap& roles) {
+    nlohmann::json j;
+    try {
+        j = nlohmann::json::parse(text);
+    } catch (const nlohmann::json::parse_error& e) {
+        throw ParseError(path, 1, e.byte, std::string("invalid JSON: ") + e.what());
+    }
+    const auto it = j.is_object() ? j.find("roles") : j.end();
+    if (it == j.end() || !it->is_object())
+        throw Error(path + ": roles: missing field (an object role -> joint name)");
+    for (const auto& [roleName, value] : it->items()) {
+        const auto key = core::roleKeyFromName(roleName);
+        if (!key)
+            throw Error(path + ": roles." + roleName +
+                        ": unknown role (e.g. pelvis, thorax, left_hip, right_knee)");
+        if (value.is_null()) {
+            roles.set(*key, -1);
+            continue;
+        }
+        if (!value.is_string()) throw Error(path + ": roles." + roleName + ": expected a joint name or null");
+        const int joint = skeleton.find(value.get<std::string>());
+        if (joint < 0)
+            throw Error(path + ": roles." + roleName + ": the skeleton has no joint '" +
+                        value.get<std::string>() + "'");
+        roles.set(*key, joint);
+    }
+}
+
+void applyJointMappingFile(const std::filesystem::path& path, const core::Skeleton& skeleton,
+                           core::JointRoleMap& roles) {
+    applyJointMappingJson(readWholeFile(path), path.string(), skeleton, roles);
+}
+
+std::string jointMappingToJson(const core::Skeleton& skeleton, const core::JointRoleMap& roles) {
+    nlohmann::ordered_json r = nlohmann::ordered_json::object();
+    for (const core::RoleKey& k : core::allRoleKeys()) {
+        const int j = roles.joint(k);
+        r[core::roleKeyName(k)] =
+            j >= 0 ? nlohmann::ordered_json(skeleton.joint(j).name) : nlohmann::ordered_json(nullptr);
+    }
+    nlohmann::ordered_json out;
+    out["roles"] = r;
+    return out.dump(2) + "\n";
+}
+
+}  // namespace kinema::io

@@ -1,0 +1,178 @@
+#include "io/NormSetFile.h"
+
+#include <algorithm>
+#include <cctype>
+#include <cstdlib>
+#include <nlohmann/json.hpp>
+
+#include "core/Error.h"
+#include "io/AtomicFile.h"
+
+namespace kinema::io {
+namespace {
+
+using nlohmann::json;
+
+[[noreturn]] void fail(const std::string& path, const std::string& field, const std::string& message) {
+    throw Error(path + ": " + field + ": " + message);
+}
+
+json parseJson(const std::string& text, const std::string& path) {
+    try {
+        return json::parse(text);
+    } catch (const json::parse_error& e) {
+        const std::size_t byte = std::min(e.byte == 0 ? 0 : e.byte - 1, text.size());
+        std::size_t line = 1, column = 1;
+        for (std::size_t i = 0; i < byte; ++i) {
+            if (text[i] == '\n')
+                ++line, column = 1;
+            else
+                ++column;
+        }
+        throw ParseError(path, line, column, std::string("invalid JSON: ") + e.what());
+    }
+}
+
+std::string requireString(const json& j, const char* key, const std::string& path,
+                          const std::string& prefix = {}) {
+    const auto it = j.find(key);
+    if (it == j.end()) fail(path, prefix + key, "missing field");
+    if (!it->is_string()) fail(path, prefix + key, "expected a string");
+    return it->get<std::string>();
+}
+
+std::optional<double> optionalNumber(const json& j, const char* key, const std::string& path,
+                                     const std::string& field) {
+    const auto it = j.find(key);
+    if (it == j.end() || it->is_null()) return std::nullopt;
+    if (!it->is_number()) fail(path, field + "." + key, "expected a number (degrees)");
+    return it->get<double>();
+}
+
+std::string lower(std::string s) {
+    for (char& c : s) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+    return s;
+}
+
+}  // namespace
+
+core::NormSet parseNormSetJson(const std::string& text, const std::string& path) {
+    const json j = parseJson(text, path);
+    if (!j.is_object()) fail(path, "(top level)", "expected an object");
+    core::NormSet n;
+    n.name = requireString(j, "name", path);
+    n.citation = requireString(j, "citation", path);
+    n.id = j.contains("id") ? requireString(j, "id", path) : std::filesystem::path(path).stem().string();
+    if (j.contains("notes")) n.notes = requireString(j, "notes", path);
+    if (const auto t = optionalNumber(j, "zero_tolerance_deg", path, "(top level)")) n.zeroToleranceDeg = *t;
+    if (n.zeroToleranceDeg < 0.0) fail(path, "zero_tolerance_deg", "must not be negative");
+    const auto limits = j.find("limits");
+    if (limits == j.end()) fail(path, "limits", "missing field");
+    if (!limits->is_object()) fail(path, "limits", "expected an object of joints");
+    for (const auto& [jointName, dofs] : limits->items()) {
+        const std::string field = "limits." + jointName;
+        const auto joint = core::clinicalJointFromString(jointName);
+        if (!joint) fail(path, field, "unknown joint (expected hip, knee, ankle, shoulder or elbow)");
+        if (!dofs.is_object()) fail(path, field, "expected an object of DOFs");
+        for (const auto& [dofName, limit] : dofs.items()) {
+            const std::string dofField = field + "." + dofName;
+            const auto slot = core::dofSlotFromName(*joint, dofName);
+            if (!slot) {
+                std::string known;
+                for (int k = 0; k < 3; ++k) known += (k ? ", " : "") + std::string(core::dofName(*joint, k));
+                fail(path, dofField, "unknown DOF (expected " + known + ")");
+            }
+            if (!limit.is_object()) fail(path, dofField, "expected an object with min and/or max");
+            core::NormLimit l;
+            l.minDeg = optionalNumber(limit, "min", path, dofField);
+            l.maxDeg = optionalNumber(limit, "max", path, dofField);
+            if (l.empty())
+                fail(path, dofField,
+                     "missing field: min or max (leave the DOF out when the source has none)");
+            if (l.minDeg && l.maxDeg && *l.minDeg > *l.maxDeg)
+                fail(path, dofField, "min " + json(*l.minDeg).dump() + " > max " + json(*l.maxDeg).dump());
+            n.setLimit(*joint, *slot, l);
+        }
+    }
+    if (const auto pub = j.find("published"); pub != j.end()) {
+        if (!pub->is_object()) fail(path, "published", "expected an object");
+        if (pub->contains("columns")) n.publishedColumns = requireString(*pub, "columns", path, "published.");
+        if (const auto rows = pub->find("rows"); rows != pub->end()) {
+            if (!rows->is_object()) fail(path, "published.rows", "expected an object of joints");
+            for (const auto& [jointName, cols] : rows->items()) {
+                if (!cols.is_object()) fail(path, "published.rows." + jointName, "expected an object");
+                for (const auto& [colName, values] : cols.items()) {
+                    const std::string f = "published.rows." + jointName + "." + colName;
+                    if (!values.is_array()) fail(path, f, "expected an array of numbers or nulls");
+                    core::PublishedNormValue v{jointName, colName, {}};
+                    for (const auto& x : values) {
+                        if (x.is_null())
+                            v.values.emplace_back();
+                        else if (x.is_number())
+                            v.values.emplace_back(x.get<double>());
+                        else
+                            fail(path, f, "expected numbers or nulls");
+                    }
+                    n.published.push_back(std::move(v));
+                }
+            }
+        }
+    }
+    n.validate();
+    return n;
+}
+
+core::NormSet readNormSetFile(const std::filesystem::path& path) {
+    return parseNormSetJson(readWholeFile(path), path.string());
+}
+
+std::string normSetToJson(const core::NormSet& n) {
+    nlohmann::ordered_json j;
+    j["id"] = n.id;
+    j["name"] = n.name;
+    j["citation"] = n.citation;
+    if (!n.notes.empty()) j["notes"] = n.notes;
+    j["zero_tolerance_deg"] = n.zeroToleranceDeg;
+    nlohmann::ordered_json limits = nlohmann::ordered_json::object();
+    for (core::ClinicalJoint joint : core::kAllClinicalJoints)
+        for (int k = 0; k < 3; ++k) {
+            const core::NormLimit& l = n.limit(joint, k);
+            if (l.empty()) continue;
+            nlohmann::ordered_json e = nlohmann::ordered_json::object();
+            if (l.minDeg) e["min"] = *l.minDeg;
+            if (l.maxDeg) e["max"] = *l.maxDeg;
+            limits[std::string(core::toString(joint))][std::string(core::dofName(joint, k))] = e;
+        }
+    j["limits"] = limits;
+    return j.dump(2) + "\n";
+}
+
+std::filesystem::path builtInNormDir() {
+    if (const char* env = std::getenv("KINEMA_NORMS_DIR"); env && *env) return env;
+    return std::filesystem::path(KINEMA_RESOURCE_DIR) / "norms";
+}
+
+std::vector<core::NormSet> builtInNormSets() {
+    std::vector<std::filesystem::path> files;
+    std::error_code ec;
+    for (const auto& entry : std::filesystem::directory_iterator(builtInNormDir(), ec))
+        if (entry.path().extension() == ".json") files.push_back(entry.path());
+    std::sort(files.begin(), files.end());
+    std::vector<core::NormSet> sets;
+    for (const auto& f : files) sets.push_back(readNormSetFile(f));
+    return sets;
+}
+
+core::NormSet loadNormSet(const std::string& nameOrPath) {
+    std::error_code ec;
+    if (std::filesystem::is_regular_file(nameOrPath, ec)) return readNormSetFile(nameOrPath);
+    const std::vector<core::NormSet> sets = builtInNormSets();
+    for (const core::NormSet& s : sets)
+        if (lower(s.id) == lower(nameOrPath) || lower(s.name) == lower(nameOrPath)) return s;
+    std::string known;
+    for (const core::NormSet& s : sets) known += (known.empty() ? "" : ", ") + s.id;
+    throw Error("unknown norm set '" + nameOrPath + "' (not a file; built-in sets in " +
+                builtInNormDir().string() + ": " + (known.empty() ? "none" : known) + ")");
+}
+
+}  // namespace kinema::io
