@@ -30,7 +30,12 @@ function(kinema_test_suite folder)
     gtest_discover_tests(${target} TEST_FILTER "Gl*" DISCOVERY_TIMEOUT 60 PROPERTIES LABELS "ui-gl")
     return()
   endif()
-  gtest_discover_tests(${target} PROPERTIES LABELS "${folder};${ARG_LABELS}" DISCOVERY_TIMEOUT 60)
+  # One label per suite: a list value would be split by the discovery script.
+  set(label ${folder})
+  if(ARG_LABELS)
+    set(label ${ARG_LABELS})
+  endif()
+  gtest_discover_tests(${target} PROPERTIES LABELS "${label}" DISCOVERY_TIMEOUT 60)
 endfunction()
 
 kinema_test_suite(core LIBS kinema_core)

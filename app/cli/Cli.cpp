@@ -12,6 +12,8 @@ void registerAll(CLI::App& app, Commands& commands) {
     addPositionsCommand(app, commands);
     addConvertCommand(app, commands);
     addDemoCommand(app, commands);
+    addBakeCommand(app, commands);
+    addFitCommand(app, commands);
     addAnglesCommand(app, commands);
     addAnalyzeCommand(app, commands);
     addNormsCommand(app, commands);

@@ -39,6 +39,8 @@ void addInfoCommand(CLI::App& app, Commands& commands);
 void addPositionsCommand(CLI::App& app, Commands& commands);
 void addConvertCommand(CLI::App& app, Commands& commands);
 void addDemoCommand(CLI::App& app, Commands& commands);
+void addBakeCommand(CLI::App& app, Commands& commands);
+void addFitCommand(CLI::App& app, Commands& commands);
 void addAnglesCommand(CLI::App& app, Commands& commands);
 void addAnalyzeCommand(CLI::App& app, Commands& commands);
 void addNormsCommand(CLI::App& app, Commands& commands);

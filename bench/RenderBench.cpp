@@ -1,0 +1,113 @@
+// Rendering and loading figures of the desktop program (docs/performance.md, "Rendering and loading").
+// Run under Xvfb with Mesa llvmpipe:
+//   xvfb-run -a -s "-screen 0 1600x1000x24" build/bench/kinema_bench_RenderBench
+// - BM_FrameUpdateAndRender: one playback step (Scene::showFrame + render + glFinish) of a 60-joint capture
+//   (rokoko_jesse_dance_100fps.bvh) at 1280x800, multisampling off; budget 8 ms.
+// - BM_OpenLargeFileToFirstFrame: read + forward kinematics + analysis of a ~100 MB BVH in the worker,
+//   then install it and render the first frame; budget 1.5 s.
+// - BM_InstallLoadedDocument: the part of opening that runs on the UI thread; budget 50 ms.
+
+#include <atomic>
+#include <filesystem>
+
+#include <benchmark/benchmark.h>
+
+#include "io/Bvh.h"
+#include "io/DemoGaits.h"
+#include "ui/Document.h"
+#include "ui/FileLoader.h"
+#include "ui/MotionAnalysis.h"
+#include "ui/NormLibrary.h"
+#include "ui/Scene.h"
+
+using namespace kinema;
+
+namespace {
+
+constexpr int kWidth = 1280;
+constexpr int kHeight = 800;
+
+const ui::DocumentContent& sixtyJointCapture() {
+    static const std::unique_ptr<ui::DocumentContent> content = [] {
+        std::atomic<bool> cancel{false};
+        const std::string path = std::string(KINEMA_SHARED_DATA_DIR) + "/bvh/rokoko_jesse_dance_100fps.bvh";
+        return ui::FileLoader::loadNow(QString::fromStdString(path), cancel, {}, ui::defaultNormSet()).content;
+    }();
+    return *content;
+}
+
+// A ~100 MB BVH file: the demo gait baked for many cycles at 120 fps, written once to the temp folder.
+QString largeFile() {
+    static const QString path = [] {
+        const auto file = std::filesystem::temp_directory_path() / "kinema-bench-100mb.bvh";
+        if (!std::filesystem::exists(file) || std::filesystem::file_size(file) < 95'000'000) {
+            const io::BvhDocument doc = io::bakeDemoGait("normal", 2300, 120.0);
+            io::writeBvhFile(file, doc.skeleton, doc.motion);
+        }
+        return QString::fromStdString(file.string());
+    }();
+    return path;
+}
+
+void BM_FrameUpdateAndRender(benchmark::State& state) {
+    const ui::DocumentContent& c = sixtyJointCapture();
+    ui::Scene scene;
+    scene.setSkeleton(c.bvh.skeleton, c.poses);
+    scene.setBodyModel(static_cast<ui::BodyModel>(state.range(0)));
+    scene.setSelectedJoint(c.bvh.skeleton.find("mixamorig:LeftLeg"));
+    scene.setCaption("caption\nline 2");
+    scene.renderOffscreen(kWidth, kHeight);  // creates the offscreen window
+    int frame = 0;
+    const int frames = static_cast<int>(c.poses.frameCount());
+    for (auto _ : state) {
+        frame = (frame + 1) % frames;
+        scene.showFrame(frame);
+        if (c.analysis) scene.setJointStates(c.analysis->jointStates(frame));
+        scene.render();
+        scene.finish();
+    }
+    state.counters["joints"] = c.bvh.skeleton.realJointCount();
+    state.SetLabel(state.range(0) == 0 ? "lines" : state.range(0) == 1 ? "surfaces" : "mesh");
+}
+BENCHMARK(BM_FrameUpdateAndRender)->Arg(0)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond);
+
+void BM_OpenLargeFileToFirstFrame(benchmark::State& state) {
+    const QString path = largeFile();
+    for (auto _ : state) {
+        std::atomic<bool> cancel{false};
+        ui::LoadOutcome outcome = ui::FileLoader::loadNow(path, cancel, {}, ui::defaultNormSet());
+        ui::Document doc;
+        doc.setContent(std::move(outcome.content));
+        ui::Scene scene;
+        scene.setSkeleton(doc.skeleton(), doc.poses());
+        scene.renderOffscreen(640, 400);
+        state.counters["frames"] = doc.frameCount();
+    }
+    state.counters["MB"] = static_cast<double>(std::filesystem::file_size(path.toStdString())) / 1e6;
+}
+BENCHMARK(BM_OpenLargeFileToFirstFrame)->Unit(benchmark::kMillisecond)->Iterations(2);
+
+void BM_InstallLoadedDocument(benchmark::State& state) {
+    const QString path = largeFile();
+    for (auto _ : state) {
+        state.PauseTiming();
+        std::atomic<bool> cancel{false};
+        ui::LoadOutcome outcome = ui::FileLoader::loadNow(path, cancel, {}, ui::defaultNormSet());
+        ui::Document doc;
+        ui::Scene scene;
+        scene.renderOffscreen(640, 400);
+        state.ResumeTiming();
+        doc.setContent(std::move(outcome.content));
+        scene.setSkeleton(doc.skeleton(), doc.poses());
+        scene.render();
+        scene.finish();
+        state.PauseTiming();
+        doc.setContent(nullptr);  // freeing 100 MB is not part of installing
+        state.ResumeTiming();
+    }
+}
+BENCHMARK(BM_InstallLoadedDocument)->Unit(benchmark::kMillisecond)->Iterations(2);
+
+}  // namespace
+
+BENCHMARK_MAIN();

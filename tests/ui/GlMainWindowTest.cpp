@@ -1,0 +1,160 @@
+// The main window with its 3D view (needs OpenGL: run under xvfb-run -a).
+
+#include <QDoubleSpinBox>
+#include <QMessageBox>
+#include <QPushButton>
+#include <QSignalSpy>
+#include <QTableView>
+#include <QTest>
+#include <fstream>
+
+#include <gtest/gtest.h>
+
+#include "UiTestSupport.h"
+#include "support/TestData.h"
+#include "ui/DeviationPanel.h"
+#include "ui/DeviationTableModel.h"
+#include "ui/Document.h"
+#include "ui/FileLoader.h"
+#include "ui/JointEditor.h"
+#include "ui/MainWindow.h"
+#include "ui/MotionAnalysis.h"
+#include "ui/SceneView.h"
+#include "ui/TimelineWidget.h"
+
+using namespace kinema;
+
+namespace {
+
+struct Window {
+    ui::MainWindow w;
+    Window() {
+        w.resize(1280, 860);
+        w.show();
+        EXPECT_TRUE(QTest::qWaitForWindowExposed(&w));
+    }
+    bool open(const QString& path) {
+        w.openFile(path);
+        return test::waitUntil([&] { return !w.isLoading(); }, 60000);
+    }
+};
+
+QString walkingFile() { return QString::fromStdString(test::realWalkingFiles().front().string()); }
+
+}  // namespace
+
+TEST(GlMainWindowTest, OpeningAFileFillsTheTable) {
+    Window win;
+    ASSERT_TRUE(win.open(walkingFile()));
+    EXPECT_EQ(win.w.document().filePath(), walkingFile());
+    EXPECT_GE(win.w.deviationPanel().model().rowCount(), 8);  // hip, knee, ankle, shoulder, elbow x 2 minus missing
+    EXPECT_TRUE(win.w.windowTitle().contains(QStringLiteral("Kinema")));
+}
+
+TEST(GlMainWindowTest, ClickingATableCellMovesTheTimelineAndSelectsTheJoint) {
+    Window win;
+    ASSERT_TRUE(win.open(walkingFile()));
+    QTableView& view = win.w.deviationPanel().view();
+    auto& model = win.w.deviationPanel().model();
+    const QModelIndex source = model.index(2, ui::DeviationTableModel::kFirstDofColumn);  // a knee row, sagittal
+    const auto frame = model.worstFrameAt(source);
+    const auto dof = model.dofAt(source);
+    ASSERT_TRUE(frame && dof);
+    ASSERT_GT(*frame, 0);
+    const QModelIndex proxy = view.model()->index(2, ui::DeviationTableModel::kFirstDofColumn);
+    view.scrollTo(proxy);
+    QTest::mouseClick(view.viewport(), Qt::LeftButton, {}, view.visualRect(proxy).center());
+    EXPECT_EQ(win.w.timeline().frame(), *frame);
+    EXPECT_EQ(win.w.selectedJoint(), win.w.document().analysis()->jointOf(dof->joint, dof->side));
+    EXPECT_EQ(win.w.jointEditor().joint(), win.w.selectedJoint());
+}
+
+TEST(GlMainWindowTest, ABrokenFileShowsTheErrorAndKeepsTheOldDocument) {
+    Window win;
+    ASSERT_TRUE(win.open(walkingFile()));
+    const auto file = test::scratchDir("ui-broken-window") / "broken.bvh";
+    {
+        std::ofstream out(file);
+        out << "HIERARCHY\nROOT Hips\n{\n  OFFSET 0 0 0\n  CHANNELS 3 Xposition Yposition\n}\n";
+    }
+    ASSERT_TRUE(win.open(QString::fromStdString(file.string())));
+    EXPECT_EQ(win.w.document().filePath(), walkingFile());
+    ASSERT_NE(win.w.errorDialog(), nullptr);
+    EXPECT_TRUE(win.w.errorDialog()->isVisible());
+    EXPECT_TRUE(win.w.errorDialog()->text().contains(QStringLiteral("broken.bvh:5:"))) << win.w.errorDialog()->text().toStdString();
+}
+
+TEST(GlMainWindowTest, CancelStopsALongLoadAndKeepsTheOldDocument) {
+    Window win;
+    ASSERT_TRUE(win.open(walkingFile()));
+    const QString big = test::bigBvhFile();
+    QSignalSpy progress(&win.w.loader(), &ui::FileLoader::progressChanged);
+    win.w.openFile(big);
+    ASSERT_TRUE(test::waitUntil([&] { return progress.count() > 0 || !win.w.isLoading(); }));
+    auto* cancel = win.w.findChild<QPushButton*>(QStringLiteral("cancelLoad"));
+    ASSERT_NE(cancel, nullptr);
+    ASSERT_TRUE(cancel->isVisible());
+    QTest::mouseClick(cancel, Qt::LeftButton);
+    ASSERT_TRUE(test::waitUntil([&] { return !win.w.isLoading(); }));
+    EXPECT_EQ(win.w.document().filePath(), walkingFile());
+    EXPECT_FALSE(cancel->isVisible());
+}
+
+TEST(GlMainWindowTest, ClickingAJointInTheViewSelectsIt) {
+    Window win;
+    ASSERT_TRUE(win.open(walkingFile()));
+    QTest::qWait(50);
+    ui::Scene& scene = win.w.sceneView().scene();
+    const int knee = win.w.document().analysis()->jointOf(core::ClinicalJoint::Knee, core::Side::Left);
+    ASSERT_GE(knee, 0);
+    win.w.sceneView().render();
+    const QPointF p = scene.projectJoint(knee);
+    auto* vtk = win.w.sceneView().findChild<QWidget*>(QStringLiteral("vtkView"));
+    ASSERT_NE(vtk, nullptr);
+    QTest::mouseClick(vtk, Qt::LeftButton, {}, p.toPoint());
+    // Another joint may be drawn at the same spot (knee and a co-located helper joint): accept either.
+    ASSERT_GE(win.w.selectedJoint(), 0);
+    const QPointF q = scene.projectJoint(win.w.selectedJoint());
+    EXPECT_LT(std::hypot(q.x() - p.x(), q.y() - p.y()), 14.0);
+    EXPECT_EQ(win.w.jointEditor().joint(), win.w.selectedJoint());
+}
+
+TEST(GlMainWindowTest, EveryRealFileOpensFramesTheFigureAndPlays) {
+    Window win;
+    for (const auto& path : test::realBvhFiles()) {
+        SCOPED_TRACE(path.filename().string());
+        ASSERT_TRUE(win.open(QString::fromStdString(path.string())));
+        ASSERT_EQ(win.w.document().filePath().toStdString(), path.string()) << win.w.lastError().toStdString();
+        win.w.sceneView().render();
+        ui::Scene& scene = win.w.sceneView().scene();
+        const QSize size = scene.viewportSize();
+        int inside = 0;
+        for (int j = 0; j < win.w.document().skeleton().jointCount(); ++j) {
+            const QPointF p = scene.projectJoint(j);
+            inside += p.x() >= 0 && p.y() >= 0 && p.x() < size.width() && p.y() < size.height();
+        }
+        EXPECT_EQ(inside, win.w.document().skeleton().jointCount());
+        win.w.timeline().play();
+        EXPECT_TRUE(test::waitUntil([&] { return win.w.timeline().frame() > 2; }, 10000));
+        win.w.timeline().pause();
+    }
+}
+
+TEST(GlMainWindowTest, SaveWritesTheEditedMotionToANewFile) {
+    Window win;
+    ASSERT_TRUE(win.open(walkingFile()));
+    ui::Document& doc = win.w.document();
+    const int knee = doc.analysis()->jointOf(core::ClinicalJoint::Knee, core::Side::Left);
+    win.w.selectJoint(knee);
+    win.w.jointEditor().field(0)->setValue(win.w.jointEditor().field(0)->value() + 10.0);
+    EXPECT_TRUE(doc.isModified());
+    EXPECT_TRUE(win.w.isWindowModified());
+    const auto out = test::scratchDir("ui-save") / "edited.bvh";
+    ASSERT_TRUE(win.w.saveEditedMotion(QString::fromStdString(out.string())));
+    EXPECT_FALSE(doc.isModified());
+    const io::BvhDocument saved = io::readBvhFile(out);
+    EXPECT_EQ(saved.motion.frameCount(), doc.motion().frameCount());
+    EXPECT_NE(saved.motion, doc.capturedMotion());
+    const io::BvhDocument original = io::readBvhFile(test::realWalkingFiles().front());
+    EXPECT_EQ(original.motion, doc.capturedMotion());  // the captured file is untouched
+}

@@ -1,0 +1,21 @@
+#pragma once
+// Shared set-up of the ui tests: one QApplication (platform from QT_QPA_PLATFORM), settings in a
+// scratch folder, and helpers to wait for background work.
+
+#include <functional>
+#include <memory>
+
+#include <QString>
+
+#include "ui/Document.h"
+
+namespace kinema::test {
+
+/// Processes events until `done` is true or `timeoutMs` passed; returns done().
+bool waitUntil(const std::function<bool()>& done, int timeoutMs = 30000);
+/// The baked normal demo as document content (loaded synchronously, with analysis).
+std::unique_ptr<ui::DocumentContent> demoContent();
+/// A big BVH file (the demo baked with many cycles) written once to the scratch folder.
+QString bigBvhFile();
+
+}  // namespace kinema::test

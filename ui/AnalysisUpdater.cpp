@@ -1,0 +1,85 @@
+#include "ui/AnalysisUpdater.h"
+
+#include <QCoreApplication>
+#include <QtConcurrent/QtConcurrentRun>
+
+#include "ui/Document.h"
+#include "ui/MotionAnalysis.h"
+
+namespace kinema::ui {
+
+AnalysisUpdater::AnalysisUpdater(Document* document, QObject* parent) : QObject(parent), m_document(document) {
+    connect(document, &Document::framesChanged, this, &AnalysisUpdater::onFramesChanged);
+    connect(document, &Document::contentReset, this, [this] {
+        m_pendingFrames.clear();
+        m_normsPending = false;
+        ++m_generation;  // a running job's result belongs to the old content
+    });
+    connect(&m_watcher, &QFutureWatcher<std::shared_ptr<const MotionAnalysis>>::finished, this,
+            &AnalysisUpdater::onFinished);
+}
+
+AnalysisUpdater::~AnalysisUpdater() { m_watcher.waitForFinished(); }
+
+void AnalysisUpdater::setNormSet(std::shared_ptr<const core::NormSet> norms) {
+    m_norms = std::move(norms);
+    m_normsPending = true;
+    startNext();
+}
+
+void AnalysisUpdater::onFramesChanged(int first, int last) {
+    for (int f = first; f <= last; ++f) m_pendingFrames.insert(f);
+    startNext();
+}
+
+void AnalysisUpdater::startNext() {
+    if (m_watcher.isRunning() || !m_document->hasContent()) return;
+    m_jobGeneration = m_generation;
+    auto base = m_document->analysis();
+    if (!base) {
+        m_pendingFrames.clear();
+        if (m_normsPending && m_norms) {
+            m_normsPending = false;
+            // No analysis yet (the previous norm set was missing): build one from scratch.
+            const core::Skeleton skeleton = m_document->skeleton();
+            const core::PoseCache* poses = &m_document->poses();
+            const double frameTime = m_document->frameTimeSeconds();
+            auto norms = m_norms;
+            m_watcher.setFuture(QtConcurrent::run([skeleton, poses, frameTime, norms] {
+                return MotionAnalysis::create(skeleton, *poses, frameTime, norms);
+            }));
+        }
+        return;
+    }
+    if (m_pendingFrames.empty() && !m_normsPending) return;
+    // Snapshot the inputs on the UI thread: the rotations of the edited frames (small).
+    std::vector<std::pair<int, std::vector<glm::dquat>>> frames;
+    const core::PoseCache& poses = m_document->poses();
+    for (int f : m_pendingFrames) {
+        const glm::dquat* r = poses.rotations(static_cast<std::size_t>(f));
+        frames.emplace_back(f, std::vector<glm::dquat>(r, r + poses.jointCount()));
+    }
+    m_pendingFrames.clear();
+    auto norms = m_normsPending ? m_norms : nullptr;
+    m_normsPending = false;
+    m_watcher.setFuture(QtConcurrent::run([base, frames = std::move(frames), norms]() {
+        std::shared_ptr<const MotionAnalysis> a = base;
+        if (norms) a = a->withNorms(norms);
+        for (const auto& [f, rotations] : frames) a = a->withFrame(f, rotations);
+        return a;
+    }));
+}
+
+void AnalysisUpdater::onFinished() {
+    if (m_jobGeneration == m_generation) m_document->setAnalysis(m_watcher.result());
+    startNext();
+}
+
+void AnalysisUpdater::waitForIdle() {
+    while (m_watcher.isRunning() || !m_pendingFrames.empty() || m_normsPending) {
+        m_watcher.waitForFinished();
+        QCoreApplication::processEvents();
+    }
+}
+
+}  // namespace kinema::ui

@@ -1,0 +1,19 @@
+#include "ui/DesktopApp.h"
+
+#include <QApplication>
+
+#include "ui/MainWindow.h"
+
+namespace kinema::ui {
+
+int runDesktop(const QString& file) {
+    QCoreApplication::setOrganizationName(QStringLiteral("Kinema"));
+    QCoreApplication::setApplicationName(QStringLiteral("Kinema"));
+    MainWindow window;
+    window.show();
+    if (file.isEmpty()) window.openDemo(QStringLiteral("normal"));
+    else window.openFile(file);
+    return QApplication::exec();
+}
+
+}  // namespace kinema::ui

@@ -1,0 +1,12 @@
+#pragma once
+// Starts the desktop program: the main window on a file or on the built-in demo gait.
+
+#include <QString>
+
+namespace kinema::ui {
+
+/// Shows the main window and runs the event loop (a QApplication must exist). `file` empty: the
+/// normal demo gait. Returns the exit code.
+int runDesktop(const QString& file);
+
+}  // namespace kinema::ui

@@ -1,0 +1,98 @@
+#pragma once
+// The document: one model object for the open motion (skeleton, captured motion, edit layer, the
+// effective motion's cached poses, analysis). Views observe it; edits go through its QUndoStack.
+
+#include <memory>
+#include <vector>
+
+#include <QObject>
+#include <QString>
+#include <QUndoStack>
+
+#include "core/ForwardKinematics.h"
+#include "io/Bvh.h"
+#include "ui/EditLayer.h"
+
+namespace kinema::ui {
+
+class MotionAnalysis;
+
+/// Everything a loader produces for one file, built off the UI thread so that installing it is cheap.
+struct DocumentContent {
+    io::BvhDocument bvh;            ///< the captured skeleton and motion, as read
+    core::Motion effective;         ///< captured + edits (a copy of bvh.motion when freshly loaded)
+    core::PoseCache poses;          ///< world poses of `effective`, all frames
+    std::shared_ptr<const MotionAnalysis> analysis;  ///< clinical angles and deviations, may be null
+    QString path;                   ///< the file read; empty for the built-in demo
+    QString displayName;            ///< file name or "Demo: Normal walking"
+    bool isDemo = false;
+};
+
+/// One channel value to set: column in the frame row, value in file units or degrees.
+struct ChannelValue {
+    int column = 0;
+    double value = 0.0;
+};
+
+/// The open document. All methods run on the UI thread.
+class Document : public QObject {
+    Q_OBJECT
+public:
+    explicit Document(QObject* parent = nullptr);
+    ~Document() override;
+
+    /// Replaces the whole content (new file); clears the edit layer and the undo stack.
+    void setContent(std::unique_ptr<DocumentContent> content);
+    bool hasContent() const { return m_content != nullptr; }
+
+    const core::Skeleton& skeleton() const { return m_content->bvh.skeleton; }
+    const core::Motion& capturedMotion() const { return m_content->bvh.motion; }
+    /// Captured motion with the edit layer applied.
+    const core::Motion& motion() const { return m_content->effective; }
+    const core::PoseCache& poses() const { return m_content->poses; }
+    const std::vector<std::string>& warnings() const { return m_content->bvh.warnings; }
+    std::size_t declaredFrames() const { return m_content->bvh.declaredFrames; }
+    int frameCount() const;
+    double frameTimeSeconds() const;
+    QString filePath() const { return m_content ? m_content->path : QString(); }
+    QString displayName() const { return m_content ? m_content->displayName : QString(); }
+    bool isDemo() const { return m_content && m_content->isDemo; }
+
+    /// The analysis of the effective motion (null when the analysis is not available).
+    std::shared_ptr<const MotionAnalysis> analysis() const { return m_content ? m_content->analysis : nullptr; }
+    /// Installs a new analysis (from AnalysisRunner) and emits analysisChanged().
+    void setAnalysis(std::shared_ptr<const MotionAnalysis> analysis);
+
+    const EditLayer& edits() const { return m_edits; }
+    /// Sets overrides at one frame, updates the effective motion and poses, emits framesChanged().
+    /// Use an undo command (SetChannelValuesCommand) rather than calling this directly.
+    void setOverrides(int frame, const std::vector<ChannelValue>& values);
+    /// Removes the overrides of `columns` at `frame` (back to the captured values).
+    void clearOverrides(int frame, const std::vector<int>& columns);
+
+    QUndoStack* undoStack() { return &m_undo; }
+    /// True when there are edits not yet saved.
+    bool isModified() const { return !m_undo.isClean(); }
+    /// Marks the current state as saved, with the file it went to.
+    void markSaved(const QString& savedPath);
+    /// Where the effective motion was last saved (empty until the first save).
+    QString savedPath() const { return m_savedPath; }
+
+signals:
+    /// A new content was installed (new skeleton: rebuild views).
+    void contentReset();
+    /// Frames [first, last] changed (an edit); poses are already updated.
+    void framesChanged(int first, int last);
+    void analysisChanged();
+    void modifiedChanged(bool modified);
+
+private:
+    void refreshFrame(int frame);
+
+    std::unique_ptr<DocumentContent> m_content;
+    EditLayer m_edits;
+    QUndoStack m_undo;
+    QString m_savedPath;
+};
+
+}  // namespace kinema::ui

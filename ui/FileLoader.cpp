@@ -1,0 +1,132 @@
+#include "ui/FileLoader.h"
+
+#include <QFileInfo>
+#include <QMetaObject>
+#include <QtConcurrent/QtConcurrentRun>
+
+#include "core/Error.h"
+#include "io/DemoGaits.h"
+#include "ui/MotionAnalysis.h"
+
+namespace kinema::ui {
+namespace {
+
+constexpr double kReadShare = 0.75;  // fraction of the progress bar for reading, the rest for poses
+
+std::unique_ptr<DocumentContent> finishContent(io::BvhDocument bvh, const std::atomic<bool>& cancelFlag,
+                                               const std::function<void(double)>& progress,
+                                               const std::shared_ptr<const core::NormSet>& norms) {
+    auto content = std::make_unique<DocumentContent>();
+    content->bvh = std::move(bvh);
+    content->effective = content->bvh.motion;
+    core::ProgressCallback fk = [&](double f) {
+        if (progress) progress(kReadShare + (0.95 - kReadShare) * f);
+        return !cancelFlag.load();
+    };
+    content->poses = core::PoseCache(content->bvh.skeleton, content->effective, fk);
+    if (cancelFlag.load()) throw CancelledError();
+    content->analysis = MotionAnalysis::create(content->bvh.skeleton, content->poses,
+                                               content->effective.frameTimeSeconds(), norms);
+    if (progress) progress(1.0);
+    return content;
+}
+
+}  // namespace
+
+FileLoader::FileLoader(QObject* parent) : QObject(parent) {}
+
+FileLoader::~FileLoader() {
+    cancel();
+    waitForFinished();
+}
+
+LoadOutcome FileLoader::loadNow(const QString& source, const std::atomic<bool>& cancelFlag,
+                                const std::function<void(double)>& progress,
+                                std::shared_ptr<const core::NormSet> norms) {
+    LoadOutcome outcome;
+    try {
+        if (source.startsWith(QStringLiteral("demo:"))) {
+            const std::string name = source.mid(5).toStdString();
+            io::BvhDocument bvh = io::bakeDemoGait(name, 4, 60.0);
+            outcome.content = finishContent(std::move(bvh), cancelFlag, progress, norms);
+            outcome.content->isDemo = true;
+            QString title = QString::fromStdString(name);
+            for (const auto& info : io::demoGaits())
+                if (info.name == name) title = QString::fromStdString(info.title);
+            outcome.content->displayName = QStringLiteral("Demo: %1").arg(title);
+        } else {
+            io::BvhReadOptions options;
+            options.progress = [&](double f) {
+                if (progress) progress(kReadShare * f);
+                return !cancelFlag.load();
+            };
+            io::BvhDocument bvh = io::readBvhFile(source.toStdString(), options);
+            outcome.content = finishContent(std::move(bvh), cancelFlag, progress, norms);
+            outcome.content->path = source;
+            outcome.content->displayName = QFileInfo(source).fileName();
+        }
+    } catch (const CancelledError&) {
+        outcome.content.reset();
+        outcome.cancelled = true;
+    } catch (const std::exception& e) {
+        outcome.content.reset();
+        outcome.error = QString::fromStdString(e.what());
+    }
+    return outcome;
+}
+
+void FileLoader::loadFile(const QString& path) { start(path, false); }
+
+void FileLoader::loadDemo(const QString& name) { start(QStringLiteral("demo:") + name, true); }
+
+void FileLoader::start(const QString& source, bool /*demo*/) {
+    if (m_watcher) {
+        cancel();
+        m_watcher->disconnect(this);
+        m_watcher->waitForFinished();
+        delete m_watcher->result();
+        m_watcher->deleteLater();
+        m_watcher = nullptr;
+    }
+    m_cancel = std::make_shared<std::atomic<bool>>(false);
+    auto cancelFlag = m_cancel;
+    auto lastPercent = std::make_shared<std::atomic<int>>(-1);
+    FileLoader* self = this;  // outlives the job: the destructor waits for it
+    m_watcher = new QFutureWatcher<LoadOutcome*>(this);
+    connect(m_watcher, &QFutureWatcher<LoadOutcome*>::finished, this, &FileLoader::onFinished);
+    auto norms = m_norms;
+    m_watcher->setFuture(QtConcurrent::run([source, cancelFlag, lastPercent, self, norms]() {
+        auto progress = [&](double f) {
+            const int percent = static_cast<int>(f * 100.0);
+            if (percent == lastPercent->exchange(percent)) return;
+            QMetaObject::invokeMethod(self, [self, f] { emit self->progressChanged(f); }, Qt::QueuedConnection);
+        };
+        return new LoadOutcome(loadNow(source, *cancelFlag, progress, norms));
+    }));
+}
+
+void FileLoader::cancel() {
+    if (m_cancel) m_cancel->store(true);
+}
+
+bool FileLoader::isRunning() const { return m_watcher != nullptr; }  // until its result is delivered
+
+void FileLoader::waitForFinished() {
+    if (m_watcher) m_watcher->waitForFinished();
+}
+
+void FileLoader::onFinished() {
+    std::unique_ptr<LoadOutcome> outcome(m_watcher->result());
+    m_watcher->deleteLater();
+    m_watcher = nullptr;
+    if (outcome->content) {
+        m_content = std::move(outcome->content);
+        emit loaded();
+    } else if (outcome->cancelled) {
+        emit cancelled();
+    } else {
+        emit failed(outcome->error);
+    }
+}
+
+}  // namespace kinema::ui

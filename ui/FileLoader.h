@@ -1,0 +1,72 @@
+#pragma once
+// Loads a BVH file (or bakes the demo) off the UI thread: read, forward kinematics of all frames and
+// the analysis, with progress and cancel. Results arrive on the UI thread through signals.
+
+#include <atomic>
+#include <memory>
+
+#include <QFutureWatcher>
+#include <QObject>
+#include <QString>
+
+#include "core/NormSet.h"
+#include "ui/Document.h"
+
+namespace kinema::ui {
+
+/// The outcome of one load job.
+struct LoadOutcome {
+    std::unique_ptr<DocumentContent> content;  ///< set on success
+    QString error;                             ///< the reader's message ("file:line:column: ...")
+    bool cancelled = false;
+};
+
+/// One load at a time; starting a new one cancels the running one.
+class FileLoader : public QObject {
+    Q_OBJECT
+public:
+    explicit FileLoader(QObject* parent = nullptr);
+    ~FileLoader() override;
+
+    /// Starts reading `path` in a worker thread.
+    void loadFile(const QString& path);
+    /// Starts baking the built-in demo `name` ("normal", ...) in a worker thread.
+    void loadDemo(const QString& name);
+    /// Asks the running job to stop; it ends with cancelled().
+    void cancel();
+    /// True from the start of a job until its loaded/failed/cancelled signal was emitted.
+    bool isRunning() const;
+    /// Blocks until the running job ended (tests and shutdown).
+    void waitForFinished();
+
+    /// The work itself, runnable on any thread; never throws. `cancelFlag` stops it when set.
+    /// `path` "demo:NAME" bakes a demo. The analysis compares with `norms` (none when null).
+    static LoadOutcome loadNow(const QString& path, const std::atomic<bool>& cancelFlag,
+                               const std::function<void(double)>& progress = {},
+                               std::shared_ptr<const core::NormSet> norms = nullptr);
+    /// The norm set the analysis of the next loads uses.
+    void setNormSet(std::shared_ptr<const core::NormSet> norms) { m_norms = std::move(norms); }
+
+signals:
+    /// Fraction in [0, 1]; emitted at most about once per percent.
+    void progressChanged(double fraction);
+    /// Success: take the content with takeContent().
+    void loaded();
+    void failed(const QString& message);
+    void cancelled();
+
+public:
+    /// The content of the last successful load (once, after loaded()).
+    std::unique_ptr<DocumentContent> takeContent() { return std::move(m_content); }
+
+private:
+    void start(const QString& source, bool demo);
+    void onFinished();
+
+    QFutureWatcher<LoadOutcome*>* m_watcher = nullptr;
+    std::shared_ptr<std::atomic<bool>> m_cancel;
+    std::unique_ptr<DocumentContent> m_content;
+    std::shared_ptr<const core::NormSet> m_norms;
+};
+
+}  // namespace kinema::ui

@@ -1,0 +1,70 @@
+#pragma once
+// Internal to ui/: the VTK actors of the three body models. Only Scene.cpp and the body model files
+// include this header.
+
+#include <array>
+#include <cstdint>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include <glm/glm.hpp>
+#include <glm/gtc/quaternion.hpp>
+#include <vtkSmartPointer.h>
+
+#include "core/Skeleton.h"
+
+class vtkRenderer;
+class vtkMatrix4x4;
+
+namespace kinema::ui::detail {
+
+/// A drawn bone from joint `from` to its child joint `to`.
+struct Bone {
+    int from = 0;
+    int to = 0;
+};
+
+/// Sizes of the drawn figure in file units, from its standing height.
+struct FigureSizes {
+    double height = 1.0;
+    double jointRadius = 0.02;
+    double boneRadius = 0.012;
+    double floorY = 0.0;
+};
+
+using Rgb = std::array<std::uint8_t, 3>;
+
+/// The bones worth drawing: parent-child pairs apart by more than a tiny fraction of the height in
+/// the pose `positions` (world, file units).
+std::vector<Bone> drawableBones(const core::Skeleton& skeleton, const glm::dvec3* positions, double height);
+
+/// A matrix that flattens geometry onto the floor plane y = floorY (the shadow of a light overhead).
+vtkSmartPointer<vtkMatrix4x4> shadowMatrix(double floorY);
+
+/// One body model's actors (and their shadow).
+class BodyActors {
+public:
+    virtual ~BodyActors() = default;
+    virtual void addTo(vtkRenderer* renderer) = 0;
+    virtual void removeFrom(vtkRenderer* renderer) = 0;
+    virtual void setVisible(bool visible, bool shadow) = 0;
+    /// World positions (file units) and world rotations of every joint.
+    virtual void update(const glm::dvec3* positions, const glm::dquat* rotations) = 0;
+    /// One colour per joint; a bone takes the colour of the joint it starts at (whose rotation moves it).
+    virtual void setColours(const std::vector<Rgb>& jointColours) = 0;
+    /// Attaches a user's part to the segment starting at `joint` (mesh model only). Throws kinema::Error.
+    virtual void loadPart(int /*joint*/, const std::string& /*path*/) {}
+};
+
+std::unique_ptr<BodyActors> makeLineBody(const core::Skeleton& skeleton, std::vector<Bone> bones,
+                                         const FigureSizes& sizes);
+std::unique_ptr<BodyActors> makeSurfaceBody(const core::Skeleton& skeleton, std::vector<Bone> bones,
+                                            const FigureSizes& sizes);
+/// The segmented mannequin: one generated part per bone, in the parent joint's frame, shaped after the
+/// pose (positions, rotations: world) of the first frame.
+std::unique_ptr<BodyActors> makeMeshBody(const core::Skeleton& skeleton, std::vector<Bone> bones,
+                                         const FigureSizes& sizes, const glm::dvec3* positions0,
+                                         const glm::dquat* rotations0);
+
+}  // namespace kinema::ui::detail
