@@ -106,6 +106,32 @@ double clinicalSign(ClinicalJoint joint, Side side, int slot) {
     return (side == Side::Left && slot > 0) ? -s : s;
 }
 
+// Of the two equivalent Cardan triples of one orientation, (a, b, c) and (a + 180, 180 - b, c + 180), the
+// one nearer the anatomical neutral (smaller |a| + |b| + |c|, each in (-180, 180]): arms hanging read small
+// angles, an arm raised sideways past 90 degrees reads abduction > 90 rather than a half-turn of flexion
+// and rotation. The branch of the previous frame is kept unless the other is nearer by kBranchHysteresisDeg
+// (no flicker near the lock); on the same branch flexion and rotation are unwrapped (+-360) to follow the
+// previous frame.
+constexpr double kBranchHysteresisDeg = 10.0;
+
+glm::dvec3 chooseCardanTriple(const glm::dvec3& principal, const double* previous, ClinicalJoint joint, Side side) {
+    auto wrap = [](double v) { return nearestEquivalent(v, 0.0); };
+    const glm::dvec3 a(wrap(principal[0]), principal[1], wrap(principal[2]));
+    const glm::dvec3 b(wrap(principal[0] + 180.0), wrap(180.0 - principal[1]), wrap(principal[2] + 180.0));
+    auto cost = [](const glm::dvec3& v) { return std::abs(v[0]) + std::abs(v[1]) + std::abs(v[2]); };
+    double costA = cost(a), costB = cost(b);
+    if (!previous) return costA <= costB ? a : b;
+    glm::dvec3 prev;
+    for (int k = 0; k < 3; ++k) prev[k] = clinicalSign(joint, side, k) * previous[k];
+    const bool prevOnB = std::abs(prev[1]) > 90.0;
+    (prevOnB ? costB : costA) -= kBranchHysteresisDeg;
+    const bool takeB = costB < costA;
+    glm::dvec3 chosen = takeB ? b : a;
+    if (takeB == prevOnB)
+        for (int k = 0; k < 3; k += 2) chosen[k] = nearestEquivalent(chosen[k], prev[k]);
+    return chosen;
+}
+
 unsigned computeClinicalAngles(const SegmentCalibration& cal, const glm::dquat* world, const double* previous,
                                double* out) {
     unsigned lockMask = 0;
@@ -124,30 +150,8 @@ unsigned computeClinicalAngles(const SegmentCalibration& cal, const glm::dquat* 
             bool nearLock = false;
             const glm::dvec3 cardan = cardanZXY(rel, nearLock) * kRadToDeg;
             if (nearLock) lockMask |= 1u << pairIndex(joint, side);
-            glm::dvec3 chosen = cardan;
-            if (previous && !std::isnan(previous[col])) {
-                // Of the two equivalent Cardan triples, the one nearest to the previous frame (each angle
-                // also +-360): continuous through |frontal| = 90 (e.g. shoulder abduction past 90 degrees).
-                glm::dvec3 prev;
-                for (int k = 0; k < 3; ++k) prev[k] = clinicalSign(joint, side, k) * previous[col + k];
-                glm::dvec3 a = cardan;
-                if (!nearLock && std::abs(cardan[1]) < 45.0 && std::abs(prev[1]) < 45.0) {
-                    // Far from the lock the other triple (|frontal| > 90) cannot be nearer: skip it.
-                    for (int k = 0; k < 3; ++k) a[k] = nearestEquivalent(a[k], prev[k]);
-                    for (int k = 0; k < 3; ++k) out[col + k] = clinicalSign(joint, side, k) * a[k];
-                    continue;
-                }
-                glm::dvec3 b(cardan[0] + 180.0, 180.0 - cardan[1], cardan[2] + 180.0);
-                // Near gimbal lock flexion and rotation swing fast in opposite senses: keep them in
-                // (-180, 180] there instead of following them round (which would pile up turns).
-                for (int k = 0; k < 3; ++k) {
-                    const double ref = nearLock ? 0.0 : prev[k];
-                    a[k] = nearestEquivalent(a[k], ref), b[k] = nearestEquivalent(b[k], ref);
-                }
-                if (nearLock) b[1] = nearestEquivalent(b[1], prev[1]);
-                const glm::dvec3 da = a - prev, db = b - prev;
-                chosen = glm::dot(da, da) <= glm::dot(db, db) ? a : b;
-            }
+            const glm::dvec3 chosen = chooseCardanTriple(cardan, previous && !std::isnan(previous[col]) ? &previous[col] : nullptr,
+                                                         joint, side);
             for (int k = 0; k < 3; ++k) out[col + k] = clinicalSign(joint, side, k) * chosen[k];
         }
     return lockMask;

@@ -362,3 +362,23 @@ TEST(ClinicalAngles, SegmentTableMatchesProximalAndDistalSegments) {
         for (Side side : kBothSides)
             EXPECT_NEAR(a[static_cast<std::size_t>(angleColumn(j, side, 0))], v += 3, 1e-9) << toString(j);
 }
+
+// Regression: an arm raised sideways past 90 degrees read as a half-turn of flexion and rotation
+// (flexion 160, abduction 80, rotation 140 instead of -20, 100, -40), and the series stayed on that branch
+// after the arm came down (CMU 131_01's right shoulder read -224 degrees flexion).
+TEST(ClinicalAngles, ArmRaisedPastNinetyReadsAbductionAndComesBackDown) {
+    const Skeleton s = makeBody(RotationOrder::ZXY, 0);
+    const SegmentCalibration cal = calibrateSegments(s, findJointRoles(s));
+    constexpr std::size_t kFrames = 31;
+    Motion m(kFrames, static_cast<std::size_t>(s.channelCount()), 0.01);
+    auto wanted = [](std::size_t f) { return glm::dvec3(-20.0, 100.0 - 3.0 * static_cast<double>(f), -40.0); };
+    for (std::size_t f = 0; f < kFrames; ++f)
+        for (Side side : {Side::Left, Side::Right})
+            setClinicalAngles(s, cal, m.frame(f), ClinicalJoint::Shoulder, side, wanted(f));
+    const ClinicalAngleSeries series = computeClinicalAngleSeries(cal, PoseCache(s, m), m.frameTimeSeconds());
+    for (std::size_t f = 0; f < kFrames; ++f)
+        for (Side side : {Side::Left, Side::Right})
+            for (int k = 0; k < 3; ++k)
+                EXPECT_NEAR(series.value(f, angleColumn(ClinicalJoint::Shoulder, side, k)), wanted(f)[k], 1e-6)
+                    << "frame " << f << " slot " << k;
+}
