@@ -387,8 +387,25 @@ FitResult fitCurve(const std::vector<double>& times, const std::vector<double>& 
                 pick = i;
             }
         });
-        if (pick == samples.size() || pickErr <= options.toleranceDeg) break;
+        if (pick == samples.size() || pickErr <= options.toleranceDeg) {
+            // The worst sample sits on a key whose value the least squares moved away from it: give the
+            // solver a key on the neighbouring sample, so that segment can bend back to the data.
+            pick = samples.size();
+            for (std::size_t c : {worst + 1, worst - 1}) {
+                if (c >= samples.size()) continue;
+                const bool onKey = std::any_of(keys.begin(), keys.end(), [&](const FitKey& k) {
+                    return std::abs(k.x - samples[c].x) < kKeyGap;
+                });
+                if (!onKey) {
+                    pick = c;
+                    break;
+                }
+            }
+            if (pick == samples.size()) break;
+        }
+        const std::size_t before = keys.size();
         addKey(keys, {samples[pick].x, samples[pick].y, 0.0, false, false, false});
+        if (keys.size() == before) break;
         problem.solve(keys);
         err = problem.maxError(keys, &worst);
     }

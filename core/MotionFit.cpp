@@ -49,16 +49,7 @@ CurveSet fitClinicalAngles(const ClinicalAngleSeries& series, const MotionFitOpt
             finite = finite && std::isfinite(values[i]);
         }
         if (!finite) continue;
-        // fitCurve can stop above its tolerance when the worst sample sits on a key whose value the least
-        // squares moved (it never inserts a second key there): refit with a tighter target until it holds.
         FitResult r = fitCurve(times, values, base, fit);
-        FitOptions tighter = fit;
-        tighter.extremaThresholdDeg = options.toleranceDeg;
-        for (int attempt = 0; attempt < 8 && r.statistics.maxErrorDeg > options.toleranceDeg; ++attempt) {
-            tighter.toleranceDeg *= 0.8;
-            FitResult retry = fitCurve(times, values, base, tighter);
-            if (retry.statistics.maxErrorDeg < r.statistics.maxErrorDeg) r = std::move(retry);
-        }
         CurveEntry e;
         e.joint = std::string(toString(d.joint));
         e.side = std::string(toString(d.side));
