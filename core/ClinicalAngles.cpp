@@ -152,7 +152,11 @@ unsigned computeClinicalAngles(const SegmentCalibration& cal, const glm::dquat* 
             if (nearLock) lockMask |= 1u << pairIndex(joint, side);
             const glm::dvec3 chosen = chooseCardanTriple(cardan, previous && !std::isnan(previous[col]) ? &previous[col] : nullptr,
                                                          joint, side);
-            for (int k = 0; k < 3; ++k) out[col + k] = clinicalSign(joint, side, k) * chosen[k];
+            // Rounding noise below 1e-9 degrees reads as an exact 0 (tables print "0.0", not "-0.0").
+            for (int k = 0; k < 3; ++k) {
+                const double v = clinicalSign(joint, side, k) * chosen[k];
+                out[col + k] = std::abs(v) < 1e-9 ? 0.0 : v;
+            }
         }
     return lockMask;
 }

@@ -118,3 +118,17 @@ TEST(FrameSelection, ListsRangesAndNegativeRows) {
 }
 
 }  // namespace
+
+namespace {
+
+// Regression: rounding noise (-1e-15) in zero angles printed as "-0.0" in the table of the demo.
+TEST(FoundationCli, AnalyzeTablePrintsNoNegativeZero) {
+    const auto out = (kinema::test::scratchDir("FoundationCliNegativeZero") / "normal.bvh").string();
+    ASSERT_EQ(run({"demo", "normal", "-o", out}).code, 0);
+    const CliRun r = run({"analyze", out, "--norms", "aaos"});
+    ASSERT_EQ(r.code, 0) << r.err;
+    EXPECT_NE(r.out.find(" 0.0 "), std::string::npos) << r.out;
+    EXPECT_EQ(r.out.find("-0.0 "), std::string::npos) << r.out;
+}
+
+}  // namespace
