@@ -6,6 +6,8 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 bash tools/install-deps.sh
 export CCACHE_DIR=${CCACHE_DIR:-$HOME/.cache/kinema-ccache}
+# Paths relative to the clone, so a fresh clone in another folder reuses the cache.
+export CCACHE_BASEDIR=$PWD CCACHE_NOHASHDIR=1
 bash tools/build.sh default kinema
 kinema=build/default/app/kinema
 if [ -n "${DISPLAY:-}${WAYLAND_DISPLAY:-}" ]; then

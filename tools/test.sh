@@ -5,6 +5,8 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 bash tools/install-deps.sh
 export CCACHE_DIR=${CCACHE_DIR:-$HOME/.cache/kinema-ccache}
+# Paths relative to the clone, so a fresh clone in another folder reuses the cache.
+export CCACHE_BASEDIR=$PWD CCACHE_NOHASHDIR=1
 export CCACHE_MAXSIZE=${CCACHE_MAXSIZE:-5G}
 
 echo "== build (preset default)"
