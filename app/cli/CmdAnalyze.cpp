@@ -7,6 +7,7 @@
 #include <memory>
 #include <nlohmann/json.hpp>
 
+#include "app/cli/AngleInput.h"
 #include "app/cli/Cli.h"
 #include "core/DeviationAnalysis.h"
 #include "core/Error.h"
@@ -14,16 +15,6 @@
 #include "io/NormSetFile.h"
 
 namespace kinema::cli {
-namespace detail {
-struct AngleInput {
-    io::BvhDocument doc;
-    core::SegmentCalibration calibration;
-    core::ClinicalAngleSeries series;
-};
-AngleInput loadAngleInput(const std::string& file, const std::string& mapping, long referenceFrame,
-                          std::ostream& err);
-}  // namespace detail
-
 namespace {
 
 using Json = nlohmann::ordered_json;

@@ -7,6 +7,7 @@
 #include <memory>
 #include <nlohmann/json.hpp>
 
+#include "app/cli/AngleInput.h"
 #include "app/cli/Cli.h"
 #include "core/ClinicalAngles.h"
 #include "core/Error.h"
@@ -15,13 +16,6 @@
 
 namespace kinema::cli {
 namespace detail {
-
-/// A BVH file with its roles, calibration and clinical angles (shared by `angles` and `analyze`).
-struct AngleInput {
-    io::BvhDocument doc;
-    core::SegmentCalibration calibration;
-    core::ClinicalAngleSeries series;
-};
 
 AngleInput loadAngleInput(const std::string& file, const std::string& mapping, long referenceFrame,
                           std::ostream& err) {

@@ -3,6 +3,8 @@
 
 #include <gtest/gtest.h>
 
+#include "support/SmallBvh.h"
+
 #include <string>
 
 #include "core/Error.h"
@@ -11,28 +13,7 @@
 namespace kinema::io {
 namespace {
 
-// Line numbers: 1 HIERARCHY ... 5 root CHANNELS, 9 LeftKnee CHANNELS, 17 Frames, 18 Frame Time, 19-20 rows.
-const std::string kBase =
-    "HIERARCHY\n"
-    "ROOT Hips\n"
-    "{\n"
-    "  OFFSET 1 2 3\n"
-    "  CHANNELS 6 Xposition Yposition Zposition Zrotation Xrotation Yrotation\n"
-    "  JOINT LeftKnee\n"
-    "  {\n"
-    "    OFFSET 0 -10 0\n"
-    "    CHANNELS 3 Zrotation Xrotation Yrotation\n"
-    "    End Site\n"
-    "    {\n"
-    "      OFFSET 0 -5 0\n"
-    "    }\n"
-    "  }\n"
-    "}\n"
-    "MOTION\n"
-    "Frames: 2\n"
-    "Frame Time: 0.01\n"
-    "1 2 3 4 5 6 7 8 9\n"
-    "10 11 12 13 14 15 16 17 18\n";
+const std::string& kBase = kinema::test::kSmallBvh;
 
 std::string replaced(const std::string& from, const std::string& to, std::string s = kBase) {
     const std::size_t at = s.find(from);

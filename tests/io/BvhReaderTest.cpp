@@ -3,6 +3,8 @@
 
 #include <gtest/gtest.h>
 
+#include "support/SmallBvh.h"
+
 #include <clocale>
 #include <cmath>
 #include <fstream>
@@ -17,28 +19,7 @@ namespace {
 
 using core::Channel;
 
-// Two joints and an End Site, 9 channels, two rows: values 1..9 and 10..18.
-const std::string kBase =
-    "HIERARCHY\n"
-    "ROOT Hips\n"
-    "{\n"
-    "  OFFSET 1 2 3\n"
-    "  CHANNELS 6 Xposition Yposition Zposition Zrotation Xrotation Yrotation\n"
-    "  JOINT LeftKnee\n"
-    "  {\n"
-    "    OFFSET 0 -10 0\n"
-    "    CHANNELS 3 Zrotation Xrotation Yrotation\n"
-    "    End Site\n"
-    "    {\n"
-    "      OFFSET 0 -5 0\n"
-    "    }\n"
-    "  }\n"
-    "}\n"
-    "MOTION\n"
-    "Frames: 2\n"
-    "Frame Time: 0.01\n"
-    "1 2 3 4 5 6 7 8 9\n"
-    "10 11 12 13 14 15 16 17 18\n";
+const std::string& kBase = kinema::test::kSmallBvh;
 
 std::string replaceAll(std::string s, const std::string& from, const std::string& to) {
     for (std::size_t at = s.find(from); at != std::string::npos; at = s.find(from, at + to.size()))
