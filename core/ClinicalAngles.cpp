@@ -114,7 +114,18 @@ double clinicalSign(ClinicalJoint joint, Side side, int slot) {
 // previous frame.
 constexpr double kBranchHysteresisDeg = 10.0;
 
-glm::dvec3 chooseCardanTriple(const glm::dvec3& principal, const double* previous, ClinicalJoint joint, Side side) {
+glm::dvec3 chooseCardanTriple(const glm::dvec3& principal, const double* previous, ClinicalJoint joint,
+                              Side side) {
+    // Fast path (nearly every frame of a walk): with |b| < 45 and |a|, |c| <= 90 the principal triple costs
+    // at most 225, the other at least 315 (less the hysteresis, 305): the principal one wins, whatever the
+    // previous branch was.
+    if (std::abs(principal[1]) < 45.0 && std::abs(principal[0]) <= 90.0 && std::abs(principal[2]) <= 90.0) {
+        glm::dvec3 chosen = principal;
+        if (previous && std::abs(clinicalSign(joint, side, 1) * previous[1]) <= 90.0)
+            for (int k = 0; k < 3; k += 2)
+                chosen[k] = nearestEquivalent(chosen[k], clinicalSign(joint, side, k) * previous[k]);
+        return chosen;
+    }
     auto wrap = [](double v) { return nearestEquivalent(v, 0.0); };
     const glm::dvec3 a(wrap(principal[0]), principal[1], wrap(principal[2]));
     const glm::dvec3 b(wrap(principal[0] + 180.0), wrap(180.0 - principal[1]), wrap(principal[2] + 180.0));
@@ -135,6 +146,12 @@ glm::dvec3 chooseCardanTriple(const glm::dvec3& principal, const double* previou
 unsigned computeClinicalAngles(const SegmentCalibration& cal, const glm::dquat* world, const double* previous,
                                double* out) {
     unsigned lockMask = 0;
+    // World anatomical frame of each segment, once (the thigh is distal at the hip, proximal at the knee).
+    std::array<glm::dquat, kSegmentCount> anatomical;
+    for (std::size_t k = 0; k < anatomical.size(); ++k) {
+        const SegmentFrame& seg = cal.segments[k];
+        if (seg.joint >= 0) anatomical[k] = world[seg.joint] * seg.anatomical;
+    }
     for (ClinicalJoint joint : kAllClinicalJoints)
         for (Side side : kBothSides) {
             const int col = angleColumn(joint, side, 0);
@@ -143,15 +160,12 @@ unsigned computeClinicalAngles(const SegmentCalibration& cal, const glm::dquat* 
                 continue;
             }
             const auto& pd = kSegmentsOf[pairIndex(joint, side)];
-            const SegmentFrame& p = cal.segments[pd[0]];
-            const SegmentFrame& d = cal.segments[pd[1]];
-            const glm::dquat rel =
-                glm::conjugate(world[p.joint] * p.anatomical) * (world[d.joint] * d.anatomical);
+            const glm::dquat rel = glm::conjugate(anatomical[pd[0]]) * anatomical[pd[1]];
             bool nearLock = false;
             const glm::dvec3 cardan = cardanZXY(rel, nearLock) * kRadToDeg;
             if (nearLock) lockMask |= 1u << pairIndex(joint, side);
-            const glm::dvec3 chosen = chooseCardanTriple(cardan, previous && !std::isnan(previous[col]) ? &previous[col] : nullptr,
-                                                         joint, side);
+            const glm::dvec3 chosen = chooseCardanTriple(
+                cardan, previous && !std::isnan(previous[col]) ? &previous[col] : nullptr, joint, side);
             // Rounding noise below 1e-9 degrees reads as an exact 0 (tables print "0.0", not "-0.0").
             for (int k = 0; k < 3; ++k) {
                 const double v = clinicalSign(joint, side, k) * chosen[k];
