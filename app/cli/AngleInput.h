@@ -5,6 +5,7 @@
 #include <string>
 
 #include "core/ClinicalAngles.h"
+#include "core/ForwardKinematics.h"
 #include "io/Bvh.h"
 
 namespace kinema::cli::detail {
@@ -13,6 +14,7 @@ namespace kinema::cli::detail {
 struct AngleInput {
     io::BvhDocument doc;
     core::SegmentCalibration calibration;
+    core::PoseCache poses;  ///< world transforms of every frame
     core::ClinicalAngleSeries series;
 };
 

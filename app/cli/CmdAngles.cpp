@@ -1,4 +1,5 @@
-// kinema angles FILE [--joints hip,knee] [--format csv|json] [--mapping FILE] [--reference-frame N] [--raw]:
+// kinema angles FILE [--joints hip,knee] [--format csv|json] [--mapping FILE] [--reference-frame N] [--raw]
+// [--shoulder-isb]:
 // per-frame clinical joint angles (docs/angles.md, docs/file-formats.md).
 
 #include <CLI/CLI.hpp>
@@ -6,11 +7,13 @@
 #include <cmath>
 #include <memory>
 #include <nlohmann/json.hpp>
+#include <tuple>
 
 #include "app/cli/AngleInput.h"
 #include "app/cli/Cli.h"
 #include "core/ClinicalAngles.h"
 #include "core/Error.h"
+#include "core/ShoulderIsb.h"
 #include "io/Bvh.h"
 #include "io/JointMappingFile.h"
 
@@ -36,15 +39,16 @@ AngleInput loadAngleInput(const std::string& file, const std::string& mapping, l
         in.calibration = core::calibrateSegments(s, roles);
     }
     for (const std::string& msg : in.calibration.messages) err << "warning: " << msg << "\n";
-    const core::PoseCache cache(s, m);
-    in.series = core::computeClinicalAngleSeries(in.calibration, cache, m.frameTimeSeconds());
+    in.poses = core::PoseCache(s, m);
+    in.series = core::computeClinicalAngleSeries(in.calibration, in.poses, m.frameTimeSeconds());
     for (core::ClinicalJoint j : core::kAllClinicalJoints)
         for (core::Side side : core::kBothSides)
             if (const std::size_t n = in.series.singularFrames(j, side))
                 err << "warning: " << core::toString(j) << " " << core::toString(side) << ": " << n
                     << " frames within " << core::kSingularityMarginDeg
                     << " deg of the Z-X-Y gimbal lock (abduction near +-90): flexion and rotation are "
-                       "unreliable there\n";
+                       "unreliable there (kinema angles --shoulder-isb gives the ISB Y-X-Y shoulder "
+                       "angles)\n";
     return in;
 }
 
@@ -59,7 +63,7 @@ void addAnglesCommand(CLI::App& app, Commands& commands) {
     struct Options {
         std::string file, joints, format = "csv", mapping;
         long referenceFrame = -1;
-        bool raw = false;
+        bool raw = false, shoulderIsb = false;
     };
     auto o = std::make_shared<Options>();
     CLI::App* sub = app.add_subcommand("angles", "Clinical joint angles per frame (degrees; docs/angles.md)");
@@ -72,6 +76,9 @@ void addAnglesCommand(CLI::App& app, Commands& commands) {
     sub->add_option("--reference-frame", o->referenceFrame,
                     "Frame (0-based) taken as zero instead of the rest pose");
     sub->add_flag("--raw", o->raw, "Also print the raw BVH rotation channels of the joints used");
+    sub->add_flag("--shoulder-isb", o->shoulderIsb,
+                  "Also print the ISB Y-X-Y shoulder angles (plane of elevation, elevation, axial rotation), "
+                  "free of the Z-X-Y lock at 90 deg abduction");
     commands.actions.emplace_back(sub, [o](std::ostream& out, std::ostream& err) {
         const detail::AngleInput in = detail::loadAngleInput(o->file, o->mapping, o->referenceFrame, err);
         std::vector<bool> wanted(core::kClinicalJointCount, o->joints.empty());
@@ -111,10 +118,25 @@ void addAnglesCommand(CLI::App& app, Commands& commands) {
                 }
         const core::Motion& m = in.doc.motion;
         const std::size_t frames = in.series.frameCount();
+        // ISB shoulder columns: (name, side, slot), computed per frame from the pose cache.
+        std::vector<std::tuple<std::string, core::Side, int>> isbColumns;
+        if (o->shoulderIsb && wanted[static_cast<std::size_t>(core::ClinicalJoint::Shoulder)])
+            for (core::Side side : core::kBothSides)
+                if (in.series.available(core::ClinicalJoint::Shoulder, side)) {
+                    const std::string prefix = "shoulder_" + std::string(core::toString(side)) + "_";
+                    int slot = 0;
+                    for (const char* dof : {"plane_of_elevation", "elevation", "isb_axial_rotation"})
+                        isbColumns.emplace_back(prefix + dof, side, slot++);
+                }
+        auto isbValue = [&](std::size_t f, const std::tuple<std::string, core::Side, int>& c) {
+            return core::isbShoulderAngles(in.calibration, in.poses.rotations(f),
+                                           std::get<1>(c))[std::get<2>(c)];
+        };
         if (o->format == "csv") {
             std::string text = "frame,time_s";
             for (int c : columns) text += "," + core::columnName(core::dofOfColumn(c));
             for (const auto& rc : rawColumns) text += "," + rc.first;
+            for (const auto& ic : isbColumns) text += "," + std::get<0>(ic);
             text += "\n";
             for (std::size_t f = 0; f < frames; ++f) {
                 text += std::to_string(f);
@@ -127,6 +149,10 @@ void addAnglesCommand(CLI::App& app, Commands& commands) {
                 for (const auto& rc : rawColumns) {
                     text += ',';
                     detail::appendNumber(text, m.value(f, static_cast<std::size_t>(rc.second)));
+                }
+                for (const auto& ic : isbColumns) {
+                    text += ',';
+                    detail::appendNumber(text, isbValue(f, ic));
                 }
                 text += '\n';
                 if (text.size() > (1u << 16)) {
@@ -157,6 +183,15 @@ void addAnglesCommand(CLI::App& app, Commands& commands) {
             std::vector<double> v(frames);
             for (std::size_t f = 0; f < frames; ++f) v[f] = in.series.value(f, c);
             angles[core::columnName(core::dofOfColumn(c))] = std::move(v);
+        }
+        if (!isbColumns.empty()) {
+            nlohmann::ordered_json isb = nlohmann::ordered_json::object();
+            for (const auto& ic : isbColumns) {
+                std::vector<double> v(frames);
+                for (std::size_t f = 0; f < frames; ++f) v[f] = isbValue(f, ic);
+                isb[std::get<0>(ic)] = std::move(v);
+            }
+            angles.update(isb);
         }
         j["angles"] = std::move(angles);
         if (!rawColumns.empty()) {

@@ -132,3 +132,18 @@ TEST(FoundationCli, AnalyzeTablePrintsNoNegativeZero) {
 }
 
 }  // namespace
+
+namespace {
+
+TEST(FoundationCli, AnglesOffersTheIsbShoulderSequence) {
+    const CliRun r = run({"angles", realFile("cmu_cgspeed_131_01_startwalkstop.bvh"), "--joints", "shoulder",
+                          "--shoulder-isb"});
+    ASSERT_EQ(r.code, 0) << r.err;
+    const std::string header = r.out.substr(0, r.out.find('\n'));
+    for (const char* column : {"shoulder_left_plane_of_elevation", "shoulder_right_elevation",
+                               "shoulder_right_isb_axial_rotation", "shoulder_left_flexion"})
+        EXPECT_NE(header.find(column), std::string::npos) << column << " in " << header;
+    EXPECT_NE(r.err.find("--shoulder-isb"), std::string::npos) << "the lock warning points at the option";
+}
+
+}  // namespace
