@@ -48,7 +48,7 @@ inline glm::dvec3 cardanZXY(const glm::dquat& q, bool& nearLock) {
     const double sb = std::clamp(r21, -1.0, 1.0);
     const double cb = std::sqrt(r01 * r01 + r11 * r11);
     nearLock = std::abs(sb) > kCosSingularityMargin;
-    if (cb > 1e-12) return {std::atan2(-r01, r11), std::atan2(sb, cb), std::atan2(-r20, r22)};
+    if (cb > 1e-12) return {std::atan2(-r01, r11), std::asin(sb), std::atan2(-r20, r22)};
     const double r10 = 2.0 * (x * y + w * z), r00 = 1.0 - 2.0 * (y * y + z * z);
     return {std::atan2(r10, r00), std::asin(sb), 0.0};
 }
