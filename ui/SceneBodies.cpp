@@ -46,8 +46,7 @@ namespace {
 
 void styleShadow(vtkActor* actor, double floorY) {
     actor->SetUserMatrix(shadowMatrix(floorY + 1e-4));
-    actor->GetProperty()->SetColor(0.15, 0.15, 0.18);
-    actor->GetProperty()->SetOpacity(0.28);
+    actor->GetProperty()->SetColor(kShadowColour[0], kShadowColour[1], kShadowColour[2]);
     actor->GetProperty()->LightingOff();
     actor->PickableOff();
 }

@@ -41,6 +41,9 @@ std::vector<Bone> drawableBones(const core::Skeleton& skeleton, const glm::dvec3
 
 /// A matrix that flattens geometry onto the floor plane y = floorY (the shadow of a light overhead).
 vtkSmartPointer<vtkMatrix4x4> shadowMatrix(double floorY);
+/// Colour of the figure's shadow on the floor. Opaque on purpose: a translucent shadow sends every frame
+/// through VTK's translucent pass, which cost 12 ms of the 17 ms of a frame on llvmpipe (RenderBench).
+inline constexpr double kShadowColour[3] = {0.62, 0.64, 0.68};
 
 /// One body model's actors (and their shadow).
 class BodyActors {

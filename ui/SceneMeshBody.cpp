@@ -244,8 +244,7 @@ private:
         p.shadow = vtkSmartPointer<vtkActor>::New();
         p.shadow->SetMapper(mapper);
         p.shadow->SetUserMatrix(vtkSmartPointer<vtkMatrix4x4>::New());
-        p.shadow->GetProperty()->SetColor(0.15, 0.15, 0.18);
-        p.shadow->GetProperty()->SetOpacity(0.28);
+        p.shadow->GetProperty()->SetColor(kShadowColour[0], kShadowColour[1], kShadowColour[2]);
         p.shadow->GetProperty()->LightingOff();
         p.shadow->PickableOff();
         m_parts.push_back(p);
