@@ -7,6 +7,7 @@
 #include <vtkActor.h>
 #include <vtkCamera.h>
 #include <vtkCellArray.h>
+#include <vtkImageData.h>
 #include <vtkNew.h>
 #include <vtkPoints.h>
 #include <vtkPolyData.h>
@@ -19,7 +20,6 @@
 #include <vtkTextProperty.h>
 #include <vtkUnsignedCharArray.h>
 #include <vtkWindowToImageFilter.h>
-#include <vtkImageData.h>
 
 #include "core/Error.h"
 #include "core/SkeletonMetrics.h"
@@ -41,6 +41,9 @@ struct Scene::Impl {
     std::vector<detail::Bone> bones;
     detail::FigureSizes sizes;
     core::Bounds motionBounds;
+    /// Horizontal unit direction the figure walks in (root's first to last frame), or +Z when it stays put:
+    /// Front looks at the figure against it and Side looks across it (a true sagittal view of a walk).
+    glm::dvec3 walkDirection{0.0, 0.0, 1.0};
     std::array<std::unique_ptr<BodyActors>, 3> bodies;
     BodyModel model = BodyModel::Surfaces;
 
@@ -112,9 +115,15 @@ BodyActors& Scene::Impl::body(BodyModel m) {
         const glm::dvec3* p0 = poses->positions(0);
         const glm::dquat* r0 = poses->rotations(0);
         switch (m) {
-            case BodyModel::Lines: slot = detail::makeLineBody(skeleton, bones, sizes); break;
-            case BodyModel::Surfaces: slot = detail::makeSurfaceBody(skeleton, bones, sizes); break;
-            case BodyModel::Mesh: slot = detail::makeMeshBody(skeleton, bones, sizes, p0, r0); break;
+            case BodyModel::Lines:
+                slot = detail::makeLineBody(skeleton, bones, sizes);
+                break;
+            case BodyModel::Surfaces:
+                slot = detail::makeSurfaceBody(skeleton, bones, sizes);
+                break;
+            case BodyModel::Mesh:
+                slot = detail::makeMeshBody(skeleton, bones, sizes, p0, r0);
+                break;
         }
         slot->addTo(renderer);
         slot->setVisible(false, false);
@@ -237,9 +246,11 @@ void Scene::Impl::placeCamera() {
     const glm::dvec3 centre = 0.5 * (b.min + b.max);
     double radius = 0.5 * b.extent();
     radius = std::max(radius, 0.55 * sizes.height);
-    glm::dvec3 dir(0.0, 0.12, 1.0);
+    const glm::dvec3 along = walkDirection;               // horizontal, unit
+    const glm::dvec3 across(along.z, 0.0, -along.x);      // horizontal, perpendicular
+    glm::dvec3 dir = along + glm::dvec3(0.0, 0.12, 0.0);  // in front of the figure, looking back at it
     glm::dvec3 up(0.0, 1.0, 0.0);
-    if (preset == CameraPreset::Side) dir = glm::dvec3(1.0, 0.12, 0.0);
+    if (preset == CameraPreset::Side) dir = across + glm::dvec3(0.0, 0.12, 0.0);
     if (preset == CameraPreset::Top) {
         dir = glm::dvec3(0.0, 1.0, 0.0);
         up = glm::dvec3(0.0, 0.0, -1.0);
@@ -301,6 +312,12 @@ void Scene::setSkeleton(const core::Skeleton& skeleton, const core::PoseCache& p
     // A motion that travels (walking) is followed; one that stays in place is framed whole.
     const glm::dvec3 travel = d.motionBounds.max - d.motionBounds.min;
     d.follow = std::max(travel.x, travel.z) > 1.5 * height;
+    {
+        const std::size_t last = poses.frameCount() ? poses.frameCount() - 1 : 0;
+        glm::dvec3 walk = poses.position(last, 0) - poses.position(0, 0);
+        walk.y = 0.0;
+        d.walkDirection = glm::length(walk) > 0.5 * height ? glm::normalize(walk) : glm::dvec3(0.0, 0.0, 1.0);
+    }
     d.buildGrid();
     d.grid->VisibilityOn();
     d.body(d.model).setVisible(true, d.shadow);
@@ -316,7 +333,9 @@ void Scene::showFrame(int frame) {
     d.updateFrameGeometry();
 }
 
-int Scene::currentFrame() const { return m_impl->frame; }
+int Scene::currentFrame() const {
+    return m_impl->frame;
+}
 
 void Scene::setBodyModel(BodyModel model) {
     Impl& d = *m_impl;
@@ -329,30 +348,40 @@ void Scene::setBodyModel(BodyModel model) {
     d.updateFrameGeometry();
 }
 
-BodyModel Scene::bodyModel() const { return m_impl->model; }
+BodyModel Scene::bodyModel() const {
+    return m_impl->model;
+}
 
 void Scene::setCameraPreset(CameraPreset preset) {
     m_impl->preset = preset;
     m_impl->placeCamera();
 }
 
-CameraPreset Scene::cameraPreset() const { return m_impl->preset; }
+CameraPreset Scene::cameraPreset() const {
+    return m_impl->preset;
+}
 
 void Scene::setFollowRoot(bool follow) {
     m_impl->follow = follow;
     m_impl->placeCamera();
 }
 
-bool Scene::followRoot() const { return m_impl->follow; }
+bool Scene::followRoot() const {
+    return m_impl->follow;
+}
 
-void Scene::resetCamera() { m_impl->placeCamera(); }
+void Scene::resetCamera() {
+    m_impl->placeCamera();
+}
 
 void Scene::setSelectedJoint(int joint) {
     m_impl->selected = joint;
     m_impl->updateFrameGeometry();
 }
 
-int Scene::selectedJoint() const { return m_impl->selected; }
+int Scene::selectedJoint() const {
+    return m_impl->selected;
+}
 
 void Scene::setJointStates(const std::vector<JointState>& states) {
     if (states == m_impl->states) return;
@@ -376,7 +405,9 @@ void Scene::setShadowVisible(bool visible) {
     if (m_impl->poses) m_impl->body(m_impl->model).setVisible(true, visible);
 }
 
-void Scene::setGridVisible(bool visible) { m_impl->grid->SetVisibility(visible && m_impl->poses); }
+void Scene::setGridVisible(bool visible) {
+    m_impl->grid->SetVisibility(visible && m_impl->poses);
+}
 
 void Scene::loadMeshPart(int joint, const std::string& path) {
     Impl& d = *m_impl;
@@ -461,7 +492,9 @@ QImage Scene::renderOffscreen(int width, int height) {
     return out;
 }
 
-vtkRenderer* detail::SceneAccess::renderer(Scene& scene) { return scene.m_impl->renderer; }
+vtkRenderer* detail::SceneAccess::renderer(Scene& scene) {
+    return scene.m_impl->renderer;
+}
 
 void detail::SceneAccess::attach(Scene& scene, vtkRenderWindow* window) {
     Scene::Impl& d = *scene.m_impl;
