@@ -15,19 +15,27 @@ struct TimeValue {
     double y;
 };
 
+// Calls f(time, value) at each critical point (dy/ds = 0) inside a cubic segment (Curve's private Segment).
+template <class Segment, class F>
+void forEachCriticalPoint(const Segment& s, F f) {
+    std::array<double, 2> roots{};
+    const std::size_t count = criticalPoints(s.yPower, roots);
+    const std::array<double, 4> xPower = bezierToPower(s.xControl);
+    for (std::size_t r = 0; r < count; ++r) {
+        const double x = s.linearTime ? s.x0 + (s.x3 - s.x0) * roots[r] : evalPower(xPower, roots[r]);
+        f(x, evalPower(s.yPower, roots[r]));
+    }
+}
+
 }  // namespace
 
 std::vector<double> Curve::criticalTimes() const {
     std::vector<double> times;
     for (const Segment& s : m_segments) {
         if (s.interpolation != Interpolation::Cubic) continue;
-        std::array<double, 2> roots{};
-        const std::size_t count = criticalPoints(s.yPower, roots);
-        const std::array<double, 4> xPower = bezierToPower(s.xControl);
-        for (std::size_t r = 0; r < count; ++r) {
-            const double x = s.linearTime ? s.x0 + (s.x3 - s.x0) * roots[r] : evalPower(xPower, roots[r]);
+        forEachCriticalPoint(s, [&](double x, double) {
             times.push_back(periodic() && x >= kCyclePercent ? x - kCyclePercent : x);
-        }
+        });
     }
     std::sort(times.begin(), times.end());
     return times;
@@ -39,13 +47,7 @@ std::vector<Extremum> Curve::extrema() const {
         const Segment& s = m_segments[i];
         points.push_back({s.x0, m_keys[i].value});
         if (s.interpolation != Interpolation::Cubic) continue;
-        std::array<double, 2> roots{};
-        const std::size_t count = criticalPoints(s.yPower, roots);
-        const std::array<double, 4> xPower = bezierToPower(s.xControl);
-        for (std::size_t r = 0; r < count; ++r) {
-            const double x = s.linearTime ? s.x0 + (s.x3 - s.x0) * roots[r] : evalPower(xPower, roots[r]);
-            points.push_back({x, evalPower(s.yPower, roots[r])});
-        }
+        forEachCriticalPoint(s, [&](double x, double y) { points.push_back({x, y}); });
     }
     if (!periodic() && !m_keys.empty()) points.push_back({m_keys.back().time, m_keys.back().value});
 

@@ -130,6 +130,29 @@ inline const char* parseShortDecimal(const char* p, double& value) {
     return p;
 }
 
+/// Skips spaces, tabs and line ends from p (before end), counting lines: LF, CRLF and lone CR each end
+/// one; `lineStart` follows the last line end. Shared by the lexer and the MOTION loop.
+inline const char* skipSeparators(const char* p, const char* end, std::size_t& line, const char*& lineStart) {
+    while (p < end) {
+        const char c = *p;
+        if (c == ' ' || c == '\t' || c == '\f' || c == '\v') {
+            ++p;
+        } else if (c == '\n') {
+            ++p;
+            ++line;
+            lineStart = p;
+        } else if (c == '\r') {
+            ++p;
+            if (p < end && *p == '\n') ++p;
+            ++line;
+            lineStart = p;
+        } else {
+            break;
+        }
+    }
+    return p;
+}
+
 /// Cursor over [begin, end) counting lines: LF, CRLF and lone CR all end a line.
 class BvhLexer {
 public:
@@ -137,23 +160,7 @@ public:
         : m_p(begin), m_begin(begin), m_end(end), m_lineStart(begin), m_file(std::move(fileName)) {}
 
     /// Skips spaces, tabs and line ends.
-    void skipSpace() {
-        while (m_p < m_end) {
-            const char c = *m_p;
-            if (c == ' ' || c == '\t' || c == '\f' || c == '\v') {
-                ++m_p;
-            } else if (c == '\n') {
-                ++m_p;
-                newLine();
-            } else if (c == '\r') {
-                ++m_p;
-                if (m_p < m_end && *m_p == '\n') ++m_p;
-                newLine();
-            } else {
-                break;
-            }
-        }
-    }
+    void skipSpace() { m_p = skipSeparators(m_p, m_end, m_line, m_lineStart); }
     /// Skips spaces and tabs only (not line ends).
     void skipBlanks() {
         while (m_p < m_end && (*m_p == ' ' || *m_p == '\t' || *m_p == '\f' || *m_p == '\v')) ++m_p;
@@ -213,11 +220,6 @@ public:
     static bool isSpace(char c) { return isBvhSpace(c); }
 
 private:
-    void newLine() {
-        ++m_line;
-        m_lineStart = m_p;
-    }
-
     const char* m_p;
     const char* m_begin;
     const char* m_end;

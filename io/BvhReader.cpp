@@ -26,6 +26,7 @@ namespace {
 using core::Channel;
 using core::Joint;
 using detail::BvhLexer;
+using detail::skipSeparators;
 
 bool equalsIgnoreCase(std::string_view a, std::string_view b) {
     return a.size() == b.size() && std::equal(a.begin(), a.end(), b.begin(), [](char x, char y) {
@@ -298,29 +299,6 @@ private:
         throw ParseError(m_lex.file(), line, static_cast<std::size_t>(p - lineStart) + 1,
                          std::string(parsed ? "expected a finite number for " : "expected a number for ") +
                              describeColumn(column) + ", found " + m_lex.describeHere());
-    }
-
-    // Skips separators from p, counting line ends.
-    static const char* skipSeparators(const char* p, const char* end, std::size_t& line,
-                                      const char*& lineStart) {
-        while (p < end) {
-            const char c = *p;
-            if (c == ' ' || c == '\t' || c == '\f' || c == '\v') {
-                ++p;
-            } else if (c == '\n') {
-                ++p;
-                ++line;
-                lineStart = p;
-            } else if (c == '\r') {
-                ++p;
-                if (p < end && *p == '\n') ++p;
-                ++line;
-                lineStart = p;
-            } else {
-                break;
-            }
-        }
-        return p;
     }
 
     // The hot loop: a flat stream of numbers read row by row (a row may wrap over lines), line ends
