@@ -2,12 +2,14 @@
 
 #include "ui/SceneBodies.h"
 
+#include <algorithm>
+#include <cmath>
+
 #include <vtkActor.h>
 #include <vtkCellArray.h>
 #include <vtkCellData.h>
 #include <vtkCylinderSource.h>
 #include <vtkFloatArray.h>
-#include <vtkGlyph3DMapper.h>
 #include <vtkMatrix4x4.h>
 #include <vtkNew.h>
 #include <vtkPointData.h>
@@ -149,163 +151,261 @@ private:
     vtkNew<vtkActor> m_shadow;
 };
 
-// Capsules: a sphere per joint and a cylinder per bone, both instanced glyphs (one draw call each).
+// Geometry of one unit shape, as triangles: points, normals and indices.
+struct UnitShape {
+    std::vector<glm::vec3> points;
+    std::vector<glm::vec3> normals;
+    std::vector<vtkIdType> triangles;  // three point ids each
+};
+
+UnitShape triangulated(vtkPolyData* poly) {
+    UnitShape shape;
+    vtkDataArray* normals = poly->GetPointData()->GetNormals();
+    for (vtkIdType i = 0; i < poly->GetNumberOfPoints(); ++i) {
+        double p[3];
+        poly->GetPoint(i, p);
+        shape.points.emplace_back(p[0], p[1], p[2]);
+        double n[3];
+        normals->GetTuple(i, n);
+        shape.normals.emplace_back(n[0], n[1], n[2]);
+    }
+    vtkCellArray* polys = poly->GetPolys();
+    vtkIdType count = 0;
+    const vtkIdType* ids = nullptr;
+    for (polys->InitTraversal(); polys->GetNextCell(count, ids);)
+        for (vtkIdType k = 1; k + 1 < count; ++k) shape.triangles.insert(shape.triangles.end(), {ids[0], ids[k], ids[k + 1]});
+    return shape;
+}
+
+// Unit sphere at the origin.
+UnitShape unitSphere() {
+    vtkNew<vtkSphereSource> sphere;
+    sphere->SetRadius(1.0);
+    sphere->SetThetaResolution(14);
+    sphere->SetPhiResolution(10);
+    sphere->Update();
+    return triangulated(sphere->GetOutput());
+}
+
+// Unit cylinder along x from x = 0 to x = 1, radius 1, open ends (the joint spheres close them).
+UnitShape unitCylinder() {
+    vtkNew<vtkCylinderSource> cylinder;
+    cylinder->SetRadius(1.0);
+    cylinder->SetHeight(1.0);
+    cylinder->SetResolution(14);
+    cylinder->CappingOff();
+    vtkNew<vtkTransform> toX;
+    toX->Translate(0.5, 0.0, 0.0);
+    toX->RotateZ(-90.0);
+    vtkNew<vtkTransformPolyDataFilter> cylinderX;
+    cylinderX->SetInputConnection(cylinder->GetOutputPort());
+    cylinderX->SetTransform(toX);
+    cylinderX->Update();
+    return triangulated(cylinderX->GetOutput());
+}
+
+// A unit vector perpendicular to `x`, as close as possible to `hint`.
+glm::dvec3 perpendicular(const glm::dvec3& x, const glm::dvec3& hint) {
+    glm::dvec3 y = hint - glm::dot(hint, x) * x;
+    if (glm::dot(y, y) < 1e-12) {
+        const glm::dvec3 other = std::abs(x.x) < 0.9 ? glm::dvec3(1, 0, 0) : glm::dvec3(0, 1, 0);
+        y = other - glm::dot(other, x) * x;
+    }
+    return glm::normalize(y);
+}
+
+// Capsules: a sphere per joint and a cylinder per bone, all in one triangle mesh that is posed on the CPU
+// each frame (about 17,000 points for 60 joints) and drawn in one call. Instanced glyphs drew it too, but
+// their per-frame bookkeeping cost about 5.6 ms on the UI thread (RenderBench). The shadow is the outline
+// an overhead light casts: a disc per joint and a band per bone on the floor, one more small mesh.
 class SurfaceBody : public BodyActors {
 public:
     SurfaceBody(const core::Skeleton& skeleton, std::vector<Bone> bones, const FigureSizes& sizes)
-        : m_bones(std::move(bones)) {
-        const vtkIdType n = skeleton.jointCount();
-        m_jointPoints->SetDataTypeToFloat();
-        m_jointPoints->SetNumberOfPoints(n);
-        m_joints->SetPoints(m_jointPoints);
-        auto radius = vtkSmartPointer<vtkFloatArray>::New();
-        radius->SetName("radius");
-        radius->SetNumberOfTuples(n);
-        for (vtkIdType j = 0; j < n; ++j)
-            radius->SetValue(j, static_cast<float>(skeleton.joint(static_cast<int>(j)).isEndSite
-                                                       ? sizes.boneRadius
-                                                       : sizes.jointRadius));
-        m_joints->GetPointData()->AddArray(radius);
-        m_jointColours = colourArray(n);
-        m_joints->GetPointData()->SetScalars(m_jointColours);
-
-        const auto b = static_cast<vtkIdType>(m_bones.size());
-        m_bonePoints->SetDataTypeToFloat();
-        m_bonePoints->SetNumberOfPoints(b);
-        m_bonePoly->SetPoints(m_bonePoints);
-        m_direction->SetName("direction");
-        m_direction->SetNumberOfComponents(3);
-        m_direction->SetNumberOfTuples(b);
-        m_scale->SetName("scale");
-        m_scale->SetNumberOfComponents(3);
-        m_scale->SetNumberOfTuples(b);
-        m_boneRadius = static_cast<float>(sizes.boneRadius);
-        m_bonePoly->GetPointData()->AddArray(m_direction);
-        m_bonePoly->GetPointData()->AddArray(m_scale);
-        m_boneColours = colourArray(b);
-        m_bonePoly->GetPointData()->SetScalars(m_boneColours);
-
-        vtkNew<vtkSphereSource> sphere;
-        sphere->SetRadius(1.0);
-        sphere->SetThetaResolution(20);
-        sphere->SetPhiResolution(14);
-        // Unit cylinder from x = 0 to x = 1, radius 1.
-        vtkNew<vtkCylinderSource> cylinder;
-        cylinder->SetRadius(1.0);
-        cylinder->SetHeight(1.0);
-        cylinder->SetResolution(18);
-        cylinder->CappingOff();
-        vtkNew<vtkTransform> toX;
-        toX->Translate(0.5, 0.0, 0.0);
-        toX->RotateZ(-90.0);
-        vtkNew<vtkTransformPolyDataFilter> cylinderX;
-        cylinderX->SetInputConnection(cylinder->GetOutputPort());
-        cylinderX->SetTransform(toX);
-
-        auto jointMapper = [&](bool colours) {
-            auto m = vtkSmartPointer<vtkGlyph3DMapper>::New();
-            m->SetInputData(m_joints);
-            m->SetSourceConnection(sphere->GetOutputPort());
-            m->SetScaleArray("radius");
-            m->SetScaleModeToScaleByMagnitude();
-            m->OrientOff();
-            m->SetColorModeToDirectScalars();
-            m->SetScalarVisibility(colours);
-            return m;
-        };
-        auto boneMapper = [&](bool colours) {
-            auto m = vtkSmartPointer<vtkGlyph3DMapper>::New();
-            m->SetInputData(m_bonePoly);
-            m->SetSourceConnection(cylinderX->GetOutputPort());
-            m->SetScaleArray("scale");
-            m->SetScaleModeToScaleByVectorComponents();
-            m->SetOrientationArray("direction");
-            m->SetOrientationModeToDirection();
-            m->SetColorModeToDirectScalars();
-            m->SetScalarVisibility(colours);
-            return m;
-        };
-        m_jointActor->SetMapper(jointMapper(true));
-        m_boneActor->SetMapper(boneMapper(true));
-        m_jointShadow->SetMapper(jointMapper(false));
-        m_boneShadow->SetMapper(boneMapper(false));
-        for (vtkActor* a : {m_jointActor.Get(), m_boneActor.Get()}) {
-            a->GetProperty()->SetSpecular(0.25);
-            a->GetProperty()->SetSpecularPower(20.0);
+        : m_bones(std::move(bones)), m_sphere(unitSphere()), m_cylinder(unitCylinder()),
+          m_floorY(sizes.floorY + 1e-4) {
+        const int n = skeleton.jointCount();
+        m_radius.resize(static_cast<std::size_t>(n));
+        for (int j = 0; j < n; ++j)
+            m_radius[static_cast<std::size_t>(j)] = skeleton.joint(j).isEndSite ? sizes.boneRadius : sizes.jointRadius;
+        m_boneRadius = sizes.boneRadius;
+        // The bone's side axis in the frame of the joint it starts at, so that its facets turn with it.
+        for (const Bone& b : m_bones) {
+            const glm::dvec3 offset = skeleton.joint(b.to).offset;
+            const glm::dvec3 x = glm::dot(offset, offset) > 0 ? glm::normalize(offset) : glm::dvec3(1, 0, 0);
+            m_boneSide.push_back(perpendicular(x, glm::dvec3(0, 0, 1)));
         }
-        styleShadow(m_jointShadow, sizes.floorY);
-        styleShadow(m_boneShadow, sizes.floorY);
+
+        const auto sp = static_cast<vtkIdType>(m_sphere.points.size());
+        const auto cp = static_cast<vtkIdType>(m_cylinder.points.size());
+        const vtkIdType total = sp * n + cp * static_cast<vtkIdType>(m_bones.size());
+        m_points->SetDataTypeToFloat();
+        m_points->SetNumberOfPoints(total);
+        m_normals->SetNumberOfComponents(3);
+        m_normals->SetNumberOfTuples(total);
+        auto triangles = vtkSmartPointer<vtkCellArray>::New();
+        auto addShape = [&](const UnitShape& shape, vtkIdType base) {
+            for (std::size_t t = 0; t < shape.triangles.size(); t += 3) {
+                const vtkIdType ids[3] = {base + shape.triangles[t], base + shape.triangles[t + 1],
+                                          base + shape.triangles[t + 2]};
+                triangles->InsertNextCell(3, ids);
+            }
+        };
+        for (vtkIdType j = 0; j < n; ++j) addShape(m_sphere, j * sp);
+        for (vtkIdType i = 0; i < static_cast<vtkIdType>(m_bones.size()); ++i) addShape(m_cylinder, sp * n + i * cp);
+        m_poly->SetPoints(m_points);
+        m_poly->SetPolys(triangles);
+        m_poly->GetPointData()->SetNormals(m_normals);
+        m_colours = colourArray(total);
+        m_poly->GetPointData()->SetScalars(m_colours);
+
+        auto mapper = vtkSmartPointer<vtkPolyDataMapper>::New();
+        mapper->SetInputData(m_poly);
+        mapper->SetColorModeToDirectScalars();
+        mapper->SetScalarModeToUsePointData();
+        m_actor->SetMapper(mapper);
+        m_actor->GetProperty()->SetSpecular(0.25);
+        m_actor->GetProperty()->SetSpecularPower(20.0);
+        m_actor->GetProperty()->BackfaceCullingOn();  // closed shapes: halves the rasterising on llvmpipe
+
+        // Shadow: per joint a fan of kDisc triangles around a centre, per bone a quad (two triangles).
+        const vtkIdType shadowPoints = n * (kDisc + 1) + 4 * static_cast<vtkIdType>(m_bones.size());
+        m_shadowPoints->SetDataTypeToFloat();
+        m_shadowPoints->SetNumberOfPoints(shadowPoints);
+        auto shadowTriangles = vtkSmartPointer<vtkCellArray>::New();
+        for (vtkIdType j = 0; j < n; ++j) {
+            const vtkIdType c = j * (kDisc + 1);
+            for (vtkIdType k = 0; k < kDisc; ++k) {
+                const vtkIdType ids[3] = {c, c + 1 + k, c + 1 + (k + 1) % kDisc};
+                shadowTriangles->InsertNextCell(3, ids);
+            }
+        }
+        for (vtkIdType i = 0; i < static_cast<vtkIdType>(m_bones.size()); ++i) {
+            const vtkIdType q = n * (kDisc + 1) + 4 * i;
+            const vtkIdType a[3] = {q, q + 1, q + 2};
+            const vtkIdType b[3] = {q, q + 2, q + 3};
+            shadowTriangles->InsertNextCell(3, a);
+            shadowTriangles->InsertNextCell(3, b);
+        }
+        m_shadowPoly->SetPoints(m_shadowPoints);
+        m_shadowPoly->SetPolys(shadowTriangles);
+        auto shadowMapper = vtkSmartPointer<vtkPolyDataMapper>::New();
+        shadowMapper->SetInputData(m_shadowPoly);
+        shadowMapper->ScalarVisibilityOff();
+        m_shadow->SetMapper(shadowMapper);
+        m_shadow->GetProperty()->SetColor(kShadowColour[0], kShadowColour[1], kShadowColour[2]);
+        m_shadow->GetProperty()->LightingOff();
+        m_shadow->PickableOff();
     }
 
     void addTo(vtkRenderer* r) override {
-        for (vtkActor* a : actors()) r->AddActor(a);
+        r->AddActor(m_actor);
+        r->AddActor(m_shadow);
     }
     void removeFrom(vtkRenderer* r) override {
-        for (vtkActor* a : actors()) r->RemoveActor(a);
+        r->RemoveActor(m_actor);
+        r->RemoveActor(m_shadow);
     }
     void setVisible(bool visible, bool shadow) override {
-        m_jointActor->SetVisibility(visible);
-        m_boneActor->SetVisibility(visible);
-        m_jointShadow->SetVisibility(visible && shadow);
-        m_boneShadow->SetVisibility(visible && shadow);
+        m_actor->SetVisibility(visible);
+        m_shadow->SetVisibility(visible && shadow);
     }
-    void update(const glm::dvec3* positions, const glm::dquat*) override {
-        float* jp = static_cast<vtkFloatArray*>(m_jointPoints->GetData())->GetPointer(0);
-        for (vtkIdType j = 0; j < m_jointPoints->GetNumberOfPoints(); ++j)
-            for (int k = 0; k < 3; ++k) jp[3 * j + k] = static_cast<float>(positions[j][k]);
-        float* bp = static_cast<vtkFloatArray*>(m_bonePoints->GetData())->GetPointer(0);
-        float* dir = m_direction->GetPointer(0);
-        float* scale = m_scale->GetPointer(0);
-        for (std::size_t i = 0; i < m_bones.size(); ++i) {
-            const glm::dvec3& a = positions[m_bones[i].from];
-            const glm::dvec3 d = positions[m_bones[i].to] - a;
-            for (int k = 0; k < 3; ++k) {
-                bp[3 * i + static_cast<std::size_t>(k)] = static_cast<float>(a[k]);
-                dir[3 * i + static_cast<std::size_t>(k)] = static_cast<float>(d[k]);
+    void update(const glm::dvec3* positions, const glm::dquat* rotations) override {
+        float* pts = static_cast<vtkFloatArray*>(m_points->GetData())->GetPointer(0);
+        float* nrm = m_normals->GetPointer(0);
+        auto put = [](float* out, const glm::dvec3& v) {
+            out[0] = static_cast<float>(v.x);
+            out[1] = static_cast<float>(v.y);
+            out[2] = static_cast<float>(v.z);
+        };
+        std::size_t k = 0;
+        for (std::size_t j = 0; j < m_radius.size(); ++j) {
+            const glm::dvec3 c = positions[j];
+            const double r = m_radius[j];
+            for (std::size_t v = 0; v < m_sphere.points.size(); ++v, ++k) {
+                put(pts + 3 * k, c + r * glm::dvec3(m_sphere.points[v]));
+                put(nrm + 3 * k, glm::dvec3(m_sphere.normals[v]));
             }
-            scale[3 * i] = static_cast<float>(glm::length(d));
-            scale[3 * i + 1] = m_boneRadius;
-            scale[3 * i + 2] = m_boneRadius;
         }
-        m_jointPoints->Modified();
-        m_bonePoints->Modified();
-        m_direction->Modified();
-        m_scale->Modified();
-        m_joints->Modified();
-        m_bonePoly->Modified();
+        for (std::size_t i = 0; i < m_bones.size(); ++i) {
+            const glm::dvec3 a = positions[m_bones[i].from];
+            const glm::dvec3 d = positions[m_bones[i].to] - a;
+            const double length = glm::length(d);
+            const glm::dvec3 x = length > 0 ? d / length : glm::dvec3(1, 0, 0);
+            const glm::dvec3 y = perpendicular(x, rotations[m_bones[i].from] * m_boneSide[i]);
+            const glm::dvec3 z = glm::cross(x, y);
+            for (std::size_t v = 0; v < m_cylinder.points.size(); ++v, ++k) {
+                const glm::vec3& u = m_cylinder.points[v];
+                const glm::vec3& n = m_cylinder.normals[v];
+                put(pts + 3 * k, a + (length * u.x) * x + (m_boneRadius * u.y) * y + (m_boneRadius * u.z) * z);
+                put(nrm + 3 * k, static_cast<double>(n.y) * y + static_cast<double>(n.z) * z);
+            }
+        }
+        m_points->Modified();
+        m_normals->Modified();
+        updateShadow(positions);
     }
     void setColours(const std::vector<Rgb>& c) override {
-        std::uint8_t* jc = m_jointColours->GetPointer(0);
-        for (std::size_t j = 0; j < c.size(); ++j)
-            for (std::size_t k = 0; k < 3; ++k) jc[3 * j + k] = c[j][k];
-        std::uint8_t* bc = m_boneColours->GetPointer(0);
-        for (std::size_t i = 0; i < m_bones.size(); ++i)
-            for (std::size_t k = 0; k < 3; ++k) bc[3 * i + k] = c[static_cast<std::size_t>(m_bones[i].from)][k];
-        m_jointColours->Modified();
-        m_boneColours->Modified();
-        m_joints->Modified();
-        m_bonePoly->Modified();
+        std::uint8_t* out = m_colours->GetPointer(0);
+        auto fill = [&out](const Rgb& rgb, std::size_t count) {
+            for (std::size_t v = 0; v < count; ++v, out += 3) std::copy(rgb.begin(), rgb.end(), out);
+        };
+        for (std::size_t j = 0; j < m_radius.size(); ++j) fill(c[j], m_sphere.points.size());
+        for (const Bone& b : m_bones) fill(c[static_cast<std::size_t>(b.from)], m_cylinder.points.size());
+        m_colours->Modified();
     }
 
 private:
-    std::array<vtkActor*, 4> actors() {
-        return {m_jointActor.Get(), m_boneActor.Get(), m_jointShadow.Get(), m_boneShadow.Get()};
+    static constexpr vtkIdType kDisc = 16;
+
+    // The floor outline: discs of the joint radius under each joint, bands of the bone width under each
+    // bone (a vertical bone casts no band, only its end discs).
+    void updateShadow(const glm::dvec3* positions) {
+        float* out = static_cast<vtkFloatArray*>(m_shadowPoints->GetData())->GetPointer(0);
+        const auto y = static_cast<float>(m_floorY);
+        auto put = [&out, y](double px, double pz) {
+            out[0] = static_cast<float>(px);
+            out[1] = y;
+            out[2] = static_cast<float>(pz);
+            out += 3;
+        };
+        for (std::size_t j = 0; j < m_radius.size(); ++j) {
+            const glm::dvec3 c = positions[j];
+            const double r = m_radius[j];
+            put(c.x, c.z);
+            for (vtkIdType k = 0; k < kDisc; ++k) {
+                const double t = 2.0 * 3.14159265358979323846 * static_cast<double>(k) / kDisc;
+                put(c.x + r * std::cos(t), c.z - r * std::sin(t));
+            }
+        }
+        for (const Bone& b : m_bones) {
+            const glm::dvec2 a(positions[b.from].x, positions[b.from].z);
+            const glm::dvec2 e(positions[b.to].x, positions[b.to].z);
+            const glm::dvec2 d = e - a;
+            const double length = glm::length(d);
+            const glm::dvec2 side = length > 1e-12 ? glm::dvec2(-d.y, d.x) * (m_boneRadius / length) : glm::dvec2(0.0);
+            put(a.x + side.x, a.y + side.y);
+            put(a.x - side.x, a.y - side.y);
+            put(e.x - side.x, e.y - side.y);
+            put(e.x + side.x, e.y + side.y);
+        }
+        m_shadowPoints->Modified();
     }
 
     std::vector<Bone> m_bones;
-    float m_boneRadius = 1.0f;
-    vtkNew<vtkPoints> m_jointPoints;
-    vtkNew<vtkPolyData> m_joints;
-    vtkSmartPointer<vtkUnsignedCharArray> m_jointColours;
-    vtkNew<vtkPoints> m_bonePoints;
-    vtkNew<vtkPolyData> m_bonePoly;
-    vtkNew<vtkFloatArray> m_direction;
-    vtkNew<vtkFloatArray> m_scale;
-    vtkSmartPointer<vtkUnsignedCharArray> m_boneColours;
-    vtkNew<vtkActor> m_jointActor;
-    vtkNew<vtkActor> m_boneActor;
-    vtkNew<vtkActor> m_jointShadow;
-    vtkNew<vtkActor> m_boneShadow;
+    UnitShape m_sphere;
+    UnitShape m_cylinder;
+    double m_floorY = 0.0;
+    std::vector<double> m_radius;
+    double m_boneRadius = 1.0;
+    std::vector<glm::dvec3> m_boneSide;
+    vtkNew<vtkPoints> m_points;
+    vtkNew<vtkFloatArray> m_normals;
+    vtkNew<vtkPolyData> m_poly;
+    vtkSmartPointer<vtkUnsignedCharArray> m_colours;
+    vtkNew<vtkActor> m_actor;
+    vtkNew<vtkPoints> m_shadowPoints;
+    vtkNew<vtkPolyData> m_shadowPoly;
+    vtkNew<vtkActor> m_shadow;
 };
 
 }  // namespace
