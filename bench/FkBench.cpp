@@ -1,5 +1,6 @@
 // Forward kinematics throughput: PoseCache (all joints incl. End Sites, all frames) on real captures,
-// counted in joint-frames per second on one core. Run: kinema_bench_FkBench
+// counted in joint-frames per second of wall time, on one thread (argument 1) and on one per core
+// (argument 0, what opening a file uses). Run: kinema_bench_FkBench
 
 #include <benchmark/benchmark.h>
 
@@ -24,7 +25,7 @@ kinema::io::BvhDocument repeated(const std::string& name, int copies) {
 void runPoseCache(benchmark::State& state, const std::string& name) {
     const kinema::io::BvhDocument doc = repeated(name, 10);
     for (auto _ : state) {
-        kinema::core::PoseCache cache(doc.skeleton, doc.motion);
+        kinema::core::PoseCache cache(doc.skeleton, doc.motion, {}, static_cast<unsigned>(state.range(0)));
         benchmark::DoNotOptimize(cache.positions(0));
     }
     const double jointFrames =
@@ -33,22 +34,23 @@ void runPoseCache(benchmark::State& state, const std::string& name) {
         jointFrames * static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
     state.counters["joints"] = doc.skeleton.jointCount();
     state.counters["frames"] = static_cast<double>(doc.motion.frameCount());
+    state.SetLabel(state.range(0) == 1 ? "one thread" : "one thread per core");
 }
 
 void BM_PoseCache_Neuron72Joints6Channels(benchmark::State& state) {
     runPoseCache(state, "neuron_xyz_milad_125fps_blankline.bvh");
 }
-BENCHMARK(BM_PoseCache_Neuron72Joints6Channels)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_PoseCache_Neuron72Joints6Channels)->Arg(1)->Arg(0)->UseRealTime()->Unit(benchmark::kMillisecond);
 
 void BM_PoseCache_Cmu38Joints(benchmark::State& state) {
     runPoseCache(state, "cmu_cgspeed_131_01_startwalkstop.bvh");
 }
-BENCHMARK(BM_PoseCache_Cmu38Joints)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_PoseCache_Cmu38Joints)->Arg(1)->Arg(0)->UseRealTime()->Unit(benchmark::kMillisecond);
 
 void BM_PoseCache_Rokoko73Joints(benchmark::State& state) {
     runPoseCache(state, "rokoko_jesse_dance_100fps.bvh");
 }
-BENCHMARK(BM_PoseCache_Rokoko73Joints)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_PoseCache_Rokoko73Joints)->Arg(1)->Arg(0)->UseRealTime()->Unit(benchmark::kMillisecond);
 
 }  // namespace
 

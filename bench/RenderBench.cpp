@@ -3,11 +3,14 @@
 //   xvfb-run -a -s "-screen 0 1600x1000x24" build/bench/kinema_bench_RenderBench
 // - BM_FrameUpdateAndRender: one playback step (Scene::showFrame + render + glFinish) of a 60-joint capture
 //   (rokoko_jesse_dance_100fps.bvh) at 1280x800, multisampling off; budget 8 ms.
-// - BM_OpenLargeFileToFirstFrame: read + forward kinematics + analysis of a ~100 MB BVH in the worker,
-//   then install it and render the first frame; budget 1.5 s.
+// - BM_OpenLargeFileToFirstFrame: read + forward kinematics of a ~100 MB BVH in the worker, then install
+//   it and render the first frame; budget 1.5 s. (The analysis follows in the background:
+//   BM_AnalyseLargeFile.) The file is the demo gait baked for 2,530 s at 120 fps (303,600 frames,
+//   26 joints), or the file named by KINEMA_BENCH_BIG_BVH (e.g. tools/make-big-bvh.py's output).
 // - BM_InstallLoadedDocument: the part of opening that runs on the UI thread; budget 50 ms.
 
 #include <atomic>
+#include <cstdlib>
 #include <filesystem>
 
 #include <benchmark/benchmark.h>
@@ -31,7 +34,10 @@ const ui::DocumentContent& sixtyJointCapture() {
     static const std::unique_ptr<ui::DocumentContent> content = [] {
         std::atomic<bool> cancel{false};
         const std::string path = std::string(KINEMA_SHARED_DATA_DIR) + "/bvh/rokoko_jesse_dance_100fps.bvh";
-        return ui::FileLoader::loadNow(QString::fromStdString(path), cancel, {}, ui::defaultNormSet()).content;
+        auto content = ui::FileLoader::loadNow(QString::fromStdString(path), cancel).content;
+        content->analysis = ui::MotionAnalysis::create(content->bvh.skeleton, *content->poses,
+                                                       content->effective.frameTimeSeconds(), ui::defaultNormSet());
+        return content;
     }();
     return *content;
 }
@@ -39,6 +45,7 @@ const ui::DocumentContent& sixtyJointCapture() {
 // A ~100 MB BVH file: the demo gait baked for many cycles at 120 fps, written once to the temp folder.
 QString largeFile() {
     static const QString path = [] {
+        if (const char* chosen = std::getenv("KINEMA_BENCH_BIG_BVH")) return QString::fromLocal8Bit(chosen);
         const auto file = std::filesystem::temp_directory_path() / "kinema-bench-100mb.bvh";
         if (!std::filesystem::exists(file) || std::filesystem::file_size(file) < 95'000'000) {
             const io::BvhDocument doc = io::bakeDemoGait("normal", 2300, 120.0);
@@ -52,13 +59,13 @@ QString largeFile() {
 void BM_FrameUpdateAndRender(benchmark::State& state) {
     const ui::DocumentContent& c = sixtyJointCapture();
     ui::Scene scene;
-    scene.setSkeleton(c.bvh.skeleton, c.poses);
+    scene.setSkeleton(c.bvh.skeleton, *c.poses);
     scene.setBodyModel(static_cast<ui::BodyModel>(state.range(0)));
     scene.setSelectedJoint(c.bvh.skeleton.find("mixamorig:LeftLeg"));
     scene.setCaption("caption\nline 2");
     scene.renderOffscreen(kWidth, kHeight);  // creates the offscreen window
     int frame = 0;
-    const int frames = static_cast<int>(c.poses.frameCount());
+    const int frames = static_cast<int>(c.poses->frameCount());
     for (auto _ : state) {
         frame = (frame + 1) % frames;
         scene.showFrame(frame);
@@ -75,7 +82,7 @@ void BM_OpenLargeFileToFirstFrame(benchmark::State& state) {
     const QString path = largeFile();
     for (auto _ : state) {
         std::atomic<bool> cancel{false};
-        ui::LoadOutcome outcome = ui::FileLoader::loadNow(path, cancel, {}, ui::defaultNormSet());
+        ui::LoadOutcome outcome = ui::FileLoader::loadNow(path, cancel);
         ui::Document doc;
         doc.setContent(std::move(outcome.content));
         ui::Scene scene;
@@ -92,7 +99,7 @@ void BM_InstallLoadedDocument(benchmark::State& state) {
     for (auto _ : state) {
         state.PauseTiming();
         std::atomic<bool> cancel{false};
-        ui::LoadOutcome outcome = ui::FileLoader::loadNow(path, cancel, {}, ui::defaultNormSet());
+        ui::LoadOutcome outcome = ui::FileLoader::loadNow(path, cancel);
         ui::Document doc;
         ui::Scene scene;
         scene.renderOffscreen(640, 400);
@@ -107,6 +114,19 @@ void BM_InstallLoadedDocument(benchmark::State& state) {
     }
 }
 BENCHMARK(BM_InstallLoadedDocument)->Unit(benchmark::kMillisecond)->Iterations(2);
+
+// The analysis AnalysisUpdater computes in its worker once the first frame is shown.
+void BM_AnalyseLargeFile(benchmark::State& state) {
+    std::atomic<bool> cancel{false};
+    const ui::LoadOutcome outcome = ui::FileLoader::loadNow(largeFile(), cancel);
+    const ui::DocumentContent& c = *outcome.content;
+    for (auto _ : state) {
+        auto analysis = ui::MotionAnalysis::create(c.bvh.skeleton, *c.poses, c.effective.frameTimeSeconds(),
+                                                   ui::defaultNormSet());
+        benchmark::DoNotOptimize(analysis.get());
+    }
+}
+BENCHMARK(BM_AnalyseLargeFile)->Unit(benchmark::kMillisecond)->Iterations(2);
 
 }  // namespace
 

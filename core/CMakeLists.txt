@@ -2,5 +2,6 @@
 file(GLOB KINEMA_CORE_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp ${CMAKE_CURRENT_SOURCE_DIR}/*.h)
 add_library(kinema_core STATIC ${KINEMA_CORE_SOURCES})
 target_include_directories(kinema_core PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(kinema_core PUBLIC glm::glm PRIVATE kinema_warnings)
+find_package(Threads REQUIRED)
+target_link_libraries(kinema_core PUBLIC glm::glm Threads::Threads PRIVATE kinema_warnings)
 target_compile_definitions(kinema_core PUBLIC GLM_FORCE_XYZW_ONLY)

@@ -1,8 +1,14 @@
 #include "core/ForwardKinematics.h"
 
+#include <algorithm>
+#include <atomic>
 #include <cmath>
+#include <thread>
+#include <type_traits>
+#include <vector>
 
 #include "core/Error.h"
+#include "core/HugePages.h"
 
 namespace kinema::core {
 namespace {
@@ -114,27 +120,53 @@ void computeWorldPose(const Skeleton& skeleton, const double* frameRow, glm::dve
     }
 }
 
-PoseCache::PoseCache(const Skeleton& skeleton, const Motion& motion, const ProgressCallback& progress)
+PoseCache::PoseCache(const Skeleton& skeleton, const Motion& motion, const ProgressCallback& progress,
+                     unsigned threads)
     : m_jointCount(skeleton.jointCount()), m_frameCount(motion.frameCount()) {
     if (motion.channelCount() != static_cast<std::size_t>(skeleton.channelCount()))
         throw Error("motion has " + std::to_string(motion.channelCount()) + " channels, skeleton " +
                     std::to_string(skeleton.channelCount()));
-    m_positions.resize(m_frameCount * stride());
-    m_rotations.resize(m_frameCount * stride());
-    constexpr std::size_t kChunk = 4096;
-    for (std::size_t first = 0; first < m_frameCount; first += kChunk) {
-        const std::size_t last = std::min(m_frameCount, first + kChunk);
-        update(skeleton, motion, first, last);
-        if (progress && !progress(static_cast<double>(last) / static_cast<double>(m_frameCount)))
-            throw CancelledError();
-    }
+    static_assert(std::is_trivially_default_constructible_v<glm::dvec3> &&
+                  std::is_trivially_default_constructible_v<glm::dquat>);
+    m_positions.reset(new glm::dvec3[m_frameCount * stride()]);
+    m_rotations.reset(new glm::dquat[m_frameCount * stride()]);
+    adviseHugePages(m_positions.get(), m_frameCount * stride() * sizeof(glm::dvec3));
+    adviseHugePages(m_rotations.get(), m_frameCount * stride() * sizeof(glm::dquat));
+
+    // Chunks of frames handed out to the workers; the calling thread works too and reports progress.
+    constexpr std::size_t kChunk = 2048;
+    const std::size_t chunks = (m_frameCount + kChunk - 1) / kChunk;
+    if (threads == 0) threads = std::max(1u, std::thread::hardware_concurrency());
+    threads = static_cast<unsigned>(std::min<std::size_t>({threads, 16, std::max<std::size_t>(1, chunks / 2)}));
+    std::atomic<std::size_t> next{0};
+    std::atomic<std::size_t> framesDone{0};
+    std::atomic<bool> stop{false};
+    auto work = [&](bool reports) {
+        for (;;) {
+            if (stop.load(std::memory_order_relaxed)) return;
+            const std::size_t c = next.fetch_add(1, std::memory_order_relaxed);
+            if (c >= chunks) return;
+            const std::size_t first = c * kChunk;
+            const std::size_t last = std::min(m_frameCount, first + kChunk);
+            update(skeleton, motion, first, last);
+            const std::size_t done = framesDone.fetch_add(last - first, std::memory_order_relaxed) + (last - first);
+            if (reports && progress && !progress(static_cast<double>(done) / static_cast<double>(m_frameCount)))
+                stop.store(true);
+        }
+    };
+    std::vector<std::thread> workers;
+    for (unsigned t = 1; t < threads; ++t) workers.emplace_back(work, false);
+    work(true);
+    for (std::thread& w : workers) w.join();
+    if (stop.load()) throw CancelledError();
+    if (progress && !progress(1.0)) throw CancelledError();
 }
 
 void PoseCache::update(const Skeleton& skeleton, const Motion& motion, std::size_t first, std::size_t last) {
     const bool hasChannels = motion.channelCount() > 0;
     for (std::size_t f = first; f < last && f < m_frameCount; ++f)
-        computeWorldPose(skeleton, hasChannels ? motion.frame(f) : nullptr, m_positions.data() + f * stride(),
-                         m_rotations.data() + f * stride());
+        computeWorldPose(skeleton, hasChannels ? motion.frame(f) : nullptr, m_positions.get() + f * stride(),
+                         m_rotations.get() + f * stride());
 }
 
 }  // namespace kinema::core

@@ -5,7 +5,7 @@
 
 #include <cstddef>
 #include <functional>
-#include <vector>
+#include <memory>
 
 #include <glm/glm.hpp>
 #include <glm/gtc/quaternion.hpp>
@@ -34,13 +34,15 @@ using ProgressCallback = std::function<bool(double fraction)>;
 class PoseCache {
 public:
     PoseCache() = default;
-    /// Computes all frames. Throws CancelledError when `progress` returns false.
-    PoseCache(const Skeleton& skeleton, const Motion& motion, const ProgressCallback& progress = {});
+    /// Computes all frames, on up to `threads` threads (0: one per core) when there are many. `progress`
+    /// is called on the calling thread only. Throws CancelledError when `progress` returns false.
+    PoseCache(const Skeleton& skeleton, const Motion& motion, const ProgressCallback& progress = {},
+              unsigned threads = 0);
 
     int jointCount() const { return m_jointCount; }
     std::size_t frameCount() const { return m_frameCount; }
-    const glm::dvec3* positions(std::size_t frame) const { return m_positions.data() + frame * stride(); }
-    const glm::dquat* rotations(std::size_t frame) const { return m_rotations.data() + frame * stride(); }
+    const glm::dvec3* positions(std::size_t frame) const { return m_positions.get() + frame * stride(); }
+    const glm::dquat* rotations(std::size_t frame) const { return m_rotations.get() + frame * stride(); }
     const glm::dvec3& position(std::size_t frame, int joint) const { return m_positions[frame * stride() + static_cast<std::size_t>(joint)]; }
     const glm::dquat& rotation(std::size_t frame, int joint) const { return m_rotations[frame * stride() + static_cast<std::size_t>(joint)]; }
     /// Recomputes frames [first, last) after the motion changed there.
@@ -50,8 +52,9 @@ private:
     std::size_t stride() const { return static_cast<std::size_t>(m_jointCount); }
     int m_jointCount = 0;
     std::size_t m_frameCount = 0;
-    std::vector<glm::dvec3> m_positions;
-    std::vector<glm::dquat> m_rotations;
+    // Left uninitialised until computed: zero-filling first would touch every page twice on one thread.
+    std::unique_ptr<glm::dvec3[]> m_positions;
+    std::unique_ptr<glm::dquat[]> m_rotations;
 };
 
 }  // namespace kinema::core

@@ -17,6 +17,7 @@
 #include <unistd.h>
 
 #include "core/Error.h"
+#include "core/HugePages.h"
 #include "io/Bvh.h"
 #include "io/BvhLexer.h"
 
@@ -47,16 +48,6 @@ inline const char* parseNumber(const char* p, const char* end, double& value) {
     if (result.ec != std::errc() || result.ptr == start) return nullptr;
     if (result.ptr < end && !BvhLexer::isSpace(*result.ptr)) return nullptr;
     return result.ptr;
-}
-
-// Asks for transparent huge pages on the aligned interior of a large buffer: a 100 MB motion array
-// then costs a few dozen page faults instead of tens of thousands. Only advice; failures are ignored.
-void adviseHugePages(void* data, std::size_t bytes) {
-    constexpr std::uintptr_t kHuge = std::uintptr_t{2} << 20;
-    if (bytes < 2 * kHuge) return;
-    const auto begin = (reinterpret_cast<std::uintptr_t>(data) + kHuge - 1) & ~(kHuge - 1);
-    const auto end = (reinterpret_cast<std::uintptr_t>(data) + bytes) & ~(kHuge - 1);
-    if (end > begin) ::madvise(reinterpret_cast<void*>(begin), end - begin, MADV_HUGEPAGE);
 }
 
 // Deeper nesting than this is refused (real skeletons stay below 40 levels); it bounds the recursion.
@@ -356,7 +347,7 @@ private:
             const std::size_t declaredRows = std::min(m_doc.declaredFrames, byBytes / channels + 1);
             const std::size_t byDeclared = (declaredRows + declaredRows / 64 + 16) * channels;
             values.reserve(std::min(byBytes, byDeclared));
-            adviseHugePages(values.data(), values.capacity() * sizeof(double));
+            core::adviseHugePages(values.data(), values.capacity() * sizeof(double));
         }
         std::size_t line = m_lex.line();
         const char* lineStart = p - (m_lex.column() - 1);

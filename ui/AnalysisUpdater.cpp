@@ -13,7 +13,9 @@ AnalysisUpdater::AnalysisUpdater(Document* document, QObject* parent) : QObject(
     connect(document, &Document::contentReset, this, [this] {
         m_pendingFrames.clear();
         m_normsPending = false;
+        m_fullPending = !m_document->analysis();  // a loaded file has none yet
         ++m_generation;  // a running job's result belongs to the old content
+        startNext();
     });
     connect(&m_watcher, &QFutureWatcher<std::shared_ptr<const MotionAnalysis>>::finished, this,
             &AnalysisUpdater::onFinished);
@@ -23,7 +25,10 @@ AnalysisUpdater::~AnalysisUpdater() { m_watcher.waitForFinished(); }
 
 void AnalysisUpdater::setNormSet(std::shared_ptr<const core::NormSet> norms) {
     m_norms = std::move(norms);
-    m_normsPending = true;
+    if (m_document->hasContent() && !m_document->analysis())
+        m_fullPending = true;  // none yet (the previous norm set was missing, or none was set)
+    else
+        m_normsPending = true;
     startNext();
 }
 
@@ -33,22 +38,30 @@ void AnalysisUpdater::onFramesChanged(int first, int last) {
 }
 
 void AnalysisUpdater::startNext() {
-    if (m_watcher.isRunning() || !m_document->hasContent()) return;
+    if (m_jobRunning || !m_document->hasContent()) return;
     m_jobGeneration = m_generation;
+    if (m_fullPending && m_norms) {
+        // From scratch. Edits need an analysis (the joint editor offers nothing without one), so no
+        // edit changes the poses while this job reads them; the shared pointer keeps them alive if the
+        // document moves on to another file meanwhile.
+        m_fullPending = false;
+        m_normsPending = false;
+        m_pendingFrames.clear();
+        const core::Skeleton skeleton = m_document->skeleton();
+        std::shared_ptr<const core::PoseCache> poses = m_document->sharedPoses();
+        const double frameTime = m_document->frameTimeSeconds();
+        auto norms = m_norms;
+        m_watcher.setFuture(QtConcurrent::run([skeleton, poses, frameTime, norms] {
+            return MotionAnalysis::create(skeleton, *poses, frameTime, norms);
+        }));
+        m_jobRunning = true;
+        emit busyChanged(true);
+        return;
+    }
     auto base = m_document->analysis();
     if (!base) {
         m_pendingFrames.clear();
-        if (m_normsPending && m_norms) {
-            m_normsPending = false;
-            // No analysis yet (the previous norm set was missing): build one from scratch.
-            const core::Skeleton skeleton = m_document->skeleton();
-            const core::PoseCache* poses = &m_document->poses();
-            const double frameTime = m_document->frameTimeSeconds();
-            auto norms = m_norms;
-            m_watcher.setFuture(QtConcurrent::run([skeleton, poses, frameTime, norms] {
-                return MotionAnalysis::create(skeleton, *poses, frameTime, norms);
-            }));
-        }
+        m_normsPending = false;
         return;
     }
     if (m_pendingFrames.empty() && !m_normsPending) return;
@@ -68,15 +81,23 @@ void AnalysisUpdater::startNext() {
         for (const auto& [f, rotations] : frames) a = a->withFrame(f, rotations);
         return a;
     }));
+    m_jobRunning = true;
+    emit busyChanged(true);
 }
 
 void AnalysisUpdater::onFinished() {
+    m_jobRunning = false;
     if (m_jobGeneration == m_generation) m_document->setAnalysis(m_watcher.result());
     startNext();
+    if (!m_jobRunning) emit busyChanged(false);
 }
 
 void AnalysisUpdater::waitForIdle() {
-    while (m_watcher.isRunning() || !m_pendingFrames.empty() || m_normsPending) {
+    const auto pending = [this] {
+        return m_jobRunning || (m_document->hasContent() &&
+                                (!m_pendingFrames.empty() || m_normsPending || (m_fullPending && m_norms)));
+    };
+    while (pending()) {
         m_watcher.waitForFinished();
         QCoreApplication::processEvents();
     }

@@ -1,6 +1,8 @@
 #pragma once
-// Keeps the document's analysis current after edits and norm set changes, off the UI thread: jobs run
-// one at a time in a worker; edits made while one runs are gathered into the next job.
+// Computes the document's analysis off the UI thread: the whole analysis when a new content arrives
+// (the loader leaves it out so that the first frame shows sooner), then keeps it current after edits
+// and norm set changes. Jobs run one at a time in a worker; edits made while one runs are gathered
+// into the next job.
 
 #include <memory>
 #include <set>
@@ -24,9 +26,14 @@ public:
     /// Compares with `norms` from now on (recomputes the report).
     void setNormSet(std::shared_ptr<const core::NormSet> norms);
     std::shared_ptr<const core::NormSet> normSet() const { return m_norms; }
-    bool isBusy() const { return m_watcher.isRunning(); }
+    /// True from the start of a job until its result is installed (the table shows "Analysing" while
+    /// the document has no analysis yet). QFutureWatcher::isRunning() turns false before that.
+    bool isBusy() const { return m_jobRunning; }
     /// Blocks until no job runs and none is pending (tests).
     void waitForIdle();
+
+signals:
+    void busyChanged(bool busy);
 
 private:
     void onFramesChanged(int first, int last);
@@ -37,8 +44,10 @@ private:
     std::shared_ptr<const core::NormSet> m_norms;
     std::set<int> m_pendingFrames;
     bool m_normsPending = false;
+    bool m_fullPending = false;  ///< a new content (or a first norm set) needs an analysis from scratch
     int m_generation = 0;
     int m_jobGeneration = 0;
+    bool m_jobRunning = false;
     QFutureWatcher<std::shared_ptr<const MotionAnalysis>> m_watcher;
 };
 

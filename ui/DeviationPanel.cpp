@@ -88,6 +88,10 @@ void DeviationPanel::setAnalysis(std::shared_ptr<const MotionAnalysis> analysis)
     m_model->setAnalysis(std::move(analysis));
 }
 
+void DeviationPanel::showAnalysing() {
+    m_status->setText(tr("Analysing the motion against the norm set; the table fills in when done."));
+}
+
 void DeviationPanel::setCurrentNormSet(const QString& id) {
     const int i = m_norms->findData(id);
     if (i >= 0) m_norms->setCurrentIndex(i);

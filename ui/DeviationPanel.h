@@ -23,6 +23,8 @@ public:
     explicit DeviationPanel(QWidget* parent = nullptr);
 
     void setAnalysis(std::shared_ptr<const MotionAnalysis> analysis);
+    /// The document has no analysis yet because it is being computed: says so instead of "none".
+    void showAnalysing();
     DeviationTableModel& model() { return *m_model; }
     QTableView& view() { return *m_view; }
     QComboBox& normChooser() { return *m_norms; }

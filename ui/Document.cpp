@@ -48,7 +48,7 @@ void Document::clearOverrides(int frame, const std::vector<int>& columns) {
 void Document::refreshFrame(int frame) {
     m_edits.applyToFrame(m_content->bvh.motion, m_content->effective, frame);
     const auto f = static_cast<std::size_t>(frame);
-    m_content->poses.update(m_content->bvh.skeleton, m_content->effective, f, f + 1);
+    m_content->poses->update(m_content->bvh.skeleton, m_content->effective, f, f + 1);
     emit framesChanged(frame, frame);
 }
 

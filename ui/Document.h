@@ -21,8 +21,12 @@ class MotionAnalysis;
 struct DocumentContent {
     io::BvhDocument bvh;            ///< the captured skeleton and motion, as read
     core::Motion effective;         ///< captured + edits (a copy of bvh.motion when freshly loaded)
-    core::PoseCache poses;          ///< world poses of `effective`, all frames
-    std::shared_ptr<const MotionAnalysis> analysis;  ///< clinical angles and deviations, may be null
+    /// World poses of `effective`, all frames. Shared so that a background analysis keeps reading them
+    /// after the document moved on to another file.
+    std::shared_ptr<core::PoseCache> poses = std::make_shared<core::PoseCache>();
+    /// Clinical angles and deviations: null until AnalysisUpdater has computed them (after the first
+    /// frame is shown), and when the skeleton has no clinical joint.
+    std::shared_ptr<const MotionAnalysis> analysis;
     QString path;                   ///< the file read; empty for the built-in demo
     QString displayName;            ///< file name or "Demo: Normal walking"
     bool isDemo = false;
@@ -49,7 +53,8 @@ public:
     const core::Motion& capturedMotion() const { return m_content->bvh.motion; }
     /// Captured motion with the edit layer applied.
     const core::Motion& motion() const { return m_content->effective; }
-    const core::PoseCache& poses() const { return m_content->poses; }
+    const core::PoseCache& poses() const { return *m_content->poses; }
+    std::shared_ptr<const core::PoseCache> sharedPoses() const { return m_content ? m_content->poses : nullptr; }
     const std::vector<std::string>& warnings() const { return m_content->bvh.warnings; }
     std::size_t declaredFrames() const { return m_content->bvh.declaredFrames; }
     int frameCount() const;

@@ -5,29 +5,27 @@
 #include <QtConcurrent/QtConcurrentRun>
 
 #include "core/Error.h"
+#include "core/HugePages.h"
 #include "io/DemoGaits.h"
-#include "ui/MotionAnalysis.h"
 
 namespace kinema::ui {
 namespace {
 
-constexpr double kReadShare = 0.75;  // fraction of the progress bar for reading, the rest for poses
+constexpr double kReadShare = 0.7;  // fraction of the progress bar for reading, the rest for poses
 
 std::unique_ptr<DocumentContent> finishContent(io::BvhDocument bvh, const std::atomic<bool>& cancelFlag,
-                                               const std::function<void(double)>& progress,
-                                               const std::shared_ptr<const core::NormSet>& norms) {
+                                               const std::function<void(double)>& progress) {
     auto content = std::make_unique<DocumentContent>();
     content->bvh = std::move(bvh);
-    content->effective = content->bvh.motion;
+    const core::Motion& captured = content->bvh.motion;
+    content->effective = core::Motion(core::copyWithHugePages(captured.values()), captured.channelCount(),
+                                      captured.frameTimeSeconds());
     core::ProgressCallback fk = [&](double f) {
-        if (progress) progress(kReadShare + (0.95 - kReadShare) * f);
+        if (progress) progress(kReadShare + (1.0 - kReadShare) * f);
         return !cancelFlag.load();
     };
-    content->poses = core::PoseCache(content->bvh.skeleton, content->effective, fk);
+    content->poses = std::make_shared<core::PoseCache>(content->bvh.skeleton, content->effective, fk);
     if (cancelFlag.load()) throw CancelledError();
-    content->analysis = MotionAnalysis::create(content->bvh.skeleton, content->poses,
-                                               content->effective.frameTimeSeconds(), norms);
-    if (progress) progress(1.0);
     return content;
 }
 
@@ -41,14 +39,13 @@ FileLoader::~FileLoader() {
 }
 
 LoadOutcome FileLoader::loadNow(const QString& source, const std::atomic<bool>& cancelFlag,
-                                const std::function<void(double)>& progress,
-                                std::shared_ptr<const core::NormSet> norms) {
+                                const std::function<void(double)>& progress) {
     LoadOutcome outcome;
     try {
         if (source.startsWith(QStringLiteral("demo:"))) {
             const std::string name = source.mid(5).toStdString();
             io::BvhDocument bvh = io::bakeDemoGait(name, 4, 60.0);
-            outcome.content = finishContent(std::move(bvh), cancelFlag, progress, norms);
+            outcome.content = finishContent(std::move(bvh), cancelFlag, progress);
             outcome.content->isDemo = true;
             QString title = QString::fromStdString(name);
             for (const auto& info : io::demoGaits())
@@ -61,7 +58,7 @@ LoadOutcome FileLoader::loadNow(const QString& source, const std::atomic<bool>& 
                 return !cancelFlag.load();
             };
             io::BvhDocument bvh = io::readBvhFile(source.toStdString(), options);
-            outcome.content = finishContent(std::move(bvh), cancelFlag, progress, norms);
+            outcome.content = finishContent(std::move(bvh), cancelFlag, progress);
             outcome.content->path = source;
             outcome.content->displayName = QFileInfo(source).fileName();
         }
@@ -94,14 +91,13 @@ void FileLoader::start(const QString& source, bool /*demo*/) {
     FileLoader* self = this;  // outlives the job: the destructor waits for it
     m_watcher = new QFutureWatcher<LoadOutcome*>(this);
     connect(m_watcher, &QFutureWatcher<LoadOutcome*>::finished, this, &FileLoader::onFinished);
-    auto norms = m_norms;
-    m_watcher->setFuture(QtConcurrent::run([source, cancelFlag, lastPercent, self, norms]() {
+    m_watcher->setFuture(QtConcurrent::run([source, cancelFlag, lastPercent, self]() {
         auto progress = [&](double f) {
             const int percent = static_cast<int>(f * 100.0);
             if (percent == lastPercent->exchange(percent)) return;
             QMetaObject::invokeMethod(self, [self, f] { emit self->progressChanged(f); }, Qt::QueuedConnection);
         };
-        return new LoadOutcome(loadNow(source, *cancelFlag, progress, norms));
+        return new LoadOutcome(loadNow(source, *cancelFlag, progress));
     }));
 }
 

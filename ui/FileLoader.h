@@ -1,6 +1,7 @@
 #pragma once
-// Loads a BVH file (or bakes the demo) off the UI thread: read, forward kinematics of all frames and
-// the analysis, with progress and cancel. Results arrive on the UI thread through signals.
+// Loads a BVH file (or bakes the demo) off the UI thread: read and forward kinematics of all frames,
+// with progress and cancel. Results arrive on the UI thread through signals. The analysis is not part
+// of loading: AnalysisUpdater computes it after the document is shown (first frame sooner).
 
 #include <atomic>
 #include <memory>
@@ -9,7 +10,6 @@
 #include <QObject>
 #include <QString>
 
-#include "core/NormSet.h"
 #include "ui/Document.h"
 
 namespace kinema::ui {
@@ -40,12 +40,9 @@ public:
     void waitForFinished();
 
     /// The work itself, runnable on any thread; never throws. `cancelFlag` stops it when set.
-    /// `path` "demo:NAME" bakes a demo. The analysis compares with `norms` (none when null).
+    /// `path` "demo:NAME" bakes a demo. The content has no analysis.
     static LoadOutcome loadNow(const QString& path, const std::atomic<bool>& cancelFlag,
-                               const std::function<void(double)>& progress = {},
-                               std::shared_ptr<const core::NormSet> norms = nullptr);
-    /// The norm set the analysis of the next loads uses.
-    void setNormSet(std::shared_ptr<const core::NormSet> norms) { m_norms = std::move(norms); }
+                               const std::function<void(double)>& progress = {});
 
 signals:
     /// Fraction in [0, 1]; emitted at most about once per percent.
@@ -66,7 +63,6 @@ private:
     QFutureWatcher<LoadOutcome*>* m_watcher = nullptr;
     std::shared_ptr<std::atomic<bool>> m_cancel;
     std::unique_ptr<DocumentContent> m_content;
-    std::shared_ptr<const core::NormSet> m_norms;
 };
 
 }  // namespace kinema::ui

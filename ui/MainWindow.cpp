@@ -73,7 +73,6 @@ MainWindow::MainWindow(QWidget* parent)
 
     const QString normId = QSettings().value(QStringLiteral("normSet"), QStringLiteral("zhao2012")).toString();
     auto norms = findNormSet(normId);
-    m_loader->setNormSet(norms);
     m_analysis->setNormSet(norms);
     if (norms) m_deviations->setCurrentNormSet(QString::fromStdString(norms->id));
 
@@ -91,6 +90,9 @@ MainWindow::MainWindow(QWidget* parent)
         m_info->showDocument(*m_document);
     });
     connect(m_document, &Document::analysisChanged, this, &MainWindow::onAnalysisChanged);
+    connect(m_analysis, &AnalysisUpdater::busyChanged, this, [this](bool busy) {
+        if (busy && !m_document->analysis()) m_deviations->showAnalysing();
+    });
     connect(m_document, &Document::modifiedChanged, this, [this] { updateTitle(); });
     connect(m_timeline, &TimelineWidget::frameChanged, this, &MainWindow::onFrameChanged);
     connect(m_view, &SceneView::jointPicked, this, [this](int joint) { selectJoint(joint); });
@@ -102,7 +104,6 @@ MainWindow::MainWindow(QWidget* parent)
     connect(m_deviations, &DeviationPanel::normSetChosen, this, [this](const QString& id) {
         auto n = findNormSet(id);
         QSettings().setValue(QStringLiteral("normSet"), id);
-        m_loader->setNormSet(n);
         m_analysis->setNormSet(n);
     });
 
@@ -258,6 +259,8 @@ void MainWindow::openDemo(const QString& name) {
 
 bool MainWindow::isLoading() const { return m_loader->isRunning(); }
 
+bool MainWindow::isBusy() const { return m_loader->isRunning() || m_analysis->isBusy(); }
+
 void MainWindow::showLoadProgress(bool on) {
     m_progress->setValue(0);
     m_progress->setVisible(on);
@@ -299,6 +302,7 @@ void MainWindow::onContentReset() {
 
 void MainWindow::onAnalysisChanged() {
     m_deviations->setAnalysis(m_document->analysis());
+    if (!m_document->analysis() && m_analysis->isBusy()) m_deviations->showAnalysing();
     m_editor->refresh();
     onFrameChanged(m_timeline->frame());
 }

@@ -36,6 +36,8 @@ public:
     /// Starts baking a built-in demo ("normal").
     void openDemo(const QString& name = QStringLiteral("normal"));
     bool isLoading() const;
+    /// Loading, or computing the analysis of the open document.
+    bool isBusy() const;
     /// Writes the effective motion (captured + edits) to `path` atomically; false (and a message
     /// dialog) on failure.
     bool saveEditedMotion(const QString& path);

@@ -140,6 +140,35 @@ TEST(ForwardKinematics, PoseCacheMatchesSingleFramesAndUpdates) {
     EXPECT_EQ(cache.position(5000, 2), p[2]);
 }
 
+// Frames are split between threads in chunks: every frame of every split equals the one-thread result
+// exactly, across chunk borders and with more threads than cores.
+TEST(ForwardKinematics, PoseCacheOnSeveralThreadsEqualsOneThread) {
+    const Skeleton s({makeJoint("a", -1, {0, 0, 0}, {Channel::Xposition, Channel::Zrotation, Channel::Yrotation}),
+                      makeJoint("b", 0, {0, 1, 0}, {Channel::Xrotation, Channel::Zrotation}),
+                      makeJoint("c", 1, {1, 0, 0}, {})});
+    Motion motion(20011, 5, 0.01);
+    for (std::size_t f = 0; f < motion.frameCount(); ++f)
+        for (std::size_t c = 0; c < 5; ++c) motion.value(f, c) = std::sin(0.0007 * static_cast<double>(f * 5 + c)) * 120;
+    const PoseCache one(s, motion, {}, 1);
+    for (unsigned threads : {2u, 3u, 8u}) {
+        const PoseCache many(s, motion, {}, threads);
+        ASSERT_EQ(many.frameCount(), one.frameCount());
+        std::size_t mismatches = 0;
+        for (std::size_t f = 0; f < motion.frameCount(); ++f)
+            for (int j = 0; j < 3; ++j)
+                mismatches += many.position(f, j) != one.position(f, j) || many.rotation(f, j) != one.rotation(f, j);
+        EXPECT_EQ(mismatches, 0u) << threads << " threads";
+    }
+}
+
+TEST(ForwardKinematics, PoseCacheCancelStopsEveryThread) {
+    const Skeleton s({makeJoint("a", -1, {0, 0, 0}, {Channel::Xrotation})});
+    const Motion motion(200000, 1, 0.01);
+    int calls = 0;
+    EXPECT_THROW(PoseCache(s, motion, [&calls](double) { return ++calls < 3; }, 4), CancelledError);
+    EXPECT_EQ(calls, 3);  // progress comes from the calling thread only, and stops at the first "no"
+}
+
 TEST(ForwardKinematics, PoseCacheProgressAndCancel) {
     const Skeleton s({makeJoint("a", -1, {0, 0, 0}, {Channel::Xrotation})});
     const Motion motion(20000, 1, 0.01);

@@ -91,7 +91,7 @@ TEST(FileLoaderTest, LoadsAFileInTheBackground) {
     ASSERT_TRUE(test::waitUntil([&] { return loaded.count() > 0; }));
     auto content = loader.takeContent();
     ASSERT_TRUE(content);
-    EXPECT_GT(content->poses.frameCount(), 10u);
+    EXPECT_GT(content->poses->frameCount(), 10u);
     EXPECT_EQ(content->effective, content->bvh.motion);
 }
 

@@ -35,7 +35,7 @@ struct Window {
     }
     bool open(const QString& path) {
         w.openFile(path);
-        return test::waitUntil([&] { return !w.isLoading(); }, 60000);
+        return test::waitUntil([&] { return !w.isBusy(); }, 60000);
     }
 };
 

@@ -42,7 +42,7 @@ TEST(GlScreenshotTest, WritesTheDocumentationImages) {
     w.show();
     ASSERT_TRUE(QTest::qWaitForWindowExposed(&w));
     w.openDemo();
-    ASSERT_TRUE(test::waitUntil([&] { return !w.isLoading(); }));
+    ASSERT_TRUE(test::waitUntil([&] { return !w.isBusy(); }));
     w.timeline().setFrame(40);
     shot(w, "demo-start");
     for (auto [model, name] : {std::pair{ui::BodyModel::Lines, "model-lines"},
@@ -55,7 +55,7 @@ TEST(GlScreenshotTest, WritesTheDocumentationImages) {
     const auto files = test::realWalkingFiles();
     ASSERT_FALSE(files.empty());
     w.openFile(QString::fromStdString(files.front().string()));
-    ASSERT_TRUE(test::waitUntil([&] { return !w.isLoading(); }));
+    ASSERT_TRUE(test::waitUntil([&] { return !w.isBusy(); }));
     w.setCameraPreset(ui::CameraPreset::Side);
     w.timeline().setFrame(w.timeline().frameCount() / 2);
     shot(w, "real-capture-side");

@@ -10,6 +10,7 @@
 
 #include "io/Bvh.h"
 #include "io/DemoGaits.h"
+#include "ui/MotionAnalysis.h"
 #include "support/TestData.h"
 #include "ui/FileLoader.h"
 #include "ui/NormLibrary.h"
@@ -53,8 +54,12 @@ bool waitUntil(const std::function<bool()>& done, int timeoutMs) {
 
 std::unique_ptr<ui::DocumentContent> demoContent() {
     std::atomic<bool> cancel{false};
-    ui::LoadOutcome outcome = ui::FileLoader::loadNow(QStringLiteral("demo:normal"), cancel, {}, ui::defaultNormSet());
+    ui::LoadOutcome outcome = ui::FileLoader::loadNow(QStringLiteral("demo:normal"), cancel);
     EXPECT_TRUE(outcome.content) << outcome.error.toStdString();
+    if (!outcome.content) return nullptr;
+    outcome.content->analysis = ui::MotionAnalysis::create(outcome.content->bvh.skeleton, *outcome.content->poses,
+                                                           outcome.content->effective.frameTimeSeconds(),
+                                                           ui::defaultNormSet());
     return std::move(outcome.content);
 }
 
