@@ -16,6 +16,7 @@
 #include <vtkPoints.h>
 #include <vtkPolyData.h>
 #include <vtkPolyDataMapper.h>
+#include <vtkPolyDataNormals.h>
 #include <vtkProperty.h>
 #include <vtkRenderer.h>
 #include <vtkSphereSource.h>
@@ -42,6 +43,81 @@ vtkSmartPointer<vtkMatrix4x4> shadowMatrix(double floorY) {
     m->SetElement(1, 1, 0.0);
     m->SetElement(1, 3, floorY);
     return m;
+}
+
+TriangleShape triangulated(vtkPolyData* poly) {
+    vtkSmartPointer<vtkPolyData> source = poly;
+    if (!poly->GetPointData()->GetNormals()) {
+        vtkNew<vtkPolyDataNormals> normals;
+        normals->SetInputData(poly);
+        normals->SplittingOff();
+        normals->Update();
+        source = normals->GetOutput();
+    }
+    TriangleShape shape;
+    vtkDataArray* normals = source->GetPointData()->GetNormals();
+    for (vtkIdType i = 0; i < source->GetNumberOfPoints(); ++i) {
+        double p[3];
+        source->GetPoint(i, p);
+        shape.points.emplace_back(p[0], p[1], p[2]);
+        double n[3];
+        normals->GetTuple(i, n);
+        shape.normals.emplace_back(n[0], n[1], n[2]);
+    }
+    vtkCellArray* polys = source->GetPolys();
+    vtkIdType count = 0;
+    const vtkIdType* ids = nullptr;
+    for (polys->InitTraversal(); polys->GetNextCell(count, ids);)
+        for (vtkIdType k = 1; k + 1 < count; ++k) shape.triangles.insert(shape.triangles.end(), {ids[0], ids[k], ids[k + 1]});
+    return shape;
+}
+
+void appendTriangles(vtkCellArray* cells, const TriangleShape& shape, vtkIdType base) {
+    for (std::size_t t = 0; t + 2 < shape.triangles.size(); t += 3) {
+        const vtkIdType ids[3] = {base + shape.triangles[t], base + shape.triangles[t + 1], base + shape.triangles[t + 2]};
+        cells->InsertNextCell(3, ids);
+    }
+}
+
+void PosedMesh::build(vtkIdType pointCount, vtkCellArray* triangles) {
+    points->SetDataTypeToFloat();
+    points->SetNumberOfPoints(pointCount);
+    normals->SetNumberOfComponents(3);
+    normals->SetNumberOfTuples(pointCount);
+    colours = vtkSmartPointer<vtkUnsignedCharArray>::New();
+    colours->SetNumberOfComponents(3);
+    colours->SetNumberOfTuples(pointCount);
+    colours->Fill(180);
+    poly->SetPoints(points);
+    poly->SetPolys(triangles);
+    poly->GetPointData()->SetNormals(normals);
+    poly->GetPointData()->SetScalars(colours);
+    if (!actor->GetMapper()) {
+        vtkNew<vtkPolyDataMapper> mapper;
+        mapper->SetInputData(poly);
+        mapper->SetColorModeToDirectScalars();
+        mapper->SetScalarModeToUsePointData();
+        actor->SetMapper(mapper);
+        actor->GetProperty()->SetSpecular(0.25);
+        actor->GetProperty()->SetSpecularPower(20.0);
+        actor->GetProperty()->BackfaceCullingOn();
+    }
+}
+
+void ShadowMesh::build(vtkIdType pointCount, vtkCellArray* triangles) {
+    points->SetDataTypeToFloat();
+    points->SetNumberOfPoints(pointCount);
+    poly->SetPoints(points);
+    poly->SetPolys(triangles);
+    if (!actor->GetMapper()) {
+        vtkNew<vtkPolyDataMapper> mapper;
+        mapper->SetInputData(poly);
+        mapper->ScalarVisibilityOff();
+        actor->SetMapper(mapper);
+        actor->GetProperty()->SetColor(kShadowColour[0], kShadowColour[1], kShadowColour[2]);
+        actor->GetProperty()->LightingOff();
+        actor->PickableOff();
+    }
 }
 
 namespace {
@@ -151,34 +227,8 @@ private:
     vtkNew<vtkActor> m_shadow;
 };
 
-// Geometry of one unit shape, as triangles: points, normals and indices.
-struct UnitShape {
-    std::vector<glm::vec3> points;
-    std::vector<glm::vec3> normals;
-    std::vector<vtkIdType> triangles;  // three point ids each
-};
-
-UnitShape triangulated(vtkPolyData* poly) {
-    UnitShape shape;
-    vtkDataArray* normals = poly->GetPointData()->GetNormals();
-    for (vtkIdType i = 0; i < poly->GetNumberOfPoints(); ++i) {
-        double p[3];
-        poly->GetPoint(i, p);
-        shape.points.emplace_back(p[0], p[1], p[2]);
-        double n[3];
-        normals->GetTuple(i, n);
-        shape.normals.emplace_back(n[0], n[1], n[2]);
-    }
-    vtkCellArray* polys = poly->GetPolys();
-    vtkIdType count = 0;
-    const vtkIdType* ids = nullptr;
-    for (polys->InitTraversal(); polys->GetNextCell(count, ids);)
-        for (vtkIdType k = 1; k + 1 < count; ++k) shape.triangles.insert(shape.triangles.end(), {ids[0], ids[k], ids[k + 1]});
-    return shape;
-}
-
 // Unit sphere at the origin.
-UnitShape unitSphere() {
+TriangleShape unitSphere() {
     vtkNew<vtkSphereSource> sphere;
     sphere->SetRadius(1.0);
     sphere->SetThetaResolution(14);
@@ -188,7 +238,7 @@ UnitShape unitSphere() {
 }
 
 // Unit cylinder along x from x = 0 to x = 1, radius 1, open ends (the joint spheres close them).
-UnitShape unitCylinder() {
+TriangleShape unitCylinder() {
     vtkNew<vtkCylinderSource> cylinder;
     cylinder->SetRadius(1.0);
     cylinder->SetHeight(1.0);
@@ -237,40 +287,13 @@ public:
 
         const auto sp = static_cast<vtkIdType>(m_sphere.points.size());
         const auto cp = static_cast<vtkIdType>(m_cylinder.points.size());
-        const vtkIdType total = sp * n + cp * static_cast<vtkIdType>(m_bones.size());
-        m_points->SetDataTypeToFloat();
-        m_points->SetNumberOfPoints(total);
-        m_normals->SetNumberOfComponents(3);
-        m_normals->SetNumberOfTuples(total);
         auto triangles = vtkSmartPointer<vtkCellArray>::New();
-        auto addShape = [&](const UnitShape& shape, vtkIdType base) {
-            for (std::size_t t = 0; t < shape.triangles.size(); t += 3) {
-                const vtkIdType ids[3] = {base + shape.triangles[t], base + shape.triangles[t + 1],
-                                          base + shape.triangles[t + 2]};
-                triangles->InsertNextCell(3, ids);
-            }
-        };
-        for (vtkIdType j = 0; j < n; ++j) addShape(m_sphere, j * sp);
-        for (vtkIdType i = 0; i < static_cast<vtkIdType>(m_bones.size()); ++i) addShape(m_cylinder, sp * n + i * cp);
-        m_poly->SetPoints(m_points);
-        m_poly->SetPolys(triangles);
-        m_poly->GetPointData()->SetNormals(m_normals);
-        m_colours = colourArray(total);
-        m_poly->GetPointData()->SetScalars(m_colours);
-
-        auto mapper = vtkSmartPointer<vtkPolyDataMapper>::New();
-        mapper->SetInputData(m_poly);
-        mapper->SetColorModeToDirectScalars();
-        mapper->SetScalarModeToUsePointData();
-        m_actor->SetMapper(mapper);
-        m_actor->GetProperty()->SetSpecular(0.25);
-        m_actor->GetProperty()->SetSpecularPower(20.0);
-        m_actor->GetProperty()->BackfaceCullingOn();  // closed shapes: halves the rasterising on llvmpipe
+        for (vtkIdType j = 0; j < n; ++j) appendTriangles(triangles, m_sphere, j * sp);
+        for (vtkIdType i = 0; i < static_cast<vtkIdType>(m_bones.size()); ++i)
+            appendTriangles(triangles, m_cylinder, sp * n + i * cp);
+        m_mesh.build(sp * n + cp * static_cast<vtkIdType>(m_bones.size()), triangles);
 
         // Shadow: per joint a fan of kDisc triangles around a centre, per bone a quad (two triangles).
-        const vtkIdType shadowPoints = n * (kDisc + 1) + 4 * static_cast<vtkIdType>(m_bones.size());
-        m_shadowPoints->SetDataTypeToFloat();
-        m_shadowPoints->SetNumberOfPoints(shadowPoints);
         auto shadowTriangles = vtkSmartPointer<vtkCellArray>::New();
         for (vtkIdType j = 0; j < n; ++j) {
             const vtkIdType c = j * (kDisc + 1);
@@ -286,32 +309,24 @@ public:
             shadowTriangles->InsertNextCell(3, a);
             shadowTriangles->InsertNextCell(3, b);
         }
-        m_shadowPoly->SetPoints(m_shadowPoints);
-        m_shadowPoly->SetPolys(shadowTriangles);
-        auto shadowMapper = vtkSmartPointer<vtkPolyDataMapper>::New();
-        shadowMapper->SetInputData(m_shadowPoly);
-        shadowMapper->ScalarVisibilityOff();
-        m_shadow->SetMapper(shadowMapper);
-        m_shadow->GetProperty()->SetColor(kShadowColour[0], kShadowColour[1], kShadowColour[2]);
-        m_shadow->GetProperty()->LightingOff();
-        m_shadow->PickableOff();
+        m_shadow.build(n * (kDisc + 1) + 4 * static_cast<vtkIdType>(m_bones.size()), shadowTriangles);
     }
 
     void addTo(vtkRenderer* r) override {
-        r->AddActor(m_actor);
-        r->AddActor(m_shadow);
+        r->AddActor(m_mesh.actor);
+        r->AddActor(m_shadow.actor);
     }
     void removeFrom(vtkRenderer* r) override {
-        r->RemoveActor(m_actor);
-        r->RemoveActor(m_shadow);
+        r->RemoveActor(m_mesh.actor);
+        r->RemoveActor(m_shadow.actor);
     }
     void setVisible(bool visible, bool shadow) override {
-        m_actor->SetVisibility(visible);
-        m_shadow->SetVisibility(visible && shadow);
+        m_mesh.actor->SetVisibility(visible);
+        m_shadow.actor->SetVisibility(visible && shadow);
     }
     void update(const glm::dvec3* positions, const glm::dquat* rotations) override {
-        float* pts = static_cast<vtkFloatArray*>(m_points->GetData())->GetPointer(0);
-        float* nrm = m_normals->GetPointer(0);
+        float* pts = m_mesh.pointData();
+        float* nrm = m_mesh.normalData();
         auto put = [](float* out, const glm::dvec3& v) {
             out[0] = static_cast<float>(v.x);
             out[1] = static_cast<float>(v.y);
@@ -340,18 +355,17 @@ public:
                 put(nrm + 3 * k, static_cast<double>(n.y) * y + static_cast<double>(n.z) * z);
             }
         }
-        m_points->Modified();
-        m_normals->Modified();
+        m_mesh.geometryModified();
         updateShadow(positions);
     }
     void setColours(const std::vector<Rgb>& c) override {
-        std::uint8_t* out = m_colours->GetPointer(0);
+        std::uint8_t* out = m_mesh.colourData();
         auto fill = [&out](const Rgb& rgb, std::size_t count) {
             for (std::size_t v = 0; v < count; ++v, out += 3) std::copy(rgb.begin(), rgb.end(), out);
         };
         for (std::size_t j = 0; j < m_radius.size(); ++j) fill(c[j], m_sphere.points.size());
         for (const Bone& b : m_bones) fill(c[static_cast<std::size_t>(b.from)], m_cylinder.points.size());
-        m_colours->Modified();
+        m_mesh.colours->Modified();
     }
 
 private:
@@ -360,7 +374,7 @@ private:
     // The floor outline: discs of the joint radius under each joint, bands of the bone width under each
     // bone (a vertical bone casts no band, only its end discs).
     void updateShadow(const glm::dvec3* positions) {
-        float* out = static_cast<vtkFloatArray*>(m_shadowPoints->GetData())->GetPointer(0);
+        float* out = m_shadow.pointData();
         const auto y = static_cast<float>(m_floorY);
         auto put = [&out, y](double px, double pz) {
             out[0] = static_cast<float>(px);
@@ -388,24 +402,18 @@ private:
             put(e.x - side.x, e.y - side.y);
             put(e.x + side.x, e.y + side.y);
         }
-        m_shadowPoints->Modified();
+        m_shadow.points->Modified();
     }
 
     std::vector<Bone> m_bones;
-    UnitShape m_sphere;
-    UnitShape m_cylinder;
+    TriangleShape m_sphere;
+    TriangleShape m_cylinder;
     double m_floorY = 0.0;
     std::vector<double> m_radius;
     double m_boneRadius = 1.0;
     std::vector<glm::dvec3> m_boneSide;
-    vtkNew<vtkPoints> m_points;
-    vtkNew<vtkFloatArray> m_normals;
-    vtkNew<vtkPolyData> m_poly;
-    vtkSmartPointer<vtkUnsignedCharArray> m_colours;
-    vtkNew<vtkActor> m_actor;
-    vtkNew<vtkPoints> m_shadowPoints;
-    vtkNew<vtkPolyData> m_shadowPoly;
-    vtkNew<vtkActor> m_shadow;
+    PosedMesh m_mesh;
+    ShadowMesh m_shadow;
 };
 
 }  // namespace

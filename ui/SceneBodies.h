@@ -10,10 +10,17 @@
 
 #include <glm/glm.hpp>
 #include <glm/gtc/quaternion.hpp>
+#include <vtkActor.h>
+#include <vtkFloatArray.h>
+#include <vtkNew.h>
+#include <vtkPoints.h>
+#include <vtkPolyData.h>
 #include <vtkSmartPointer.h>
+#include <vtkUnsignedCharArray.h>
 
 #include "core/Skeleton.h"
 
+class vtkCellArray;
 class vtkRenderer;
 class vtkMatrix4x4;
 
@@ -44,6 +51,46 @@ vtkSmartPointer<vtkMatrix4x4> shadowMatrix(double floorY);
 /// Colour of the figure's shadow on the floor. Opaque on purpose: a translucent shadow sends every frame
 /// through VTK's translucent pass, which cost 12 ms of the 17 ms of a frame on llvmpipe (RenderBench).
 inline constexpr double kShadowColour[3] = {0.62, 0.64, 0.68};
+
+/// Geometry of one shape as triangles: points, normals, and three point ids per triangle.
+struct TriangleShape {
+    std::vector<glm::vec3> points;
+    std::vector<glm::vec3> normals;
+    std::vector<vtkIdType> triangles;
+};
+/// The polygons of `poly` as triangles, with its point normals (computed when it has none).
+TriangleShape triangulated(vtkPolyData* poly);
+/// Appends the triangles of `shape` to `cells`, its point ids offset by `base`.
+void appendTriangles(vtkCellArray* cells, const TriangleShape& shape, vtkIdType base);
+
+/// A triangle mesh posed on the CPU every frame and drawn in one call: one buffer upload and no
+/// per-actor cost (one actor per segment, or instanced glyphs, cost 5-18 ms a frame on llvmpipe).
+struct PosedMesh {
+    vtkNew<vtkPoints> points;
+    vtkNew<vtkFloatArray> normals;
+    vtkSmartPointer<vtkUnsignedCharArray> colours;
+    vtkNew<vtkPolyData> poly;
+    vtkNew<vtkActor> actor;
+    /// Sizes the arrays for `pointCount` points and sets the triangles. Closed shapes only: the actor
+    /// culls back faces (half the rasterising).
+    void build(vtkIdType pointCount, vtkCellArray* triangles);
+    float* pointData() { return static_cast<vtkFloatArray*>(points->GetData())->GetPointer(0); }
+    float* normalData() { return normals->GetPointer(0); }
+    std::uint8_t* colourData() { return colours->GetPointer(0); }
+    void geometryModified() {
+        points->Modified();
+        normals->Modified();
+    }
+};
+
+/// The figure's shadow on the floor: flat triangles in the shadow colour, unlit.
+struct ShadowMesh {
+    vtkNew<vtkPoints> points;
+    vtkNew<vtkPolyData> poly;
+    vtkNew<vtkActor> actor;
+    void build(vtkIdType pointCount, vtkCellArray* triangles);
+    float* pointData() { return static_cast<vtkFloatArray*>(points->GetData())->GetPointer(0); }
+};
 
 /// One body model's actors (and their shadow).
 class BodyActors {

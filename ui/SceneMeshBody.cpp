@@ -10,7 +10,6 @@
 #include <vtkAppendPolyData.h>
 #include <vtk3DSImporter.h>
 #include <vtkMapper.h>
-#include <vtkMatrix4x4.h>
 #include <vtkNew.h>
 #include <vtkOBJReader.h>
 #include <vtkPolyData.h>
@@ -74,8 +73,8 @@ vtkSmartPointer<vtkPolyData> makePart(const glm::dvec3& offset, double radius) {
     const glm::dvec3 u = offset / length;
     vtkNew<vtkSphereSource> sphere;
     sphere->SetRadius(1.0);
-    sphere->SetThetaResolution(20);
-    sphere->SetPhiResolution(12);
+    sphere->SetThetaResolution(16);
+    sphere->SetPhiResolution(10);
     vtkNew<vtkTransform> t;
     t->PostMultiply();
     const double half = std::max(0.5 * length * 1.1, radius);
@@ -112,15 +111,20 @@ vtkSmartPointer<vtkPolyData> readPart(const std::string& path) {
     } else if (ext == ".3ds") {
         vtkNew<vtk3DSImporter> importer;
         importer->SetFileName(path.c_str());
-        importer->ComputeNormalsOn();
+        // Without normals the importer hands its meshes to the mappers directly (with normals it puts a
+        // normals filter and a stripper in between, whose outputs are empty until rendered); normals are
+        // computed below as for the other formats.
+        importer->ComputeNormalsOff();
         importer->Update();
         vtkNew<vtkAppendPolyData> append;
         vtkActorCollection* actors = importer->GetRenderer() ? importer->GetRenderer()->GetActors() : nullptr;
         if (actors) {
             actors->InitTraversal();
-            while (vtkActor* a = actors->GetNextActor())
-                if (auto* input = vtkPolyData::SafeDownCast(a->GetMapper() ? a->GetMapper()->GetInput() : nullptr))
-                    append->AddInputData(input);
+            while (vtkActor* a = actors->GetNextActor()) {
+                if (!a->GetMapper()) continue;
+                a->GetMapper()->Update();
+                if (auto* input = vtkPolyData::SafeDownCast(a->GetMapper()->GetInput())) append->AddInputData(input);
+            }
         }
         if (append->GetNumberOfInputConnections(0) > 0) {
             append->Update();
@@ -137,19 +141,21 @@ vtkSmartPointer<vtkPolyData> readPart(const std::string& path) {
     return out;
 }
 
-struct Part {
-    int joint = 0;   // the joint whose frame the part is attached to
-    int colourJoint = 0;
+// One part: a shape in the frame of the joint it is attached to.
+struct MeshPart {
+    int joint = 0;
     bool user = false;
-    vtkSmartPointer<vtkActor> actor;
-    vtkSmartPointer<vtkActor> shadow;
+    TriangleShape shape;
 };
 
+// All parts in two CPU-posed meshes (generated parts, closed, with back-face culling; users' parts, which
+// may be open, without) and one flattened shadow. One actor per part cost 26 ms a frame for 59 parts on
+// llvmpipe (RenderBench), most of it per-actor overhead on the UI thread.
 class MeshBody : public BodyActors {
 public:
     MeshBody(const core::Skeleton& skeleton, std::vector<Bone> bones, const FigureSizes& sizes,
              const glm::dvec3* positions0, const glm::dquat* rotations0)
-        : m_floorY(sizes.floorY), m_shadowMatrix(shadowMatrix(sizes.floorY + 1e-4)) {
+        : m_floorY(sizes.floorY + 1e-4), m_colours(static_cast<std::size_t>(skeleton.jointCount()), Rgb{180, 180, 180}) {
         for (const Bone& b : bones) {
             const core::Joint& from = skeleton.joint(b.from);
             const core::Joint& to = skeleton.joint(b.to);
@@ -158,108 +164,118 @@ public:
                 glm::inverse(rotations0[b.from]) * (positions0[b.to] - positions0[b.from]);
             const double r = sizes.height * partRadius(from.name, to.name, glm::length(offset) / sizes.height,
                                                        from.parent < 0);
-            addPart(b.from, b.from, makePart(offset, r), false);
+            m_parts.push_back({b.from, false, triangulated(makePart(offset, r))});
         }
+        m_user.actor->GetProperty()->BackfaceCullingOff();
+        rebuild();
     }
 
     void addTo(vtkRenderer* r) override {
-        m_renderer = r;
-        for (auto& p : m_parts) {
-            r->AddActor(p.actor);
-            r->AddActor(p.shadow);
-        }
+        for (vtkActor* a : actors()) r->AddActor(a);
     }
     void removeFrom(vtkRenderer* r) override {
-        for (auto& p : m_parts) {
-            r->RemoveActor(p.actor);
-            r->RemoveActor(p.shadow);
-        }
-        m_renderer = nullptr;
+        for (vtkActor* a : actors()) r->RemoveActor(a);
     }
     void setVisible(bool visible, bool shadow) override {
-        m_visible = visible;
-        m_shadowVisible = shadow;
-        for (auto& p : m_parts) {
-            const bool on = visible && (p.user || !hasUserPart(p.joint));
-            p.actor->SetVisibility(on);
-            p.shadow->SetVisibility(on && shadow);
-        }
+        m_generated.actor->SetVisibility(visible);
+        m_user.actor->SetVisibility(visible && m_userPoints > 0);
+        m_shadow.actor->SetVisibility(visible && shadow);
     }
     void update(const glm::dvec3* positions, const glm::dquat* rotations) override {
-        for (auto& p : m_parts) {
-            const glm::dmat3 r = glm::mat3_cast(rotations[p.joint]);
-            const glm::dvec3& t = positions[p.joint];
-            vtkMatrix4x4* m = p.actor->GetUserMatrix();
-            for (int i = 0; i < 3; ++i) {
-                for (int k = 0; k < 3; ++k) m->SetElement(i, k, r[k][i]);  // glm is column-major
-                m->SetElement(i, 3, t[i]);
+        float* gp = m_generated.pointData();
+        float* gn = m_generated.normalData();
+        float* up = m_user.pointData();
+        float* un = m_user.normalData();
+        float* sp = m_shadow.pointData();
+        const auto floorY = static_cast<float>(m_floorY);
+        for (const MeshPart* part : m_drawn) {
+            const glm::dmat3 r = glm::mat3_cast(rotations[part->joint]);
+            const glm::dvec3& t = positions[part->joint];
+            float*& pts = part->user ? up : gp;
+            float*& nrm = part->user ? un : gn;
+            for (std::size_t v = 0; v < part->shape.points.size(); ++v) {
+                const glm::dvec3 p = r * glm::dvec3(part->shape.points[v]) + t;
+                const glm::dvec3 n = r * glm::dvec3(part->shape.normals[v]);
+                for (int k = 0; k < 3; ++k) {
+                    pts[k] = static_cast<float>(p[k]);
+                    nrm[k] = static_cast<float>(n[k]);
+                }
+                sp[0] = pts[0];
+                sp[1] = floorY;
+                sp[2] = pts[2];
+                pts += 3;
+                nrm += 3;
+                sp += 3;
             }
-            m->Modified();
-            vtkMatrix4x4::Multiply4x4(m_shadowMatrix, m, p.shadow->GetUserMatrix());
-            p.shadow->GetUserMatrix()->Modified();
         }
+        m_generated.geometryModified();
+        m_user.geometryModified();
+        m_shadow.points->Modified();
     }
     void setColours(const std::vector<Rgb>& c) override {
-        for (auto& p : m_parts) {
-            if (p.user) continue;
-            const Rgb& rgb = c[static_cast<std::size_t>(p.colourJoint)];
-            p.actor->GetProperty()->SetColor(rgb[0] / 255.0, rgb[1] / 255.0, rgb[2] / 255.0);
+        m_colours = c;
+        std::uint8_t* out = m_generated.colourData();
+        for (const MeshPart* part : m_drawn) {
+            if (part->user) continue;
+            const Rgb& rgb = c[static_cast<std::size_t>(part->joint)];
+            for (std::size_t v = 0; v < part->shape.points.size(); ++v, out += 3) std::copy(rgb.begin(), rgb.end(), out);
         }
+        m_generated.colours->Modified();
     }
     void loadPart(int joint, const std::string& path) override {
-        vtkSmartPointer<vtkPolyData> poly = readPart(path);
-        for (auto it = m_parts.begin(); it != m_parts.end();)
-            if (it->user && it->joint == joint) {
-                if (m_renderer) {
-                    m_renderer->RemoveActor(it->actor);
-                    m_renderer->RemoveActor(it->shadow);
-                }
-                it = m_parts.erase(it);
-            } else {
-                ++it;
-            }
-        Part& p = addPart(joint, joint, poly, true);
-        p.actor->GetProperty()->SetColor(0.85, 0.78, 0.68);
-        if (m_renderer) {
-            m_renderer->AddActor(p.actor);
-            m_renderer->AddActor(p.shadow);
-        }
-        setVisible(m_visible, m_shadowVisible);
+        TriangleShape shape = triangulated(readPart(path));
+        m_parts.erase(std::remove_if(m_parts.begin(), m_parts.end(),
+                                     [joint](const MeshPart& p) { return p.user && p.joint == joint; }),
+                      m_parts.end());
+        m_parts.push_back({joint, true, std::move(shape)});
+        rebuild();
     }
 
 private:
-    Part& addPart(int joint, int colourJoint, vtkPolyData* poly, bool user) {
-        Part p;
-        p.joint = joint;
-        p.colourJoint = colourJoint;
-        p.user = user;
-        vtkNew<vtkPolyDataMapper> mapper;
-        mapper->SetInputData(poly);
-        mapper->ScalarVisibilityOff();
-        p.actor = vtkSmartPointer<vtkActor>::New();
-        p.actor->SetMapper(mapper);
-        p.actor->SetUserMatrix(vtkSmartPointer<vtkMatrix4x4>::New());
-        p.actor->GetProperty()->SetSpecular(0.2);
-        p.actor->GetProperty()->SetSpecularPower(15.0);
-        p.shadow = vtkSmartPointer<vtkActor>::New();
-        p.shadow->SetMapper(mapper);
-        p.shadow->SetUserMatrix(vtkSmartPointer<vtkMatrix4x4>::New());
-        p.shadow->GetProperty()->SetColor(kShadowColour[0], kShadowColour[1], kShadowColour[2]);
-        p.shadow->GetProperty()->LightingOff();
-        p.shadow->PickableOff();
-        m_parts.push_back(p);
-        return m_parts.back();
-    }
-    bool hasUserPart(int joint) const {
-        return std::any_of(m_parts.begin(), m_parts.end(), [joint](const Part& p) { return p.user && p.joint == joint; });
+    std::array<vtkActor*, 3> actors() { return {m_generated.actor.Get(), m_user.actor.Get(), m_shadow.actor.Get()}; }
+
+    // The parts drawn (a user's part replaces the generated one of its joint) and the meshes' topology.
+    void rebuild() {
+        m_drawn.clear();
+        for (const MeshPart& p : m_parts)
+            if (p.user) m_drawn.push_back(&p);
+        for (const MeshPart& p : m_parts)
+            if (!p.user && std::none_of(m_drawn.begin(), m_drawn.end(), [&p](const MeshPart* u) { return u->user && u->joint == p.joint; }))
+                m_drawn.push_back(&p);
+        // Generated parts first in the shadow's points, as update() writes them: order m_drawn that way.
+        std::stable_partition(m_drawn.begin(), m_drawn.end(), [](const MeshPart* p) { return !p->user; });
+        auto generated = vtkSmartPointer<vtkCellArray>::New();
+        auto user = vtkSmartPointer<vtkCellArray>::New();
+        auto shadow = vtkSmartPointer<vtkCellArray>::New();
+        vtkIdType generatedPoints = 0, userPoints = 0;
+        for (const MeshPart* p : m_drawn) {
+            vtkIdType& base = p->user ? userPoints : generatedPoints;
+            appendTriangles(p->user ? user : generated, p->shape, base);
+            base += static_cast<vtkIdType>(p->shape.points.size());
+        }
+        vtkIdType shadowBase = 0;
+        for (const MeshPart* p : m_drawn) {
+            appendTriangles(shadow, p->shape, shadowBase);
+            shadowBase += static_cast<vtkIdType>(p->shape.points.size());
+        }
+        m_generated.build(generatedPoints, generated);
+        m_user.build(userPoints, user);
+        m_userPoints = userPoints;
+        constexpr Rgb kUserPartColour{217, 199, 173};  // users' parts keep one skin colour
+        for (vtkIdType i = 0; i < userPoints; ++i)
+            std::copy(kUserPartColour.begin(), kUserPartColour.end(), m_user.colourData() + 3 * i);
+        m_shadow.build(shadowBase, shadow);
+        setColours(m_colours);
     }
 
     double m_floorY;
-    vtkSmartPointer<vtkMatrix4x4> m_shadowMatrix;
-    std::vector<Part> m_parts;
-    vtkRenderer* m_renderer = nullptr;
-    bool m_visible = true;
-    bool m_shadowVisible = true;
+    std::vector<MeshPart> m_parts;
+    std::vector<const MeshPart*> m_drawn;
+    std::vector<Rgb> m_colours;
+    PosedMesh m_generated;
+    PosedMesh m_user;
+    ShadowMesh m_shadow;
+    vtkIdType m_userPoints = 0;
 };
 
 }  // namespace
