@@ -7,7 +7,8 @@
 //   it and render the first frame; budget 1.5 s. (The analysis follows in the background:
 //   BM_AnalyseLargeFile.) The file is the demo gait baked for 2,530 s at 120 fps (303,600 frames,
 //   26 joints), or the file named by KINEMA_BENCH_BIG_BVH (e.g. tools/make-big-bvh.py's output).
-// - BM_InstallLoadedDocument: the part of opening that runs on the UI thread; budget 50 ms.
+// - BM_InstallLoadedDocument: the part of opening that runs on the UI thread, replacing a document as big;
+//   budget 50 ms.
 
 #include <atomic>
 #include <cstdlib>
@@ -99,17 +100,20 @@ void BM_InstallLoadedDocument(benchmark::State& state) {
     for (auto _ : state) {
         state.PauseTiming();
         std::atomic<bool> cancel{false};
-        ui::LoadOutcome outcome = ui::FileLoader::loadNow(path, cancel);
         ui::Document doc;
         ui::Scene scene;
+        doc.setContent(ui::FileLoader::loadNow(path, cancel).content);  // the document open before
+        scene.setSkeleton(doc.skeleton(), doc.poses());
         scene.renderOffscreen(640, 400);
+        ui::LoadOutcome outcome = ui::FileLoader::loadNow(path, cancel);
         state.ResumeTiming();
+        // Replacing it: the previous content is released too (the worst case: one big file after another).
         doc.setContent(std::move(outcome.content));
         scene.setSkeleton(doc.skeleton(), doc.poses());
         scene.render();
         scene.finish();
         state.PauseTiming();
-        doc.setContent(nullptr);  // freeing 100 MB is not part of installing
+        doc.setContent(nullptr);
         state.ResumeTiming();
     }
 }
