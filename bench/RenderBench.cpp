@@ -7,6 +7,9 @@
 //   it and render the first frame; budget 1.5 s. (The analysis follows in the background:
 //   BM_AnalyseLargeFile.) The file is the demo gait baked for 2,530 s at 120 fps (303,600 frames,
 //   26 joints), or the file named by KINEMA_BENCH_BIG_BVH (e.g. tools/make-big-bvh.py's output).
+// - BM_LongestUiStallWhileOpening: the desktop program opening that file (the real flow: load in the worker,
+//   install, first frame, analysis in the background, table filled), with a 1 ms timer on the UI thread;
+//   the longest gap between its ticks is the longest the UI was blocked; budget 50 ms.
 // - BM_InstallLoadedDocument: the part of opening that runs on the UI thread, replacing a document as big;
 //   budget 50 ms.
 
@@ -18,8 +21,17 @@
 
 #include "io/Bvh.h"
 #include "io/DemoGaits.h"
+#include <QApplication>
+#include <QElapsedTimer>
+#include <QSurfaceFormat>
+#include <QTimer>
+#include <QVTKOpenGLNativeWidget.h>
+
+#include "ui/DeviationPanel.h"
+#include "ui/DeviationTableModel.h"
 #include "ui/Document.h"
 #include "ui/FileLoader.h"
+#include "ui/MainWindow.h"
 #include "ui/MotionAnalysis.h"
 #include "ui/NormLibrary.h"
 #include "ui/Scene.h"
@@ -132,6 +144,53 @@ void BM_AnalyseLargeFile(benchmark::State& state) {
 }
 BENCHMARK(BM_AnalyseLargeFile)->Unit(benchmark::kMillisecond)->Iterations(2);
 
+void BM_LongestUiStallWhileOpening(benchmark::State& state) {
+    const QString path = largeFile();
+    for (auto _ : state) {
+        ui::MainWindow window;
+        window.resize(1280, 860);
+        window.show();
+        // As the program starts: on the demo, drawn once (shaders compiled), then the user opens the file.
+        window.openDemo();
+        QElapsedTimer settle;
+        settle.start();
+        while (window.isBusy() || settle.elapsed() < 500) QCoreApplication::processEvents(QEventLoop::AllEvents, 10);
+        QElapsedTimer clock;
+        qint64 last = 0, longest = 0, shown = -1;
+        QTimer tick;
+        tick.setTimerType(Qt::PreciseTimer);
+        tick.setInterval(1);
+        QObject::connect(&tick, &QTimer::timeout, [&] {
+            const qint64 now = clock.elapsed();
+            longest = std::max(longest, now - last);
+            last = now;
+        });
+        QObject::connect(&window.loader(), &ui::FileLoader::loaded, [&] { shown = clock.elapsed(); });
+        clock.start();
+        tick.start();
+        window.openFile(path);
+        while (window.isBusy()) QCoreApplication::processEvents(QEventLoop::WaitForMoreEvents);
+        const qint64 analysed = clock.elapsed();
+        tick.stop();
+        state.SetIterationTime(static_cast<double>(longest) / 1000.0);
+        state.counters["longest_stall_ms"] = static_cast<double>(longest);
+        state.counters["loaded_ms"] = static_cast<double>(shown);
+        state.counters["table_filled_ms"] = static_cast<double>(analysed);
+        state.counters["table_rows"] = window.deviationPanel().model().rowCount();
+    }
+}
+BENCHMARK(BM_LongestUiStallWhileOpening)->UseManualTime()->Unit(benchmark::kMillisecond)->Iterations(1);
+
 }  // namespace
 
-BENCHMARK_MAIN();
+// A QApplication for the desktop program's benchmark; the others need none.
+int main(int argc, char** argv) {
+    QSurfaceFormat::setDefaultFormat(QVTKOpenGLNativeWidget::defaultFormat());
+    QApplication app(argc, argv);
+    QCoreApplication::setOrganizationName(QStringLiteral("KinemaBench"));
+    benchmark::Initialize(&argc, argv);
+    if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
+    benchmark::RunSpecifiedBenchmarks();
+    benchmark::Shutdown();
+    return 0;
+}

@@ -1,8 +1,10 @@
 #include "ui/AnalysisUpdater.h"
 
 #include <QCoreApplication>
+#include <QTimer>
 #include <QtConcurrent/QtConcurrentRun>
 
+#include "ui/BackgroundPriority.h"
 #include "ui/Document.h"
 #include "ui/MotionAnalysis.h"
 
@@ -15,7 +17,14 @@ AnalysisUpdater::AnalysisUpdater(Document* document, QObject* parent) : QObject(
         m_normsPending = false;
         m_fullPending = !m_document->analysis();  // a loaded file has none yet
         ++m_generation;  // a running job's result belongs to the old content
-        startNext();
+        // After the first frame is drawn: a job started now would compete with that render for a core.
+        m_startQueued = true;
+        QTimer::singleShot(0, this, [this, generation = m_generation] {
+            if (generation != m_generation) return;  // replaced again meanwhile: that reset queued its own
+            m_startQueued = false;
+            startNext();
+            if (!m_jobRunning) emit busyChanged(false);  // nothing to compute (no norm set)
+        });
     });
     connect(&m_watcher, &QFutureWatcher<std::shared_ptr<const MotionAnalysis>>::finished, this,
             &AnalysisUpdater::onFinished);
@@ -52,6 +61,7 @@ void AnalysisUpdater::startNext() {
         const double frameTime = m_document->frameTimeSeconds();
         auto norms = m_norms;
         m_watcher.setFuture(QtConcurrent::run([skeleton, poses, frameTime, norms] {
+            runAtBackgroundPriority();
             return MotionAnalysis::create(skeleton, *poses, frameTime, norms);
         }));
         m_jobRunning = true;
@@ -76,6 +86,7 @@ void AnalysisUpdater::startNext() {
     auto norms = m_normsPending ? m_norms : nullptr;
     m_normsPending = false;
     m_watcher.setFuture(QtConcurrent::run([base, frames = std::move(frames), norms]() {
+        runAtBackgroundPriority();
         std::shared_ptr<const MotionAnalysis> a = base;
         if (norms) a = a->withNorms(norms);
         for (const auto& [f, rotations] : frames) a = a->withFrame(f, rotations);
@@ -94,7 +105,7 @@ void AnalysisUpdater::onFinished() {
 
 void AnalysisUpdater::waitForIdle() {
     const auto pending = [this] {
-        return m_jobRunning || (m_document->hasContent() &&
+        return m_jobRunning || m_startQueued || (m_document->hasContent() &&
                                 (!m_pendingFrames.empty() || m_normsPending || (m_fullPending && m_norms)));
     };
     while (pending()) {

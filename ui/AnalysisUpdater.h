@@ -28,7 +28,7 @@ public:
     std::shared_ptr<const core::NormSet> normSet() const { return m_norms; }
     /// True from the start of a job until its result is installed (the table shows "Analysing" while
     /// the document has no analysis yet). QFutureWatcher::isRunning() turns false before that.
-    bool isBusy() const { return m_jobRunning; }
+    bool isBusy() const { return m_jobRunning || m_startQueued; }
     /// Blocks until no job runs and none is pending (tests).
     void waitForIdle();
 
@@ -48,6 +48,7 @@ private:
     int m_generation = 0;
     int m_jobGeneration = 0;
     bool m_jobRunning = false;
+    bool m_startQueued = false;  ///< a new content's analysis starts once the event loop turns
     QFutureWatcher<std::shared_ptr<const MotionAnalysis>> m_watcher;
 };
 

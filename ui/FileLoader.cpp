@@ -1,5 +1,7 @@
 #include "ui/FileLoader.h"
 
+#include <chrono>
+
 #include <QFileInfo>
 #include <QMetaObject>
 #include <QtConcurrent/QtConcurrentRun>
@@ -7,6 +9,7 @@
 #include "core/Error.h"
 #include "core/HugePages.h"
 #include "io/DemoGaits.h"
+#include "ui/BackgroundPriority.h"
 
 namespace kinema::ui {
 namespace {
@@ -87,14 +90,21 @@ void FileLoader::start(const QString& source, bool /*demo*/) {
     }
     m_cancel = std::make_shared<std::atomic<bool>>(false);
     auto cancelFlag = m_cancel;
-    auto lastPercent = std::make_shared<std::atomic<int>>(-1);
     FileLoader* self = this;  // outlives the job: the destructor waits for it
     m_watcher = new QFutureWatcher<LoadOutcome*>(this);
     connect(m_watcher, &QFutureWatcher<LoadOutcome*>::finished, this, &FileLoader::onFinished);
-    m_watcher->setFuture(QtConcurrent::run([source, cancelFlag, lastPercent, self]() {
+    m_watcher->setFuture(QtConcurrent::run([source, cancelFlag, self]() {
+        runAtBackgroundPriority();
+        // At most ten updates a second: with a QVTKOpenGLNativeWidget in the window every repaint of the
+        // progress bar recomposes the whole window in OpenGL (llvmpipe), which cost the loader its core.
+        using Clock = std::chrono::steady_clock;
+        Clock::time_point last{};
+        bool first = true;
         auto progress = [&](double f) {
-            const int percent = static_cast<int>(f * 100.0);
-            if (percent == lastPercent->exchange(percent)) return;
+            const Clock::time_point now = Clock::now();
+            if (!first && now - last < std::chrono::milliseconds(100)) return;
+            first = false;
+            last = now;
             QMetaObject::invokeMethod(self, [self, f] { emit self->progressChanged(f); }, Qt::QueuedConnection);
         };
         return new LoadOutcome(loadNow(source, *cancelFlag, progress));

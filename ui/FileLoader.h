@@ -45,7 +45,7 @@ public:
                                const std::function<void(double)>& progress = {});
 
 signals:
-    /// Fraction in [0, 1]; emitted at most about once per percent.
+    /// Fraction in [0, 1]; emitted at most ten times a second.
     void progressChanged(double fraction);
     /// Success: take the content with takeContent().
     void loaded();

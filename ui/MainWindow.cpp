@@ -10,6 +10,7 @@
 #include <QMessageBox>
 #include <QMimeData>
 #include <QProgressBar>
+#include <QSignalBlocker>
 #include <QPushButton>
 #include <QSettings>
 #include <QStatusBar>
@@ -81,6 +82,7 @@ MainWindow::MainWindow(QWidget* parent)
     connect(m_loader, &FileLoader::failed, this, &MainWindow::onLoadFailed);
     connect(m_loader, &FileLoader::cancelled, this, [this] {
         onLoadEnded();
+        resumeAfterFailedLoad();
         m_statusLabel->setText(tr("Loading cancelled; %1 stays open.").arg(m_document->displayName()));
     });
     connect(m_cancel, &QPushButton::clicked, m_loader, &FileLoader::cancel);
@@ -91,7 +93,11 @@ MainWindow::MainWindow(QWidget* parent)
     });
     connect(m_document, &Document::analysisChanged, this, &MainWindow::onAnalysisChanged);
     connect(m_analysis, &AnalysisUpdater::busyChanged, this, [this](bool busy) {
-        if (busy && !m_document->analysis()) m_deviations->showAnalysing();
+        if (m_document->analysis()) return;
+        if (busy)
+            m_deviations->showAnalysing();
+        else
+            m_deviations->setAnalysis(nullptr);
     });
     connect(m_document, &Document::modifiedChanged, this, [this] { updateTitle(); });
     connect(m_timeline, &TimelineWidget::frameChanged, this, &MainWindow::onFrameChanged);
@@ -243,7 +249,21 @@ void MainWindow::createMenus() {
     menuBar()->addMenu(tr("&Help"))->addAction(tr("&About Kinema"), this, [this] { aboutReaction(this); });
 }
 
+void MainWindow::pauseForLoad() {
+    // Playback pauses while a file loads: on two cores with software OpenGL, rendering 60 frames a
+    // second beside the loader made both crawl (each frame waited 50-80 ms for a core). It resumes if the
+    // load fails or is cancelled.
+    if (!m_loader->isRunning()) m_resumeAfterLoad = m_timeline->isPlaying();
+    m_timeline->pause();
+}
+
+void MainWindow::resumeAfterFailedLoad() {
+    if (m_resumeAfterLoad) m_timeline->play();
+    m_resumeAfterLoad = false;
+}
+
 void MainWindow::openFile(const QString& path) {
+    pauseForLoad();
     m_loadingPath = path;
     m_statusLabel->setText(tr("Loading %1…").arg(QFileInfo(path).fileName()));
     showLoadProgress(true);
@@ -251,6 +271,7 @@ void MainWindow::openFile(const QString& path) {
 }
 
 void MainWindow::openDemo(const QString& name) {
+    pauseForLoad();
     m_loadingPath.clear();
     m_statusLabel->setText(tr("Preparing the demo…"));
     showLoadProgress(true);
@@ -275,10 +296,17 @@ void MainWindow::onLoaded() {
     if (!m_loadingPath.isEmpty()) m_recent->add(m_loadingPath);
     m_document->setContent(m_loader->takeContent());
     m_statusLabel->setText(tr("%1 open.").arg(m_document->displayName()));
+    // A demo walks at once (the classroom's first sight); a patient's file waits at its first frame.
+    m_resumeAfterLoad = false;
+    if (m_document->isDemo())
+        m_timeline->play();
+    else
+        m_timeline->pause();
 }
 
 void MainWindow::onLoadFailed(const QString& message) {
     onLoadEnded();
+    resumeAfterFailedLoad();
     m_lastError = message;
     m_statusLabel->setText(tr("Could not open the file; %1 stays open.").arg(m_document->displayName()));
     delete m_errorDialog;
@@ -293,7 +321,10 @@ void MainWindow::onContentReset() {
     m_selectedJoint = -1;
     m_view->scene().setSkeleton(m_document->skeleton(), m_document->poses());
     m_followAction->setChecked(m_view->scene().followRoot());
-    m_timeline->setMotion(m_document->frameCount(), m_document->frameTimeSeconds());
+    {
+        const QSignalBlocker block(m_timeline);  // frame 0 is drawn once, by onAnalysisChanged below
+        m_timeline->setMotion(m_document->frameCount(), m_document->frameTimeSeconds());
+    }
     m_editor->setJoint(-1);
     m_info->showDocument(*m_document);
     onAnalysisChanged();

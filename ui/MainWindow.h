@@ -73,6 +73,8 @@ private:
     void onLoaded();
     void onLoadFailed(const QString& message);
     void onLoadEnded();
+    void pauseForLoad();
+    void resumeAfterFailedLoad();
     void onContentReset();
     void onFrameChanged(int frame);
     void onAnalysisChanged();
@@ -96,6 +98,7 @@ private:
     QMessageBox* m_errorDialog = nullptr;
     QString m_lastError;
     QString m_loadingPath;
+    bool m_resumeAfterLoad = false;  ///< playback was on when the running load started
     int m_selectedJoint = -1;
     bool m_trails = false;
 };

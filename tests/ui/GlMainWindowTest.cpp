@@ -140,6 +140,35 @@ TEST(GlMainWindowTest, EveryRealFileOpensFramesTheFigureAndPlays) {
     }
 }
 
+// The brief: "they double-click Kinema, a walking figure is already moving". A patient's file opened next
+// waits at its first frame.
+TEST(GlMainWindowTest, TheDemoWalksOnStartAndAFileWaitsAtItsFirstFrame) {
+    Window win;
+    win.w.openDemo();
+    ASSERT_TRUE(test::waitUntil([&] { return !win.w.isBusy(); }));
+    EXPECT_TRUE(win.w.timeline().isPlaying());
+    EXPECT_TRUE(test::waitUntil([&] { return win.w.timeline().frame() > 2; }, 10000));
+    ASSERT_TRUE(win.open(walkingFile()));
+    EXPECT_FALSE(win.w.timeline().isPlaying());
+    EXPECT_EQ(win.w.timeline().frame(), 0);
+}
+
+// Playback pauses while a file loads (rendering beside the loader slowed both) and goes on when the
+// load fails: the old document is still the one shown.
+TEST(GlMainWindowTest, PlaybackPausesDuringALoadAndGoesOnWhenItFails) {
+    Window win;
+    win.w.openDemo();
+    ASSERT_TRUE(test::waitUntil([&] { return !win.w.isBusy(); }));
+    ASSERT_TRUE(win.w.timeline().isPlaying());
+    const auto file = test::scratchDir("ui-broken-playing") / "broken.bvh";
+    std::ofstream(file) << "HIERARCHY\nROOT Hips\n{\n  OFFSET 0 0\n";
+    win.w.openFile(QString::fromStdString(file.string()));
+    EXPECT_FALSE(win.w.timeline().isPlaying());
+    ASSERT_TRUE(test::waitUntil([&] { return !win.w.isBusy(); }));
+    EXPECT_TRUE(win.w.document().isDemo());
+    EXPECT_TRUE(win.w.timeline().isPlaying());
+}
+
 TEST(GlMainWindowTest, SaveWritesTheEditedMotionToANewFile) {
     Window win;
     ASSERT_TRUE(win.open(walkingFile()));

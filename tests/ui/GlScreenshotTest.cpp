@@ -43,6 +43,7 @@ TEST(GlScreenshotTest, WritesTheDocumentationImages) {
     ASSERT_TRUE(QTest::qWaitForWindowExposed(&w));
     w.openDemo();
     ASSERT_TRUE(test::waitUntil([&] { return !w.isBusy(); }));
+    w.timeline().pause();  // the demo walks on start; the picture needs a fixed frame
     w.timeline().setFrame(40);
     shot(w, "demo-start");
     for (auto [model, name] : {std::pair{ui::BodyModel::Lines, "model-lines"},
