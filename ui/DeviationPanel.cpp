@@ -6,6 +6,7 @@
 #include <QComboBox>
 #include <QHBoxLayout>
 #include <QHeaderView>
+#include <QItemSelectionModel>
 #include <QLabel>
 #include <QPushButton>
 #include <QSortFilterProxyModel>
@@ -95,6 +96,28 @@ void DeviationPanel::showAnalysing() {
 void DeviationPanel::setCurrentNormSet(const QString& id) {
     const int i = m_norms->findData(id);
     if (i >= 0) m_norms->setCurrentIndex(i);
+}
+
+void DeviationPanel::selectJointRow(core::ClinicalJoint joint, core::Side side) {
+    const int row = m_model->rowOf(joint, side);
+    if (row < 0) {
+        clearJointRow();
+        return;
+    }
+    const QModelIndex index = m_proxy->mapFromSource(m_model->index(row, DeviationTableModel::kJointColumn));
+    m_view->selectionModel()->select(index, QItemSelectionModel::ClearAndSelect | QItemSelectionModel::Rows);
+    m_view->selectionModel()->setCurrentIndex(index, QItemSelectionModel::NoUpdate);
+    m_view->scrollTo(index);
+}
+
+void DeviationPanel::clearJointRow() { m_view->clearSelection(); }
+
+std::optional<std::pair<core::ClinicalJoint, core::Side>> DeviationPanel::selectedJointRow() const {
+    const QModelIndexList rows = m_view->selectionModel()->selectedRows(DeviationTableModel::kJointColumn);
+    if (rows.isEmpty()) return std::nullopt;
+    const auto dof = m_model->dofAt(m_proxy->mapToSource(rows.front()));
+    if (!dof) return std::nullopt;
+    return std::pair{dof->joint, dof->side};
 }
 
 void DeviationPanel::copyAsText() { QApplication::clipboard()->setText(m_model->toText()); }

@@ -2,6 +2,8 @@
 // The deviation panel: norm set chooser, the sortable deviation table and "Copy as text".
 
 #include <memory>
+#include <optional>
+#include <utility>
 
 #include <QWidget>
 
@@ -30,6 +32,12 @@ public:
     QComboBox& normChooser() { return *m_norms; }
     /// Selects the norm set `id` in the chooser (emits normSetChosen when it changed).
     void setCurrentNormSet(const QString& id);
+    /// Selects the row of a joint-side (a joint picked in the 3D view); clears the selection when the
+    /// table has no such row. Emits nothing.
+    void selectJointRow(core::ClinicalJoint joint, core::Side side);
+    void clearJointRow();
+    /// The joint-side of the selected row, if one is selected.
+    std::optional<std::pair<core::ClinicalJoint, core::Side>> selectedJointRow() const;
     /// Copies the table as tab-separated text to the clipboard.
     void copyAsText();
 

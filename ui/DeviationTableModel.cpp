@@ -27,6 +27,12 @@ const char* kPlaneNames[3] = {"Sagittal", "Frontal", "Transverse"};
 
 DeviationTableModel::DeviationTableModel(QObject* parent) : QAbstractTableModel(parent) {}
 
+int DeviationTableModel::rowOf(core::ClinicalJoint joint, core::Side side) const {
+    for (std::size_t r = 0; r < m_rows.size(); ++r)
+        if (m_rows[r].joint == joint && m_rows[r].side == side) return static_cast<int>(r);
+    return -1;
+}
+
 void DeviationTableModel::setAnalysis(std::shared_ptr<const MotionAnalysis> analysis) {
     beginResetModel();
     m_analysis = std::move(analysis);

@@ -40,6 +40,8 @@ public:
     std::optional<int> worstFrameAt(const QModelIndex& index) const;
     /// Severity of a cell.
     JointState stateAt(const QModelIndex& index) const;
+    /// The row of a joint-side, -1 when the table has none.
+    int rowOf(core::ClinicalJoint joint, core::Side side) const;
     /// The whole table as tab-separated text with a header line.
     QString toText() const;
 

@@ -364,6 +364,12 @@ void MainWindow::selectJoint(int joint) {
     if (!m_document->hasContent() || joint >= m_document->skeleton().jointCount()) joint = -1;
     m_selectedJoint = joint;
     m_view->scene().setSelectedJoint(joint);
+    const auto analysis = m_document->analysis();
+    const auto target = analysis && joint >= 0 ? analysis->targetOf(joint) : std::nullopt;
+    if (target)
+        m_deviations->selectJointRow(target->joint, target->side);
+    else
+        m_deviations->clearJointRow();
     setTrailsVisible(m_trails);
     m_editor->setJoint(joint);
     updateCaption();

@@ -69,6 +69,32 @@ TEST(GlMainWindowTest, ClickingATableCellMovesTheTimelineAndSelectsTheJoint) {
     EXPECT_EQ(win.w.jointEditor().joint(), win.w.selectedJoint());
 }
 
+// "Click a joint: it is selected in the table and editor."
+TEST(GlMainWindowTest, ClickingAJointInTheViewSelectsItInTheTableAndTheEditor) {
+    Window win;
+    ASSERT_TRUE(win.open(walkingFile()));
+    const auto analysis = win.w.document().analysis();
+    ASSERT_TRUE(analysis);
+    const int knee = analysis->jointOf(core::ClinicalJoint::Knee, core::Side::Right);
+    ASSERT_GE(knee, 0);
+    auto* vtk = win.w.findChild<QWidget*>(QStringLiteral("vtkView"));
+    ASSERT_NE(vtk, nullptr);
+    win.w.sceneView().render();
+    const double ratio = vtk->devicePixelRatioF();
+    const QPointF p = win.w.sceneView().scene().projectJoint(knee) / ratio;
+    QTest::mouseClick(vtk, Qt::LeftButton, {}, p.toPoint());
+    EXPECT_EQ(win.w.selectedJoint(), knee);
+    EXPECT_EQ(win.w.jointEditor().joint(), knee);
+    const auto row = win.w.deviationPanel().selectedJointRow();
+    ASSERT_TRUE(row.has_value());
+    EXPECT_EQ(row->first, core::ClinicalJoint::Knee);
+    EXPECT_EQ(row->second, core::Side::Right);
+    // A click on empty floor clears the selection in both.
+    QTest::mouseClick(vtk, Qt::LeftButton, {}, QPoint(3, vtk->height() - 3));
+    EXPECT_EQ(win.w.selectedJoint(), -1);
+    EXPECT_FALSE(win.w.deviationPanel().selectedJointRow().has_value());
+}
+
 TEST(GlMainWindowTest, ABrokenFileShowsTheErrorAndKeepsTheOldDocument) {
     Window win;
     ASSERT_TRUE(win.open(walkingFile()));
@@ -98,25 +124,6 @@ TEST(GlMainWindowTest, CancelStopsALongLoadAndKeepsTheOldDocument) {
     ASSERT_TRUE(test::waitUntil([&] { return !win.w.isLoading(); }));
     EXPECT_EQ(win.w.document().filePath(), walkingFile());
     EXPECT_FALSE(cancel->isVisible());
-}
-
-TEST(GlMainWindowTest, ClickingAJointInTheViewSelectsIt) {
-    Window win;
-    ASSERT_TRUE(win.open(walkingFile()));
-    QTest::qWait(50);
-    ui::Scene& scene = win.w.sceneView().scene();
-    const int knee = win.w.document().analysis()->jointOf(core::ClinicalJoint::Knee, core::Side::Left);
-    ASSERT_GE(knee, 0);
-    win.w.sceneView().render();
-    const QPointF p = scene.projectJoint(knee);
-    auto* vtk = win.w.sceneView().findChild<QWidget*>(QStringLiteral("vtkView"));
-    ASSERT_NE(vtk, nullptr);
-    QTest::mouseClick(vtk, Qt::LeftButton, {}, p.toPoint());
-    // Another joint may be drawn at the same spot (knee and a co-located helper joint): accept either.
-    ASSERT_GE(win.w.selectedJoint(), 0);
-    const QPointF q = scene.projectJoint(win.w.selectedJoint());
-    EXPECT_LT(std::hypot(q.x() - p.x(), q.y() - p.y()), 14.0);
-    EXPECT_EQ(win.w.jointEditor().joint(), win.w.selectedJoint());
 }
 
 TEST(GlMainWindowTest, EveryRealFileOpensFramesTheFigureAndPlays) {
