@@ -4,7 +4,6 @@
 #include <QTimer>
 #include <QtConcurrent/QtConcurrentRun>
 
-#include "ui/BackgroundPriority.h"
 #include "ui/Document.h"
 #include "ui/MotionAnalysis.h"
 
@@ -61,7 +60,6 @@ void AnalysisUpdater::startNext() {
         const double frameTime = m_document->frameTimeSeconds();
         auto norms = m_norms;
         m_watcher.setFuture(QtConcurrent::run([skeleton, poses, frameTime, norms] {
-            runAtBackgroundPriority();
             return MotionAnalysis::create(skeleton, *poses, frameTime, norms);
         }));
         m_jobRunning = true;
@@ -86,7 +84,6 @@ void AnalysisUpdater::startNext() {
     auto norms = m_normsPending ? m_norms : nullptr;
     m_normsPending = false;
     m_watcher.setFuture(QtConcurrent::run([base, frames = std::move(frames), norms]() {
-        runAtBackgroundPriority();
         std::shared_ptr<const MotionAnalysis> a = base;
         if (norms) a = a->withNorms(norms);
         for (const auto& [f, rotations] : frames) a = a->withFrame(f, rotations);

@@ -9,7 +9,6 @@
 #include "core/Error.h"
 #include "core/HugePages.h"
 #include "io/DemoGaits.h"
-#include "ui/BackgroundPriority.h"
 
 namespace kinema::ui {
 namespace {
@@ -94,7 +93,6 @@ void FileLoader::start(const QString& source, bool /*demo*/) {
     m_watcher = new QFutureWatcher<LoadOutcome*>(this);
     connect(m_watcher, &QFutureWatcher<LoadOutcome*>::finished, this, &FileLoader::onFinished);
     m_watcher->setFuture(QtConcurrent::run([source, cancelFlag, self]() {
-        runAtBackgroundPriority();
         // At most ten updates a second: with a QVTKOpenGLNativeWidget in the window every repaint of the
         // progress bar recomposes the whole window in OpenGL (llvmpipe), which cost the loader its core.
         using Clock = std::chrono::steady_clock;
