@@ -5,6 +5,7 @@
 #include <QBrush>
 #include <QFont>
 
+#include "core/Rounding.h"
 #include "ui/MotionAnalysis.h"
 
 namespace kinema::ui {
@@ -98,8 +99,8 @@ JointState DeviationTableModel::stateAt(const QModelIndex& index) const {
 
 QString DeviationTableModel::cellText(const core::DeviationRow& r) const {
     QString text = QStringLiteral("%1 … %2   [%3 … %4]")
-                       .arg(r.minDeg, 0, 'f', 1)
-                       .arg(r.maxDeg, 0, 'f', 1)
+                       .arg(core::withoutNegativeZero(r.minDeg), 0, 'f', 1)
+                       .arg(core::withoutNegativeZero(r.maxDeg), 0, 'f', 1)
                        .arg(bound(r.effective.minDeg), bound(r.effective.maxDeg));
     const JointState s = toState(r.severity);
     if (r.worstExceedanceDeg > 0.0) text += QStringLiteral("   %1 +%2°").arg(jointStateMark(s)).arg(r.worstExceedanceDeg, 0, 'f', 1);
@@ -142,8 +143,8 @@ QVariant DeviationTableModel::data(const QModelIndex& index, int role) const {
                               .arg(QString::fromStdString(clinicalName(row.joint, row.side)))
                               .arg(QString::fromStdString(dofLabel(row.joint, r->dof.slot)))
                               .arg(jointStateName(toState(r->severity)))
-                              .arg(r->minDeg, 0, 'f', 1).arg(r->minFrame + 1)
-                              .arg(r->maxDeg, 0, 'f', 1).arg(r->maxFrame + 1)
+                              .arg(core::withoutNegativeZero(r->minDeg), 0, 'f', 1).arg(r->minFrame + 1)
+                              .arg(core::withoutNegativeZero(r->maxDeg), 0, 'f', 1).arg(r->maxFrame + 1)
                               .arg(bound(r->effective.minDeg), bound(r->effective.maxDeg))
                               .arg(QString::fromStdString(m_analysis->norms().name).toHtmlEscaped());
             if (r->episodes.empty()) {
@@ -158,7 +159,7 @@ QVariant DeviationTableModel::data(const QModelIndex& index, int role) const {
                     }
                     tip += QStringLiteral("<br>&nbsp;%1–%2 s: peak %3° (+%4°) at frame %5")
                                .arg(e.startFrame * ft, 0, 'f', 2).arg((e.endFrame + 1) * ft, 0, 'f', 2)
-                               .arg(e.peakValueDeg, 0, 'f', 1).arg(e.peakExceedanceDeg, 0, 'f', 1).arg(e.peakFrame + 1);
+                               .arg(core::withoutNegativeZero(e.peakValueDeg), 0, 'f', 1).arg(e.peakExceedanceDeg, 0, 'f', 1).arg(e.peakFrame + 1);
                 }
             }
             tip += QStringLiteral("<br><i>Click to go to the worst frame.</i>");

@@ -3,6 +3,8 @@
 #include <cmath>
 #include <cstdio>
 
+#include "core/Rounding.h"
+
 namespace kinema::ui {
 
 std::string clinicalName(core::ClinicalJoint joint, core::Side side) {
@@ -111,7 +113,7 @@ std::string MotionAnalysis::caption(const core::Skeleton& skeleton, int joint, i
         const core::DofId dof{t->joint, t->side, slot};
         const double v = m_series.value(static_cast<std::size_t>(frame), dof);
         char buf[96];
-        std::snprintf(buf, sizeof buf, "\n%-18s %7.1f deg  %s", dofLabel(t->joint, slot).c_str(), v,
+        std::snprintf(buf, sizeof buf, "\n%-18s %7.1f deg  %s", dofLabel(t->joint, slot).c_str(), core::withoutNegativeZero(v),
                       jointStateMark(dofState(dof, v)).toStdString().c_str());
         text += buf;
     }

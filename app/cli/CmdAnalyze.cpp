@@ -11,6 +11,7 @@
 #include "app/cli/Cli.h"
 #include "core/DeviationAnalysis.h"
 #include "core/Error.h"
+#include "core/Rounding.h"
 #include "io/Bvh.h"
 #include "io/NormSetFile.h"
 
@@ -26,7 +27,7 @@ Json optionalJson(const std::optional<double>& v) {
 std::string fmt(const std::optional<double>& v, int width = 8) {
     char buf[64];
     if (v)
-        std::snprintf(buf, sizeof buf, "%*.1f", width, *v);
+        std::snprintf(buf, sizeof buf, "%*.1f", width, core::withoutNegativeZero(*v));
     else
         std::snprintf(buf, sizeof buf, "%*s", width, "-");
     return buf;
@@ -230,7 +231,8 @@ void addAnalyzeCommand(CLI::App& app, Commands& commands) {
                 line, sizeof line, "%-9s %-6s %-18s %8.1f %8.1f %8.1f %s %s %9.1f %9.1f %7s %9s %4zu  %s%s\n",
                 std::string(core::toString(r.dof.joint)).c_str(),
                 std::string(core::toString(r.dof.side)).c_str(),
-                std::string(core::dofName(r.dof.joint, r.dof.slot)).c_str(), r.minDeg, r.maxDeg, r.rangeDeg,
+                std::string(core::dofName(r.dof.joint, r.dof.slot)).c_str(), core::withoutNegativeZero(r.minDeg),
+                core::withoutNegativeZero(r.maxDeg), core::withoutNegativeZero(r.rangeDeg),
                 fmt(r.normal.minDeg).c_str(), fmt(r.normal.maxDeg).c_str(), r.framesOutsidePct,
                 r.worstExceedanceDeg, any ? std::to_string(r.worstFrame).c_str() : "-",
                 any ? fmt(r.worstTimeSeconds, 9).substr(0).c_str() : "-", r.episodes.size(),
@@ -253,8 +255,10 @@ void addAnalyzeCommand(CLI::App& app, Commands& commands) {
             std::snprintf(line, sizeof line,
                           "  %-9s %-18s range %6.1f vs %6.1f (%+6.1f)  peak %6.1f vs %6.1f (%+6.1f)\n",
                           std::string(core::toString(a.joint)).c_str(),
-                          std::string(core::dofName(a.joint, a.slot)).c_str(), a.rangeLeftDeg,
-                          a.rangeRightDeg, a.rangeDiffDeg, a.peakLeftDeg, a.peakRightDeg, a.peakDiffDeg);
+                          std::string(core::dofName(a.joint, a.slot)).c_str(), core::withoutNegativeZero(a.rangeLeftDeg),
+                          core::withoutNegativeZero(a.rangeRightDeg), core::withoutNegativeZero(a.rangeDiffDeg),
+                          core::withoutNegativeZero(a.peakLeftDeg), core::withoutNegativeZero(a.peakRightDeg),
+                          core::withoutNegativeZero(a.peakDiffDeg));
             out << line;
         }
         if (!rep.unassessed.empty()) {
