@@ -45,6 +45,19 @@ vtkSmartPointer<vtkMatrix4x4> shadowMatrix(double floorY) {
     return m;
 }
 
+namespace {
+
+vtkSmartPointer<vtkUnsignedCharArray> colourArray(vtkIdType count) {
+    auto colours = vtkSmartPointer<vtkUnsignedCharArray>::New();
+    colours->SetName("colors");
+    colours->SetNumberOfComponents(3);
+    colours->SetNumberOfTuples(count);
+    colours->Fill(180);
+    return colours;
+}
+
+}  // namespace
+
 TriangleShape triangulated(vtkPolyData* poly) {
     vtkSmartPointer<vtkPolyData> source = poly;
     if (!poly->GetPointData()->GetNormals()) {
@@ -84,10 +97,7 @@ void PosedMesh::build(vtkIdType pointCount, vtkCellArray* triangles) {
     points->SetNumberOfPoints(pointCount);
     normals->SetNumberOfComponents(3);
     normals->SetNumberOfTuples(pointCount);
-    colours = vtkSmartPointer<vtkUnsignedCharArray>::New();
-    colours->SetNumberOfComponents(3);
-    colours->SetNumberOfTuples(pointCount);
-    colours->Fill(180);
+    colours = colourArray(pointCount);
     poly->SetPoints(points);
     poly->SetPolys(triangles);
     poly->GetPointData()->SetNormals(normals);
@@ -129,14 +139,6 @@ void styleShadow(vtkActor* actor, double floorY) {
     actor->PickableOff();
 }
 
-vtkSmartPointer<vtkUnsignedCharArray> colourArray(vtkIdType count) {
-    auto colours = vtkSmartPointer<vtkUnsignedCharArray>::New();
-    colours->SetName("colors");
-    colours->SetNumberOfComponents(3);
-    colours->SetNumberOfTuples(count);
-    colours->Fill(180);
-    return colours;
-}
 
 // Stick figure: joints as round points, bones as tubes of constant pixel width, one actor.
 class LineBody : public BodyActors {
