@@ -11,6 +11,7 @@
 #include <QVBoxLayout>
 
 #include "core/Error.h"
+#include "core/Rounding.h"
 #include "ui/Document.h"
 #include "ui/MotionAnalysis.h"
 #include "ui/SetChannelValuesCommand.h"
@@ -155,7 +156,7 @@ void JointEditor::applyRanges() {
         const double lo = limited ? std::min(f.minDeg, v) : -360.0;
         const double hi = limited ? std::max(f.maxDeg, v) : 360.0;
         f.spin->setRange(lo, hi);
-        f.spin->setValue(v);
+        f.spin->setValue(core::withoutNegativeZero(v));  // the box rounds to 0.1 anyway: no "-0.0"
     }
     m_updating = false;
 }
