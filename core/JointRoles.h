@@ -1,7 +1,8 @@
 #pragma once
 // Joint roles: which joint of a skeleton is the pelvis, the thorax, each hip, knee, ankle, shoulder, ...
-// found from the joint names of common exporters (CMU/cgspeed, MotionBuilder, Xsens, Axis Neuron,
-// OptiTrack, Rokoko/Mixamo "mixamorig:", Bandai "UpperLeg_L", 3ds Max Biped "Bip01 L Thigh", Unreal).
+// found from the joint names of common exporters (Biovision/CMU BVH and ASF, MotionBuilder/HumanIK,
+// Mixamo "mixamorig:", Xsens, Axis Neuron, Rokoko, Unity, Unreal, DAZ/Poser, MakeHuman, OptiTrack,
+// Bandai "UpperLeg_L", 3ds Max Biped "Bip01 L Thigh"), and from the skeleton's shape when names fail.
 
 #include <array>
 #include <cstdint>
@@ -9,6 +10,8 @@
 #include <string>
 #include <string_view>
 #include <vector>
+
+#include <glm/glm.hpp>
 
 #include "core/Skeleton.h"
 
@@ -77,7 +80,26 @@ private:
 };
 
 /// Finds roles from joint names (End Sites are never given a role). Never throws; unknown roles stay -1.
+/// Side tokens: "Left"/"Right" or "L"/"R"/"l"/"r" at either end ("LeftUpLeg", "thigh_l", "lShldr", "lhip"
+/// when the rest is a known word); leading words that hide a name ("Bip01 ", "Character1_") are dropped.
 JointRoleMap findJointRoles(const Skeleton& skeleton);
+
+/// Roles from names, completed from the skeleton's shape when names fail.
+struct JointRoleSearch {
+    JointRoleMap roles;
+    bool fromShape = false;             ///< some roles were found from the shape, not the names
+    bool standingHuman = true;          ///< false when the skeleton does not look like a standing human
+    std::vector<std::string> messages;  ///< plain sentences for the user, e.g. "roles found from the ..."
+};
+
+/// Roles from names (findJointRoles); when the names do not give both legs (hip, knee, ankle) or both arms
+/// (shoulder, elbow, wrist), the missing roles are found from the tree and one frame's geometry: two legs of
+/// one length leaving the pelvis downward (away from the upper trunk), two arms of one length and a head at
+/// the upper trunk, joints along each limb by bone proportions, right = forward (where the feet point) x up.
+/// Named roles and their sides win over the shape. `worldPositions`: one frame's world joint positions
+/// (skeleton.jointCount() entries, file units; any frame of the motion, not the zero-channel rest pose,
+/// which need not stand; null = names only). Never throws.
+JointRoleSearch searchJointRoles(const Skeleton& skeleton, const glm::dvec3* worldPositions);
 
 /// A message naming the roles that are missing, e.g. "joint roles not found: left_knee, left_ankle
 /// (name them in a mapping file, see docs/file-formats.md)"; empty when `keys` is empty.
