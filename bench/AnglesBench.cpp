@@ -5,7 +5,7 @@
 
 #include <cmath>
 
-#include "core/ClinicalAngles.h"
+#include "core/ClinicalAnalysis.h"
 #include "core/DeviationAnalysis.h"
 #include "io/Bvh.h"
 #include "io/NormSetFile.h"
@@ -28,8 +28,8 @@ struct Fixture {
         motion = core::Motion(kFrames, ch, doc.motion.frameTimeSeconds());
         for (std::size_t f = 0; f < kFrames; ++f)
             std::copy(doc.motion.frame(f % n), doc.motion.frame(f % n) + ch, motion.frame(f));
-        cal = core::calibrateSegments(doc.skeleton, core::findJointRoles(doc.skeleton));
         cache = core::PoseCache(doc.skeleton, motion);
+        cal = core::calibrate(doc.skeleton, motion, cache, core::findRoles(doc.skeleton, cache).roles);
         norms = io::loadNormSet("aaos");
     }
 };
@@ -72,6 +72,24 @@ void BM_PoseCachePlusAnglesPlusDeviation(benchmark::State& state) {
     state.SetItemsProcessed(static_cast<std::int64_t>(state.iterations() * kFrames));
 }
 
+// What the functional calibration adds to opening a file: roles (names, then the shape of the middle
+// frame) and the neutral from the motion (at most 4096 frames examined), on `frames` frames of the real
+// capture repeated (303,600 frames is the 100 MB demo-baked file's length).
+void BM_RolesAndNeutralFromTheMotion(benchmark::State& state) {
+    Fixture& f = fixture();
+    const auto frames = static_cast<std::size_t>(state.range(0));
+    const std::size_t n = f.doc.motion.frameCount(), ch = f.doc.motion.channelCount();
+    core::Motion motion(frames, ch, f.doc.motion.frameTimeSeconds());
+    for (std::size_t i = 0; i < frames; ++i)
+        std::copy(f.doc.motion.frame(i % n), f.doc.motion.frame(i % n) + ch, motion.frame(i));
+    const core::PoseCache cache(f.doc.skeleton, motion);
+    for (auto _ : state) {
+        const core::JointRoleSearch roles = core::findRoles(f.doc.skeleton, cache);
+        const core::SegmentCalibration cal = core::calibrate(f.doc.skeleton, motion, cache, roles.roles);
+        benchmark::DoNotOptimize(cal.segments.data());
+    }
+}
+
 void BM_InverseOneFrame(benchmark::State& state) {
     Fixture& f = fixture();
     std::vector<double> row(f.motion.frame(500), f.motion.frame(500) + f.motion.channelCount());
@@ -89,5 +107,6 @@ void BM_InverseOneFrame(benchmark::State& state) {
 BENCHMARK(BM_ClinicalAnglesFromPoseCache)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_ClinicalAnglesPlusDeviation)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_PoseCachePlusAnglesPlusDeviation)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_RolesAndNeutralFromTheMotion)->Arg(100000)->Arg(303600)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_InverseOneFrame);
 BENCHMARK_MAIN();

@@ -48,8 +48,9 @@ const ui::DocumentContent& sixtyJointCapture() {
         std::atomic<bool> cancel{false};
         const std::string path = std::string(KINEMA_SHARED_DATA_DIR) + "/bvh/rokoko_jesse_dance_100fps.bvh";
         auto content = ui::FileLoader::loadNow(QString::fromStdString(path), cancel).content;
-        content->analysis = ui::MotionAnalysis::create(content->bvh.skeleton, *content->poses,
-                                                       content->effective.frameTimeSeconds(), ui::defaultNormSet());
+        content->analysis = ui::MotionAnalysis::create(content->bvh.skeleton, *content->effective, *content->poses,
+                                                       ui::defaultNormSet())
+                                .analysis;
         return content;
     }();
     return *content;
@@ -137,9 +138,8 @@ void BM_AnalyseLargeFile(benchmark::State& state) {
     const ui::LoadOutcome outcome = ui::FileLoader::loadNow(largeFile(), cancel);
     const ui::DocumentContent& c = *outcome.content;
     for (auto _ : state) {
-        auto analysis = ui::MotionAnalysis::create(c.bvh.skeleton, *c.poses, c.effective.frameTimeSeconds(),
-                                                   ui::defaultNormSet());
-        benchmark::DoNotOptimize(analysis.get());
+        auto result = ui::MotionAnalysis::create(c.bvh.skeleton, *c.effective, *c.poses, ui::defaultNormSet());
+        benchmark::DoNotOptimize(result.analysis.get());
     }
 }
 BENCHMARK(BM_AnalyseLargeFile)->Unit(benchmark::kMillisecond)->Iterations(2);

@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "core/Error.h"
+#include "core/ForwardKinematics.h"
 
 namespace kinema::core {
 namespace {
@@ -139,17 +140,19 @@ std::size_t countLeadingReferenceFrames(const Skeleton& skeleton, const Motion& 
                                         double jumpDeg) {
     const std::size_t n = motion.frameCount();
     if (n < 2 || motion.channelCount() == 0) return 0;
-    std::vector<int> columns;
-    for (const Joint& j : skeleton.joints())
-        if (j.parent >= 0)
-            for (int k = 0; k < j.rotationCount; ++k)
-                columns.push_back(j.rotationColumn[static_cast<std::size_t>(k)]);
-    if (columns.empty()) return 0;
+    std::vector<int> joints;
+    for (int j = 0; j < skeleton.jointCount(); ++j)
+        if (skeleton.joint(j).parent >= 0 && skeleton.joint(j).rotationCount > 0) joints.push_back(j);
+    if (joints.empty()) return 0;
+    // The largest rotation (degrees) any joint makes between two frames, measured on the rotations and not
+    // on the channel values, so that a skeleton written with other rest orientations counts the same.
     auto maxDiff = [&](std::size_t a, std::size_t b) {
         double m = 0.0;
-        for (int c : columns)
-            m = std::max(m, std::abs(motion.value(a, static_cast<std::size_t>(c)) -
-                                     motion.value(b, static_cast<std::size_t>(c))));
+        for (int j : joints) {
+            const Joint& joint = skeleton.joint(j);
+            const double d = std::abs(glm::dot(localRotation(joint, motion.frame(a)), localRotation(joint, motion.frame(b))));
+            m = std::max(m, 2.0 * std::acos(std::min(1.0, d)) * 57.295779513082323);
+        }
         return m;
     };
     std::size_t f = 1;

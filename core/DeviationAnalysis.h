@@ -88,9 +88,10 @@ DeviationReport analyzeDeviations(const ClinicalAngleSeries& series, const NormS
                                   const DeviationOptions& options = {});
 
 /// Number of leading frames that are a reference pose (e.g. a T-pose held before the capture): the frames
-/// from 0 whose non-root rotation channels stay within `toleranceDeg` of frame 0's, counted only when the
-/// next frame then jumps by more than `jumpDeg` in some channel (a pose change no capture makes in one
-/// frame). 0 when there is no such jump.
+/// from 0 whose non-root joints' rotations stay within `toleranceDeg` of frame 0's, counted only when the
+/// next frame then turns some joint by more than `jumpDeg` (a pose change no capture makes in one frame).
+/// Rotations, not channel values, are compared: the count does not depend on the joints' rest
+/// orientations. 0 when there is no such jump.
 std::size_t countLeadingReferenceFrames(const Skeleton& skeleton, const Motion& motion,
                                         double toleranceDeg = 0.5, double jumpDeg = 15.0);
 

@@ -84,12 +84,40 @@ Segment distalSegment(ClinicalJoint joint, Side side) {
     return Segment::Pelvis;
 }
 
+void noteMissingRoles(SegmentCalibration& cal, const JointRoleMap& roles) {
+    std::vector<RoleKey> keys;
+    for (const RoleKey& k : roles.missing())
+        if (k.role != Role::Head && k.role != Role::Toe && k.role != Role::Clavicle) keys.push_back(k);
+    if (const std::string missing = describeMissingRoles(keys); !missing.empty()) cal.messages.push_back(missing);
+}
+
+void markAvailability(SegmentCalibration& cal) {
+    std::vector<std::string> unavailable;
+    for (ClinicalJoint j : kAllClinicalJoints)
+        for (Side side : kBothSides) {
+            const bool ok = cal.segment(proximalSegment(j, side)).joint >= 0 &&
+                            cal.segment(distalSegment(j, side)).joint >= 0;
+            cal.available[static_cast<std::size_t>(j) * 2 + static_cast<std::size_t>(side)] = ok;
+            if (!ok) unavailable.push_back(std::string(toString(j)) + " " + std::string(toString(side)));
+        }
+    if (!unavailable.empty()) {
+        std::string text = "no clinical angles for: ";
+        for (std::size_t i = 0; i < unavailable.size(); ++i) text += (i ? ", " : "") + unavailable[i];
+        cal.messages.push_back(text);
+    }
+}
+
 SegmentCalibration calibrateSegments(const Skeleton& s, const JointRoleMap& roles,
                                      const double* calibrationRow,
                                      std::optional<std::size_t> referenceFrame) {
     SegmentCalibration cal;
     cal.roles = roles;
     cal.referenceFrame = calibrationRow ? referenceFrame : std::nullopt;
+    cal.neutral.kind = calibrationRow ? Neutral::Kind::ReferenceFrame : Neutral::Kind::RestPose;
+    cal.neutral.referenceFrame = cal.referenceFrame;
+    cal.neutral.description = calibrationRow ? (referenceFrame ? "frame " + std::to_string(*referenceFrame)
+                                                               : std::string("a chosen frame"))
+                                             : std::string("the zero-channel rest pose");
     Pose pose;
     pose.positions.resize(static_cast<std::size_t>(s.jointCount()));
     pose.rotations.resize(pose.positions.size());
@@ -102,13 +130,7 @@ SegmentCalibration calibrateSegments(const Skeleton& s, const JointRoleMap& role
     auto rot = [&](int j) { return pose.rotations[static_cast<std::size_t>(j)]; };
     auto role = [&](Role r, Side side = Side::Left) { return roles.joint(r, side); };
 
-    const std::string missing = describeMissingRoles([&] {
-        std::vector<RoleKey> keys;
-        for (const RoleKey& k : roles.missing())
-            if (k.role != Role::Head && k.role != Role::Toe && k.role != Role::Clavicle) keys.push_back(k);
-        return keys;
-    }());
-    if (!missing.empty()) cal.messages.push_back(missing);
+    noteMissingRoles(cal, roles);
 
     // Body axes.
     glm::dvec3 right(0.0);
@@ -198,19 +220,7 @@ SegmentCalibration calibrateSegments(const Skeleton& s, const JointRoleMap& role
         longSegment(sided(Segment::ForearmLeft, side), role(Role::Elbow, side), role(Role::Wrist, side),
                     (sideName + " forearm").c_str());
     }
-    std::vector<std::string> unavailable;
-    for (ClinicalJoint j : kAllClinicalJoints)
-        for (Side side : kBothSides) {
-            const bool ok = cal.segment(proximalSegment(j, side)).joint >= 0 &&
-                            cal.segment(distalSegment(j, side)).joint >= 0;
-            cal.available[static_cast<std::size_t>(j) * 2 + static_cast<std::size_t>(side)] = ok;
-            if (!ok) unavailable.push_back(std::string(toString(j)) + " " + std::string(toString(side)));
-        }
-    if (!unavailable.empty()) {
-        std::string text = "no clinical angles for: ";
-        for (std::size_t i = 0; i < unavailable.size(); ++i) text += (i ? ", " : "") + unavailable[i];
-        cal.messages.push_back(text);
-    }
+    markAvailability(cal);
     return cal;
 }
 

@@ -4,6 +4,7 @@
 #include <array>
 #include <cmath>
 #include <cstdio>
+#include <vector>
 
 #include "core/ForwardKinematics.h"
 
@@ -35,12 +36,42 @@ std::string toString(LengthUnit unit) {
     return "unknown";
 }
 
-HeightEstimate estimateHeight(const Skeleton& skeleton) {
+HeightEstimate estimateHeight(const Skeleton& skeleton, const Motion& motion) {
     HeightEstimate e;
-    const Bounds b = restPoseBounds(skeleton);
-    // A rest pose stands along Y in nearly every exporter; fall back to the largest extent otherwise.
-    const glm::dvec3 size = b.max - b.min;
-    e.heightFileUnits = size.y >= 0.5 * std::max(size.x, size.z) ? size.y : std::max({size.x, size.y, size.z});
+    const std::size_t n = motion.frameCount();
+    const char* source = "rest height";
+    if (n == 0 || skeleton.jointCount() == 0 || motion.channelCount() != static_cast<std::size_t>(skeleton.channelCount())) {
+        const Bounds b = restPoseBounds(skeleton);
+        const glm::dvec3 size = b.max - b.min;
+        e.heightFileUnits =
+            size.y >= 0.5 * std::max(size.x, size.z) ? size.y : std::max({size.x, size.y, size.z});
+    } else {
+        source = "standing height in the motion";
+        const std::size_t count = std::min<std::size_t>(n, 256);
+        std::vector<glm::dvec3> positions(static_cast<std::size_t>(skeleton.jointCount()));
+        std::vector<glm::dquat> rotations(positions.size());
+        std::array<std::vector<double>, 3> extents;
+        for (std::size_t i = 0; i < count; ++i) {
+            const std::size_t f = count == 1 ? 0 : i * (n - 1) / (count - 1);
+            computeWorldPose(skeleton, motion.frame(f), positions.data(), rotations.data());
+            glm::dvec3 lo = positions[0], hi = positions[0];
+            for (const auto& p : positions) {
+                lo = glm::min(lo, p);
+                hi = glm::max(hi, p);
+            }
+            for (int k = 0; k < 3; ++k) extents[static_cast<std::size_t>(k)].push_back(hi[k] - lo[k]);
+        }
+        auto quantile = [](std::vector<double> v, double q) {
+            const auto k = static_cast<std::size_t>(q * static_cast<double>(v.size() - 1));
+            std::nth_element(v.begin(), v.begin() + static_cast<std::ptrdiff_t>(k), v.end());
+            return v[k];
+        };
+        std::size_t up = 0;
+        double best = -1.0;
+        for (std::size_t k = 0; k < 3; ++k)
+            if (const double m = quantile(extents[k], 0.5); m > best) best = m, up = k;
+        e.heightFileUnits = quantile(extents[up], 0.9);
+    }
     // Adult and child heights span about 1.0-2.1 m: pick the unit that puts the figure there.
     struct Candidate { LengthUnit unit; double metres; };
     // CMU's ASF skeletons (and the cgspeed BVH made from them) use 1/0.45 inch (5.64 cm).
@@ -61,10 +92,10 @@ HeightEstimate estimateHeight(const Skeleton& skeleton) {
     }
     char text[160];
     if (e.unit == LengthUnit::Unknown)
-        std::snprintf(text, sizeof text, "rest height %.4g units: no common unit gives a human height",
+        std::snprintf(text, sizeof text, "%s %.4g units: no common unit gives a human height", source,
                       e.heightFileUnits);
     else
-        std::snprintf(text, sizeof text, "rest height %.4g units: probably %s (%.2f m)", e.heightFileUnits,
+        std::snprintf(text, sizeof text, "%s %.4g units: probably %s (%.2f m)", source, e.heightFileUnits,
                       toString(e.unit).c_str(), e.heightFileUnits * e.metresPerUnit);
     e.explanation = text;
     return e;

@@ -26,12 +26,16 @@ std::string toString(LengthUnit unit);
 
 /// Estimated standing height and unit, with the reasoning in words.
 struct HeightEstimate {
-    double heightFileUnits = 0.0;  ///< rest-pose extent along the up axis (Y), file units
+    double heightFileUnits = 0.0;  ///< standing height seen in the motion (see estimateHeight), file units
     LengthUnit unit = LengthUnit::Unknown;
     double metresPerUnit = 0.0;    ///< 0 when unknown
     std::string explanation;       ///< e.g. "rest height 170.2 units: centimetres (1.70 m)"
 };
-HeightEstimate estimateHeight(const Skeleton& skeleton);
+/// From the motion, never from the zero-channel rest pose (not a standing pose for many exporters, and
+/// changed when the skeleton is written with other rest orientations): in up to 256 frames spread over
+/// the motion, the joints' extent along each file axis; the vertical is the axis with the largest median
+/// extent, the height the 90th percentile of the extents along it. Without frames, the rest pose's.
+HeightEstimate estimateHeight(const Skeleton& skeleton, const Motion& motion);
 
 /// The nearest of the common frame rates (24, 25, 30, 48, 50, 60, 72, 90, 100, 120, 125, 200, 240, 250,
 /// 480 ...) to 1/frameTimeSeconds; returns the exact rate when none is within 0.5 %.

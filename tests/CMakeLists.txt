@@ -13,7 +13,8 @@ function(kinema_test_suite folder)
     return()
   endif()
   set(target kinema_${folder}_tests)
-  add_executable(${target} ${sources} ${CMAKE_CURRENT_SOURCE_DIR}/support/TestData.cpp)
+  add_executable(${target} ${sources} ${CMAKE_CURRENT_SOURCE_DIR}/support/TestData.cpp
+    ${CMAKE_CURRENT_SOURCE_DIR}/support/Reparameterise.cpp)
   target_include_directories(${target} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR})
   target_link_libraries(${target} PRIVATE ${ARG_LIBS} GTest::gtest GTest::gtest_main kinema_warnings)
   target_compile_definitions(${target} PRIVATE
@@ -46,5 +47,6 @@ if(KINEMA_BUILD_UI)
   # OpenImageIO through pkg-config (its CMake config names a missing /usr/include/opencv4).
   pkg_check_modules(OIIO REQUIRED IMPORTED_TARGET OpenImageIO)
   find_package(Qt5 5.15 REQUIRED COMPONENTS Test)
-  kinema_test_suite(ui LIBS kinema_ui)
+  # kinema_cli: the program's table is checked against `kinema analyze` run in-process.
+  kinema_test_suite(ui LIBS kinema_ui kinema_cli)
 endif()

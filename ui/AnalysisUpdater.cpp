@@ -11,11 +11,21 @@ namespace kinema::ui {
 
 AnalysisUpdater::AnalysisUpdater(Document* document, QObject* parent) : QObject(parent), m_document(document) {
     connect(document, &Document::framesChanged, this, &AnalysisUpdater::onFramesChanged);
+    connect(document, &Document::aboutToEdit, this, &AnalysisUpdater::onAboutToEdit, Qt::DirectConnection);
+    connect(document, &Document::analysisChoicesChanged, this, [this] {
+        // From scratch with the new choices; a running job's result is for the old ones.
+        m_pendingFrames.clear();
+        m_normsPending = false;
+        m_fullPending = true;
+        ++m_generation;
+        startNext();
+    });
     connect(document, &Document::contentReset, this, [this] {
         m_pendingFrames.clear();
         m_normsPending = false;
         m_fullPending = !m_document->analysis();  // a loaded file has none yet
         ++m_generation;  // a running job's result belongs to the old content
+        m_jobReadsDocument = false;  // it reads the old content's motion and poses, which it keeps alive
         // After the first frame is drawn: a job started now would compete with that render for a core.
         m_startQueued = true;
         QTimer::singleShot(0, this, [this, generation = m_generation] {
@@ -25,8 +35,7 @@ AnalysisUpdater::AnalysisUpdater(Document* document, QObject* parent) : QObject(
             if (!m_jobRunning) emit busyChanged(false);  // nothing to compute (no norm set)
         });
     });
-    connect(&m_watcher, &QFutureWatcher<std::shared_ptr<const MotionAnalysis>>::finished, this,
-            &AnalysisUpdater::onFinished);
+    connect(&m_watcher, &QFutureWatcher<AnalysisResult>::finished, this, &AnalysisUpdater::onFinished);
 }
 
 AnalysisUpdater::~AnalysisUpdater() { m_watcher.waitForFinished(); }
@@ -45,22 +54,32 @@ void AnalysisUpdater::onFramesChanged(int first, int last) {
     startNext();
 }
 
+void AnalysisUpdater::onAboutToEdit() {
+    // A from-scratch job reads the document's motion and poses in place (copying them would stall the UI
+    // after every load): an edit made meanwhile (raw channels, an undo after a change of choices) waits
+    // for it. Its frames are analysed by the next job.
+    if (!m_jobReadsDocument) return;
+    m_watcher.waitForFinished();
+    m_jobReadsDocument = false;
+}
+
 void AnalysisUpdater::startNext() {
     if (m_jobRunning || !m_document->hasContent()) return;
     m_jobGeneration = m_generation;
     if (m_fullPending && m_norms) {
-        // From scratch. Edits need an analysis (the joint editor offers nothing without one), so no
-        // edit changes the poses while this job reads them; the shared pointer keeps them alive if the
-        // document moves on to another file meanwhile.
+        // From scratch. No edit changes the motion or the poses while this job reads them (onAboutToEdit
+        // waits); the shared pointers keep them alive if the document moves on to another file meanwhile.
         m_fullPending = false;
         m_normsPending = false;
         m_pendingFrames.clear();
         const core::Skeleton skeleton = m_document->skeleton();
+        std::shared_ptr<const core::Motion> motion = m_document->sharedMotion();
         std::shared_ptr<const core::PoseCache> poses = m_document->sharedPoses();
-        const double frameTime = m_document->frameTimeSeconds();
+        const AnalysisChoices choices = m_document->analysisChoices();
         auto norms = m_norms;
-        m_watcher.setFuture(QtConcurrent::run([skeleton, poses, frameTime, norms] {
-            return MotionAnalysis::create(skeleton, *poses, frameTime, norms);
+        m_jobReadsDocument = true;
+        m_watcher.setFuture(QtConcurrent::run([skeleton, motion, poses, norms, choices] {
+            return MotionAnalysis::create(skeleton, *motion, *poses, norms, choices);
         }));
         m_jobRunning = true;
         emit busyChanged(true);
@@ -87,7 +106,7 @@ void AnalysisUpdater::startNext() {
         std::shared_ptr<const MotionAnalysis> a = base;
         if (norms) a = a->withNorms(norms);
         for (const auto& [f, rotations] : frames) a = a->withFrame(f, rotations);
-        return a;
+        return AnalysisResult{a, {}};
     }));
     m_jobRunning = true;
     emit busyChanged(true);
@@ -95,7 +114,11 @@ void AnalysisUpdater::startNext() {
 
 void AnalysisUpdater::onFinished() {
     m_jobRunning = false;
-    if (m_jobGeneration == m_generation) m_document->setAnalysis(m_watcher.result());
+    m_jobReadsDocument = false;
+    if (m_jobGeneration == m_generation) {
+        const AnalysisResult result = m_watcher.result();
+        m_document->setAnalysis(result.analysis, QString::fromStdString(result.error));
+    }
     startNext();
     if (!m_jobRunning) emit busyChanged(false);
 }

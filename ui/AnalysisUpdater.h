@@ -1,8 +1,8 @@
 #pragma once
 // Computes the document's analysis off the UI thread: the whole analysis when a new content arrives
-// (the loader leaves it out so that the first frame shows sooner), then keeps it current after edits
-// and norm set changes. Jobs run one at a time in a worker; edits made while one runs are gathered
-// into the next job.
+// (the loader leaves it out so that the first frame shows sooner) or the user's analysis choices change,
+// then keeps it current after edits and norm set changes. Jobs run one at a time in a worker; edits made
+// while one runs are gathered into the next job.
 
 #include <memory>
 #include <set>
@@ -11,11 +11,11 @@
 #include <QObject>
 
 #include "core/NormSet.h"
+#include "ui/MotionAnalysis.h"
 
 namespace kinema::ui {
 
 class Document;
-class MotionAnalysis;
 
 class AnalysisUpdater : public QObject {
     Q_OBJECT
@@ -37,6 +37,7 @@ signals:
 
 private:
     void onFramesChanged(int first, int last);
+    void onAboutToEdit();
     void startNext();
     void onFinished();
 
@@ -49,7 +50,8 @@ private:
     int m_jobGeneration = 0;
     bool m_jobRunning = false;
     bool m_startQueued = false;  ///< a new content's analysis starts once the event loop turns
-    QFutureWatcher<std::shared_ptr<const MotionAnalysis>> m_watcher;
+    bool m_jobReadsDocument = false;  ///< the running job reads the document's motion and poses
+    QFutureWatcher<AnalysisResult> m_watcher;
 };
 
 }  // namespace kinema::ui

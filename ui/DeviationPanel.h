@@ -1,5 +1,7 @@
 #pragma once
-// The deviation panel: norm set chooser, the sortable deviation table and "Copy as text".
+// The deviation panel: norm set chooser, the sortable deviation table, "Copy as text", and a caption
+// saying what the numbers rest on: the neutral, the user's analysis choices, the analysis's notes (roles
+// found from the shape, the cross-checks), the norm set and the frames analysed.
 
 #include <memory>
 #include <optional>
@@ -19,17 +21,26 @@ namespace kinema::ui {
 class DeviationTableModel;
 class MotionAnalysis;
 
+/// The caption of `analysis` (rich text): "Neutral: ...", the choices, at most `shownNotes` notes (then
+/// "… N more"), the norm set, the frames analysed and the margins.
+QString deviationCaption(const MotionAnalysis& analysis, int shownNotes = 3);
+/// Every note of `analysis` and the norm set's caveat, one per line (rich text, for the tooltip).
+QString deviationCaptionDetails(const MotionAnalysis& analysis);
+
 class DeviationPanel : public QWidget {
     Q_OBJECT
 public:
     explicit DeviationPanel(QWidget* parent = nullptr);
 
-    void setAnalysis(std::shared_ptr<const MotionAnalysis> analysis);
+    /// Shows `analysis`; when null, `failure` says why (the analysis's own message), else a default.
+    void setAnalysis(std::shared_ptr<const MotionAnalysis> analysis, const QString& failure = {});
     /// The document has no analysis yet because it is being computed: says so instead of "none".
     void showAnalysing();
     DeviationTableModel& model() { return *m_model; }
     QTableView& view() { return *m_view; }
     QComboBox& normChooser() { return *m_norms; }
+    /// The caption below the table (rich text; its tooltip holds every note in full).
+    QLabel& caption() { return *m_status; }
     /// Selects the norm set `id` in the chooser (emits normSetChosen when it changed).
     void setCurrentNormSet(const QString& id);
     /// Selects the row of a joint-side (a joint picked in the 3D view); clears the selection when the

@@ -28,6 +28,8 @@ public:
 
     /// Shows `analysis` (null: empty table).
     void setAnalysis(std::shared_ptr<const MotionAnalysis> analysis);
+    /// The analysis shown (null when none).
+    std::shared_ptr<const MotionAnalysis> analysis() const { return m_analysis; }
 
     int rowCount(const QModelIndex& parent = {}) const override;
     int columnCount(const QModelIndex& parent = {}) const override;
@@ -38,6 +40,9 @@ public:
     std::optional<core::DofId> dofAt(const QModelIndex& index) const;
     /// The frame of the worst exceedance (or of the maximum when always within) of that DOF.
     std::optional<int> worstFrameAt(const QModelIndex& index) const;
+    /// The report row a cell shows (DOF columns; for Joint and Side: the row's worst DOF); null for an
+    /// empty or "no norm" cell.
+    const core::DeviationRow* deviationAt(const QModelIndex& index) const { return rowOf(index); }
     /// Severity of a cell.
     JointState stateAt(const QModelIndex& index) const;
     /// The row of a joint-side, -1 when the table has none.

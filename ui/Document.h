@@ -11,6 +11,7 @@
 
 #include "core/ForwardKinematics.h"
 #include "io/Bvh.h"
+#include "ui/AnalysisChoices.h"
 #include "ui/EditLayer.h"
 
 namespace kinema::ui {
@@ -20,13 +21,16 @@ class MotionAnalysis;
 /// Everything a loader produces for one file, built off the UI thread so that installing it is cheap.
 struct DocumentContent {
     io::BvhDocument bvh;            ///< the captured skeleton and motion, as read
-    core::Motion effective;         ///< captured + edits (a copy of bvh.motion when freshly loaded)
-    /// World poses of `effective`, all frames. Shared so that a background analysis keeps reading them
-    /// after the document moved on to another file.
+    /// Captured + edits (a copy of bvh.motion when freshly loaded). Shared, as `poses`, so that a
+    /// background analysis keeps reading it after the document moved on to another file.
+    std::shared_ptr<core::Motion> effective = std::make_shared<core::Motion>();
+    /// World poses of `effective`, all frames.
     std::shared_ptr<core::PoseCache> poses = std::make_shared<core::PoseCache>();
     /// Clinical angles and deviations: null until AnalysisUpdater has computed them (after the first
-    /// frame is shown), and when the skeleton has no clinical joint.
+    /// frame is shown), and when the analysis failed (then `analysisError` says why).
     std::shared_ptr<const MotionAnalysis> analysis;
+    QString analysisError;          ///< why there is no analysis ("No clinical angles: ..."); empty otherwise
+    AnalysisChoices choices;        ///< the user's analysis choices for this motion (none when loaded)
     QString path;                   ///< the file read; empty for the built-in demo
     QString displayName;            ///< file name or "Demo: Normal walking"
     bool isDemo = false;
@@ -52,8 +56,10 @@ public:
     const core::Skeleton& skeleton() const { return m_content->bvh.skeleton; }
     const core::Motion& capturedMotion() const { return m_content->bvh.motion; }
     /// Captured motion with the edit layer applied.
-    const core::Motion& motion() const { return m_content->effective; }
+    const core::Motion& motion() const { return *m_content->effective; }
     const core::PoseCache& poses() const { return *m_content->poses; }
+    /// The effective motion and its poses for a background job (not copied: see aboutToEdit()).
+    std::shared_ptr<const core::Motion> sharedMotion() const { return m_content ? m_content->effective : nullptr; }
     std::shared_ptr<const core::PoseCache> sharedPoses() const { return m_content ? m_content->poses : nullptr; }
     const std::vector<std::string>& warnings() const { return m_content->bvh.warnings; }
     std::size_t declaredFrames() const { return m_content->bvh.declaredFrames; }
@@ -65,8 +71,16 @@ public:
 
     /// The analysis of the effective motion (null when the analysis is not available).
     std::shared_ptr<const MotionAnalysis> analysis() const { return m_content ? m_content->analysis : nullptr; }
-    /// Installs a new analysis (from AnalysisRunner) and emits analysisChanged().
-    void setAnalysis(std::shared_ptr<const MotionAnalysis> analysis);
+    /// Why there is no analysis (empty while there is one, or none was tried yet).
+    QString analysisError() const { return m_content ? m_content->analysisError : QString(); }
+    /// Installs a new analysis (from AnalysisUpdater), or none with the reason, and emits analysisChanged().
+    void setAnalysis(std::shared_ptr<const MotionAnalysis> analysis, const QString& error = {});
+
+    /// The user's analysis choices (reference frame, joint mapping); none for a new content.
+    const AnalysisChoices& analysisChoices() const;
+    /// Changes them; emits analysisChoicesChanged() (AnalysisUpdater then analyses from scratch) when
+    /// they differ. Validate a mapping before (its text must parse for this skeleton).
+    void setAnalysisChoices(const AnalysisChoices& choices);
 
     const EditLayer& edits() const { return m_edits; }
     /// Sets overrides at one frame, updates the effective motion and poses, emits framesChanged().
@@ -89,6 +103,10 @@ signals:
     /// Frames [first, last] changed (an edit); poses are already updated.
     void framesChanged(int first, int last);
     void analysisChanged();
+    void analysisChoicesChanged();
+    /// Emitted (directly) before an edit writes into the effective motion and its poses: a background
+    /// job reading them must be done before this returns.
+    void aboutToEdit();
     void modifiedChanged(bool modified);
 
 private:

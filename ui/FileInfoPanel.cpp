@@ -16,7 +16,7 @@ void FileInfoPanel::showDocument(const Document& doc) {
         return;
     }
     const core::Skeleton& s = doc.skeleton();
-    const core::HeightEstimate h = core::estimateHeight(s);
+    const core::HeightEstimate h = core::estimateHeight(s, doc.capturedMotion());
     const double rate = core::nearestCommonFrameRate(doc.frameTimeSeconds());
     QString html = QStringLiteral("<h3>%1</h3>").arg(doc.displayName().toHtmlEscaped());
     auto row = [&html](const QString& k, const QString& v) {

@@ -20,13 +20,13 @@ std::unique_ptr<DocumentContent> finishContent(io::BvhDocument bvh, const std::a
     auto content = std::make_unique<DocumentContent>();
     content->bvh = std::move(bvh);
     const core::Motion& captured = content->bvh.motion;
-    content->effective = core::Motion(core::copyWithHugePages(captured.values()), captured.channelCount(),
-                                      captured.frameTimeSeconds());
+    content->effective = std::make_shared<core::Motion>(core::copyWithHugePages(captured.values()),
+                                                        captured.channelCount(), captured.frameTimeSeconds());
     core::ProgressCallback fk = [&](double f) {
         if (progress) progress(kReadShare + (1.0 - kReadShare) * f);
         return !cancelFlag.load();
     };
-    content->poses = std::make_shared<core::PoseCache>(content->bvh.skeleton, content->effective, fk);
+    content->poses = std::make_shared<core::PoseCache>(content->bvh.skeleton, *content->effective, fk);
     if (cancelFlag.load()) throw CancelledError();
     return content;
 }

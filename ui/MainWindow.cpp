@@ -18,7 +18,9 @@
 #include <QToolBar>
 #include <QVBoxLayout>
 
+#include "core/ClinicalAnalysis.h"
 #include "io/Bvh.h"
+#include "ui/AnalysisReactions.h"
 #include "ui/AnalysisUpdater.h"
 #include "ui/DeviationPanel.h"
 #include "ui/Document.h"
@@ -72,7 +74,8 @@ MainWindow::MainWindow(QWidget* parent)
     createDocks();
     createMenus();
 
-    const QString normId = QSettings().value(QStringLiteral("normSet"), QStringLiteral("zhao2012")).toString();
+    const QString normId =
+        QSettings().value(QStringLiteral("normSet"), QString::fromLatin1(core::kDefaultNormSetId)).toString();
     auto norms = findNormSet(normId);
     m_analysis->setNormSet(norms);
     if (norms) m_deviations->setCurrentNormSet(QString::fromStdString(norms->id));
@@ -97,7 +100,7 @@ MainWindow::MainWindow(QWidget* parent)
         if (busy)
             m_deviations->showAnalysing();
         else
-            m_deviations->setAnalysis(nullptr);
+            m_deviations->setAnalysis(nullptr, m_document->analysisError());
     });
     connect(m_document, &Document::modifiedChanged, this, [this] { updateTitle(); });
     connect(m_timeline, &TimelineWidget::frameChanged, this, &MainWindow::onFrameChanged);
@@ -241,6 +244,9 @@ void MainWindow::createMenus() {
     view->addSeparator();
     for (QDockWidget* d : findChildren<QDockWidget*>()) view->addAction(d->toggleViewAction());
 
+    QMenu* analysis = menuBar()->addMenu(tr("&Analysis"));
+    populateAnalysisMenu(*analysis, *m_document, this, [this] { return m_timeline->frame(); });
+
     QMenu* play = menuBar()->addMenu(tr("&Playback"));
     play->addAction(tr("&Play / pause"), m_timeline, &TimelineWidget::togglePlay)->setShortcut(QKeySequence(Qt::Key_Space));
     play->addAction(tr("Step &forward"), m_timeline, &TimelineWidget::stepForward)->setShortcut(QKeySequence(Qt::Key_Period));
@@ -332,7 +338,7 @@ void MainWindow::onContentReset() {
 }
 
 void MainWindow::onAnalysisChanged() {
-    m_deviations->setAnalysis(m_document->analysis());
+    m_deviations->setAnalysis(m_document->analysis(), m_document->analysisError());
     if (!m_document->analysis() && m_analysis->isBusy()) m_deviations->showAnalysing();
     m_editor->refresh();
     onFrameChanged(m_timeline->frame());

@@ -1,5 +1,7 @@
 #include "ui/NormLibrary.h"
 
+#include <QObject>
+
 #include "io/NormSetFile.h"
 
 namespace kinema::ui {
@@ -24,6 +26,12 @@ std::shared_ptr<const core::NormSet> findNormSet(const QString& id) {
     for (const auto& s : sets)
         if (QString::fromStdString(s->id) == id) return s;
     return sets.empty() ? nullptr : sets.front();
+}
+
+QString normSetCaveat(const core::NormSet& norms) {
+    if (norms.id != "zhao2012") return {};
+    return QObject::tr("Known flaws of this table: too permissive for hip flexion (145° against 120–125° in AAOS, "
+                       "Merck and VA), too strict for hip and shoulder external rotation (30° against 45–90°).");
 }
 
 }  // namespace kinema::ui

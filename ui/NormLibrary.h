@@ -6,6 +6,7 @@
 
 #include <QString>
 
+#include "core/ClinicalAnalysis.h"
 #include "core/NormSet.h"
 
 namespace kinema::ui {
@@ -14,7 +15,12 @@ namespace kinema::ui {
 const std::vector<std::shared_ptr<const core::NormSet>>& normLibrary(QString* error = nullptr);
 /// The set with id `id`, else the first one, else null.
 std::shared_ptr<const core::NormSet> findNormSet(const QString& id);
-/// The default: the source paper's set ("zhao2012") when present.
-inline std::shared_ptr<const core::NormSet> defaultNormSet() { return findNormSet(QStringLiteral("zhao2012")); }
+/// The default, as on the command line: AAOS (core::kDefaultNormSetId) when present.
+inline std::shared_ptr<const core::NormSet> defaultNormSet() {
+    return findNormSet(QString::fromLatin1(core::kDefaultNormSetId));
+}
+/// What the user should know about a set before trusting it, one sentence (empty when nothing): the source
+/// paper's Zhao 2012 table is too permissive for hip flexion, too strict for hip and shoulder external rotation.
+QString normSetCaveat(const core::NormSet& norms);
 
 }  // namespace kinema::ui

@@ -82,15 +82,11 @@ Json rowJson(const core::DeviationRow& r, double frameTime) {
     return j;
 }
 
-std::size_t secondsToFrame(double s, double frameTime) {
-    return s <= 0.0 ? 0 : static_cast<std::size_t>(std::llround(s / frameTime));
-}
-
 }  // namespace
 
 void addAnalyzeCommand(CLI::App& app, Commands& commands) {
     struct Options {
-        std::string file, norms = "aaos", format = "table", mapping;
+        std::string file, norms = core::kDefaultNormSetId, format = "table", mapping;
         double from = -1.0, to = -1.0, margin = 5.0, tolerance = -1.0;
         long referenceFrame = -1;
         bool keepReference = false;
@@ -121,18 +117,17 @@ void addAnalyzeCommand(CLI::App& app, Commands& commands) {
     commands.actions.emplace_back(sub, [o](std::ostream& out, std::ostream& err) {
         core::NormSet norms = io::loadNormSet(o->norms);
         if (o->tolerance >= 0.0) norms.zeroToleranceDeg = o->tolerance;
-        const detail::AngleInput in = detail::loadAngleInput(o->file, o->mapping, o->referenceFrame, err);
+        core::ClinicalAnalysisOptions options;
+        options.keepReferenceFrames = o->keepReference;
+        options.borderlineMarginDeg = o->margin;
+        if (o->from >= 0.0) options.fromSeconds = o->from;
+        if (o->to >= 0.0) options.toSeconds = o->to;
+        const detail::AngleInput in =
+            detail::loadAngleInput(o->file, o->mapping, o->referenceFrame, &norms, options, err);
         const double ft = in.doc.motion.frameTimeSeconds();
-        const std::size_t skipped =
-            o->keepReference ? 0 : core::countLeadingReferenceFrames(in.doc.skeleton, in.doc.motion);
-        core::DeviationOptions opt;
-        opt.borderlineMarginDeg = o->margin;
-        opt.firstFrame = o->from >= 0.0 ? secondsToFrame(o->from, ft) : skipped;
-        if (o->to >= 0.0) opt.lastFrame = secondsToFrame(o->to, ft) + 1;
-        const core::DeviationReport rep = core::analyzeDeviations(in.series, norms, opt);
-        const std::string zero = in.calibration.referenceFrame
-                                     ? "frame " + std::to_string(*in.calibration.referenceFrame)
-                                     : "rest pose";
+        const std::size_t skipped = o->keepReference ? 0 : in.analysis.leadingReferenceFrames;
+        const core::DeviationReport& rep = in.analysis.report;
+        const std::string zero = in.analysis.neutralText();
 
         if (o->format == "json") {
             Json j;
@@ -145,6 +140,9 @@ void addAnalyzeCommand(CLI::App& app, Commands& commands) {
                            {"to_s", static_cast<double>(rep.lastFrame - 1) * ft},
                            {"leading_reference_frames", skipped}};
             j["zero"] = zero;
+            j["neutral"] = detail::neutralJson(in.calibration().neutral);
+            j["checks"] = in.calibration().checks;
+            j["sides_swapped"] = in.calibration().sidesSwapped;
             j["borderline_margin_deg"] = rep.borderlineMarginDeg;
             j["zero_tolerance_deg"] = rep.zeroToleranceDeg;
             Json rows = Json::array();
@@ -178,7 +176,7 @@ void addAnalyzeCommand(CLI::App& app, Commands& commands) {
                               {"min", r.minDeg},
                               {"max", r.maxDeg}});
             j["unassessed"] = un;
-            j["messages"] = in.calibration.messages;
+            j["messages"] = in.analysis.notes();
             out << j.dump(1) << "\n";
             return kExitOk;
         }
@@ -218,7 +216,7 @@ void addAnalyzeCommand(CLI::App& app, Commands& commands) {
                       static_cast<double>(rep.lastFrame - 1) * ft, o->from >= 0.0 ? std::size_t{0} : skipped);
         out << line;
         std::snprintf(line, sizeof line,
-                      "zero:       %s; tolerance for (0, 0) entries %.1f deg; borderline margin %.1f deg\n",
+                      "zero:       %s\ntolerance:  %.1f deg for (0, 0) entries; borderline margin %.1f deg\n",
                       zero.c_str(), rep.zeroToleranceDeg, rep.borderlineMarginDeg);
         out << line << "\n";
         std::snprintf(line, sizeof line, "%-9s %-6s %-18s %8s %8s %8s %8s %8s %9s %9s %7s %9s %4s  %s\n",
@@ -266,7 +264,7 @@ void addAnalyzeCommand(CLI::App& app, Commands& commands) {
             for (const auto& r : rep.unassessed) out << " " << core::columnName(r.dof);
             out << "\n";
         }
-        for (const std::string& m : in.calibration.messages) out << "note: " << m << "\n";
+        for (const std::string& m : in.analysis.notes()) out << "note: " << m << "\n";
         return kExitOk;
     });
 }

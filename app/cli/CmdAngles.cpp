@@ -21,35 +21,39 @@ namespace kinema::cli {
 namespace detail {
 
 AngleInput loadAngleInput(const std::string& file, const std::string& mapping, long referenceFrame,
-                          std::ostream& err) {
+                          const core::NormSet* norms, core::ClinicalAnalysisOptions options, std::ostream& err) {
     AngleInput in;
     in.doc = io::readBvhFile(file);
     for (const std::string& w : in.doc.warnings) err << "warning: " << w << "\n";
     const core::Skeleton& s = in.doc.skeleton;
-    core::JointRoleMap roles = core::findJointRoles(s);
-    if (!mapping.empty()) io::applyJointMappingFile(mapping, s, roles);
     const core::Motion& m = in.doc.motion;
     if (referenceFrame >= 0) {
         if (static_cast<std::size_t>(referenceFrame) >= m.frameCount())
             throw Error("--reference-frame " + std::to_string(referenceFrame) +
                         " is beyond the last frame (" + std::to_string(m.frameCount()) + " frames)");
-        in.calibration = core::calibrateSegments(s, roles, m.frame(static_cast<std::size_t>(referenceFrame)),
-                                                 static_cast<std::size_t>(referenceFrame));
-    } else {
-        in.calibration = core::calibrateSegments(s, roles);
+        options.referenceFrame = static_cast<std::size_t>(referenceFrame);
     }
-    for (const std::string& msg : in.calibration.messages) err << "warning: " << msg << "\n";
     in.poses = core::PoseCache(s, m);
-    in.series = core::computeClinicalAngleSeries(in.calibration, in.poses, m.frameTimeSeconds());
-    for (core::ClinicalJoint j : core::kAllClinicalJoints)
-        for (core::Side side : core::kBothSides)
-            if (const std::size_t n = in.series.singularFrames(j, side))
-                err << "warning: " << core::toString(j) << " " << core::toString(side) << ": " << n
-                    << " frames within " << core::kSingularityMarginDeg
-                    << " deg of the Z-X-Y gimbal lock (abduction near +-90): flexion and rotation are "
-                       "unreliable there (kinema angles --shoulder-isb gives the ISB Y-X-Y shoulder "
-                       "angles)\n";
+    core::JointRoleSearch roles = core::findRoles(s, in.poses);
+    if (!mapping.empty()) io::applyJointMappingFile(mapping, s, roles.roles);
+    in.analysis = core::analyseClinically(s, m, in.poses, roles, norms, options);
+    for (const std::string& note : in.analysis.notes()) err << "warning: " << note << "\n";
     return in;
+}
+
+nlohmann::ordered_json neutralJson(const core::Neutral& n) {
+    nlohmann::ordered_json j;
+    j["kind"] = std::string(core::toString(n.kind));
+    j["description"] = n.description;
+    j["reference_frame"] = n.referenceFrame ? nlohmann::ordered_json(*n.referenceFrame) : nlohmann::ordered_json(nullptr);
+    if (n.kind == core::Neutral::Kind::Motion || n.kind == core::Neutral::Kind::ReferenceFrame) {
+        j["bent_knee_frames"] = {n.bentKneeFrames[0], n.bentKneeFrames[1]};
+        j["bent_elbow_frames"] = {n.bentElbowFrames[0], n.bentElbowFrames[1]};
+        j["flat_foot_frames"] = {n.flatFootFrames[0], n.flatFootFrames[1]};
+        j["sampled_frames"] = n.sampledFrames;
+        j["vertical"] = {n.vertical.x, n.vertical.y, n.vertical.z};
+    }
+    return j;
 }
 
 void appendNumber(std::string& out, double v) {
@@ -80,7 +84,7 @@ void addAnglesCommand(CLI::App& app, Commands& commands) {
                   "Also print the ISB Y-X-Y shoulder angles (plane of elevation, elevation, axial rotation), "
                   "free of the Z-X-Y lock at 90 deg abduction");
     commands.actions.emplace_back(sub, [o](std::ostream& out, std::ostream& err) {
-        const detail::AngleInput in = detail::loadAngleInput(o->file, o->mapping, o->referenceFrame, err);
+        const detail::AngleInput in = detail::loadAngleInput(o->file, o->mapping, o->referenceFrame, nullptr, {}, err);
         std::vector<bool> wanted(core::kClinicalJointCount, o->joints.empty());
         if (!o->joints.empty()) {
             std::size_t start = 0;
@@ -98,7 +102,7 @@ void addAnglesCommand(CLI::App& app, Commands& commands) {
         std::vector<int> columns;
         for (int c = 0; c < core::kAngleColumnCount; ++c) {
             const core::DofId d = core::dofOfColumn(c);
-            if (wanted[static_cast<std::size_t>(d.joint)] && in.series.available(d.joint, d.side))
+            if (wanted[static_cast<std::size_t>(d.joint)] && in.series().available(d.joint, d.side))
                 columns.push_back(c);
         }
         const core::Skeleton& s = in.doc.skeleton;
@@ -106,7 +110,7 @@ void addAnglesCommand(CLI::App& app, Commands& commands) {
         if (o->raw)
             for (core::ClinicalJoint j : core::kAllClinicalJoints)
                 for (core::Side side : core::kBothSides) {
-                    const int cj = core::channelJoint(in.calibration, j, side);
+                    const int cj = core::channelJoint(in.calibration(), j, side);
                     if (cj < 0 || !wanted[static_cast<std::size_t>(j)]) continue;
                     const core::Joint& joint = s.joint(cj);
                     for (int k = 0; k < joint.rotationCount; ++k)
@@ -117,19 +121,19 @@ void addAnglesCommand(CLI::App& app, Commands& commands) {
                             joint.rotationColumn[static_cast<std::size_t>(k)]);
                 }
         const core::Motion& m = in.doc.motion;
-        const std::size_t frames = in.series.frameCount();
+        const std::size_t frames = in.series().frameCount();
         // ISB shoulder columns: (name, side, slot), computed per frame from the pose cache.
         std::vector<std::tuple<std::string, core::Side, int>> isbColumns;
         if (o->shoulderIsb && wanted[static_cast<std::size_t>(core::ClinicalJoint::Shoulder)])
             for (core::Side side : core::kBothSides)
-                if (in.series.available(core::ClinicalJoint::Shoulder, side)) {
+                if (in.series().available(core::ClinicalJoint::Shoulder, side)) {
                     const std::string prefix = "shoulder_" + std::string(core::toString(side)) + "_";
                     int slot = 0;
                     for (const char* dof : {"plane_of_elevation", "elevation", "isb_axial_rotation"})
                         isbColumns.emplace_back(prefix + dof, side, slot++);
                 }
         auto isbValue = [&](std::size_t f, const std::tuple<std::string, core::Side, int>& c) {
-            return core::isbShoulderAngles(in.calibration, in.poses.rotations(f),
+            return core::isbShoulderAngles(in.calibration(), in.poses.rotations(f),
                                            std::get<1>(c))[std::get<2>(c)];
         };
         if (o->format == "csv") {
@@ -144,7 +148,7 @@ void addAnglesCommand(CLI::App& app, Commands& commands) {
                 detail::appendNumber(text, static_cast<double>(f) * m.frameTimeSeconds());
                 for (int c : columns) {
                     text += ',';
-                    detail::appendNumber(text, in.series.value(f, c));
+                    detail::appendNumber(text, in.series().value(f, c));
                 }
                 for (const auto& rc : rawColumns) {
                     text += ',';
@@ -167,21 +171,22 @@ void addAnglesCommand(CLI::App& app, Commands& commands) {
         j["file"] = o->file;
         j["frame_time_s"] = m.frameTimeSeconds();
         j["frame_count"] = frames;
-        j["zero"] = in.calibration.referenceFrame
-                        ? nlohmann::ordered_json({{"reference_frame", *in.calibration.referenceFrame}})
-                        : nlohmann::ordered_json("rest_pose");
+        j["zero"] = in.analysis.neutralText();
+        j["neutral"] = detail::neutralJson(in.calibration().neutral);
         nlohmann::ordered_json roles = nlohmann::ordered_json::object();
         for (const core::RoleKey& k : core::allRoleKeys()) {
-            const int idx = in.calibration.roles.joint(k);
+            const int idx = in.calibration().roles.joint(k);
             roles[core::roleKeyName(k)] =
                 idx >= 0 ? nlohmann::ordered_json(s.joint(idx).name) : nlohmann::ordered_json(nullptr);
         }
         j["roles"] = roles;
-        j["messages"] = in.calibration.messages;
+        j["messages"] = in.analysis.notes();
+        j["checks"] = in.calibration().checks;
+        j["sides_swapped"] = in.calibration().sidesSwapped;
         nlohmann::ordered_json angles = nlohmann::ordered_json::object();
         for (int c : columns) {
             std::vector<double> v(frames);
-            for (std::size_t f = 0; f < frames; ++f) v[f] = in.series.value(f, c);
+            for (std::size_t f = 0; f < frames; ++f) v[f] = in.series().value(f, c);
             angles[core::columnName(core::dofOfColumn(c))] = std::move(v);
         }
         if (!isbColumns.empty()) {

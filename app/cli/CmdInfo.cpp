@@ -55,7 +55,7 @@ void addInfoCommand(CLI::App& app, Commands& commands) {
         out << buf;
         std::snprintf(buf, sizeof buf, "duration:       %.3f s\n", m.durationSeconds());
         out << buf;
-        const core::HeightEstimate h = core::estimateHeight(s);
+        const core::HeightEstimate h = core::estimateHeight(s, m);
         out << "units:          " << h.explanation << "\n";
         out << "warnings:       " << doc.warnings.size() << "\n";
         for (const std::string& w : doc.warnings) out << "  " << w << "\n";

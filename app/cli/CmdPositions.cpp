@@ -66,7 +66,7 @@ void addPositionsCommand(CLI::App& app, Commands& commands) {
         }
         nlohmann::ordered_json j;
         j["file"] = o->file;
-        j["units"] = core::estimateHeight(s).explanation;
+        j["units"] = core::estimateHeight(s, doc.motion).explanation;
         j["frame_time_s"] = doc.motion.frameTimeSeconds();
         nlohmann::ordered_json endSites = nlohmann::ordered_json::array();
         for (const core::Joint& joint : s.joints())

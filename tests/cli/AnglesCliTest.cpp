@@ -57,7 +57,9 @@ TEST(AnglesCli, JointsFilterAndJson) {
     const auto j = nlohmann::json::parse(r.out);
     EXPECT_EQ(j["angles"].size(), 6u);
     EXPECT_TRUE(j["angles"].contains("knee_right_internal_rotation"));
-    EXPECT_EQ(j["zero"], "rest_pose");
+    EXPECT_EQ(j["neutral"]["kind"], "motion");
+    EXPECT_EQ(j["zero"], j["neutral"]["description"]);
+    EXPECT_NE(j["zero"].get<std::string>().find("from the motion: knee axes from"), std::string::npos);
     EXPECT_EQ(j["roles"]["left_knee"], "LeftLeg");
     const auto bad = runKinema({"angles", walk(), "--joints", "wrist"});
     EXPECT_EQ(bad.code, 1);
@@ -93,7 +95,8 @@ TEST(AnglesCli, AnalyzeZhao2012ReproducesTable1) {
     const auto t = runKinema({"analyze", walk(), "--norms", "zhao2012"});
     ASSERT_EQ(t.code, 0);
     EXPECT_NE(t.out.find("Zhao 2012 (source paper)"), std::string::npos);
-    EXPECT_NE(t.out.find("tolerance for (0, 0) entries 5.0 deg"), std::string::npos);
+    EXPECT_NE(t.out.find("tolerance:  5.0 deg for (0, 0) entries"), std::string::npos);
+    EXPECT_NE(t.out.find("zero:       from the motion: knee axes from"), std::string::npos);
     EXPECT_NE(t.out.find("knee      left   flexion"), std::string::npos) << t.out;
 }
 

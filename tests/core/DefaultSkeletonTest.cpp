@@ -11,7 +11,7 @@ TEST(DefaultSkeleton, StandsAtTheRequestedHeightInCentimetres) {
         const Bounds b = restPoseBounds(s);
         EXPECT_NEAR(b.max.y, h, 0.02 * h);
         EXPECT_NEAR(b.min.y, 0.0, 0.02 * h);
-        EXPECT_EQ(estimateHeight(s).unit, LengthUnit::Centimetres);
+        EXPECT_EQ(estimateHeight(s, Motion()).unit, LengthUnit::Centimetres);
     }
 }
 

@@ -5,7 +5,7 @@
 
 #include <cmath>
 
-#include "core/ClinicalAngles.h"
+#include "core/ClinicalAnalysis.h"
 #include "io/Bvh.h"
 #include "support/TestData.h"
 
@@ -49,10 +49,11 @@ io::BvhDocument reexpress(const io::BvhDocument& in, core::RotationOrder order) 
     return out;
 }
 
+// The calibration every front end uses (from the motion).
 core::ClinicalAngleSeries angles(const io::BvhDocument& d) {
-    const auto cal = core::calibrateSegments(d.skeleton, core::findJointRoles(d.skeleton));
-    return core::computeClinicalAngleSeries(cal, core::PoseCache(d.skeleton, d.motion),
-                                            d.motion.frameTimeSeconds());
+    const core::PoseCache poses(d.skeleton, d.motion);
+    const auto cal = core::calibrate(d.skeleton, d.motion, poses, core::findRoles(d.skeleton, poses).roles);
+    return core::computeClinicalAngleSeries(cal, poses, d.motion.frameTimeSeconds());
 }
 
 }  // namespace

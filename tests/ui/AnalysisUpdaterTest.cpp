@@ -1,7 +1,9 @@
 // AnalysisUpdater computes the analysis of a freshly loaded document (the loader leaves it out so that
-// the first frame shows sooner), and a document replaced meanwhile gets its own analysis only.
+// the first frame shows sooner), and a document replaced meanwhile gets its own analysis only; a change of
+// analysis choices analyses again from scratch, edits made meanwhile included.
 
 #include <atomic>
+#include <cmath>
 
 #include <gtest/gtest.h>
 
@@ -11,6 +13,7 @@
 #include "ui/FileLoader.h"
 #include "ui/MotionAnalysis.h"
 #include "ui/NormLibrary.h"
+#include "ui/SetChannelValuesCommand.h"
 
 using namespace kinema;
 
@@ -55,3 +58,43 @@ TEST(AnalysisUpdaterTest, ReplacingTheDocumentDuringTheAnalysisKeepsOnlyTheNewOn
 }
 
 }  // namespace
+
+// A change of analysis choices analyses from scratch in the background, reading the document's motion and
+// poses in place; an edit made meanwhile waits for that job (never writes under it) and is in the result.
+TEST(AnalysisUpdaterTest, AnEditDuringAFullAnalysisWaitsAndIsInTheResult) {
+    ui::Document doc;
+    ui::AnalysisUpdater updater(&doc);
+    updater.setNormSet(ui::defaultNormSet());
+    doc.setContent(load(test::bigBvhFile()));
+    updater.waitForIdle();
+    ASSERT_TRUE(doc.analysis());
+    const auto before = doc.analysis();
+
+    ui::AnalysisChoices choices;
+    choices.referenceFrame = 10;
+    doc.setAnalysisChoices(choices);
+    ASSERT_TRUE(updater.isBusy());
+    const int frame = 500;
+    const int knee = before->jointOf(core::ClinicalJoint::Knee, core::Side::Left);
+    ASSERT_GE(knee, 0);
+    const int column = doc.skeleton().joint(knee).rotationColumn[0];
+    doc.undoStack()->push(new ui::SetChannelValuesCommand(
+        &doc, frame, {{column, doc.motion().value(frame, static_cast<std::size_t>(column)) + 25.0}}, "edit"));
+    updater.waitForIdle();
+
+    const auto after = doc.analysis();
+    ASSERT_TRUE(after);
+    EXPECT_EQ(after->choices().referenceFrame, std::optional<std::size_t>(10));
+    // The edited frame's angles are those of the edited pose, with the new calibration.
+    double expected[core::kAngleColumnCount];
+    core::computeClinicalAngles(after->calibration(), doc.poses().rotations(frame), after->angles().frame(frame - 1),
+                                expected);
+    for (int c = 0; c < core::kAngleColumnCount; ++c) {
+        const double v = after->angles().value(frame, c);
+        if (std::isnan(expected[c])) continue;
+        EXPECT_NEAR(v, expected[c], 1e-9) << core::columnName(core::dofOfColumn(c));
+    }
+    EXPECT_GT(std::abs(after->angles().value(frame, core::angleColumn(core::ClinicalJoint::Knee, core::Side::Left, 0)) -
+                       before->angles().value(frame, core::angleColumn(core::ClinicalJoint::Knee, core::Side::Left, 0))),
+              1.0);
+}

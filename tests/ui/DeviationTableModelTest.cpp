@@ -24,8 +24,9 @@ TEST(DeviationTableModelTest, ARealCapturesTableHasItsJointsAndNoNegativeZero) {
     ASSERT_TRUE(outcome.content) << outcome.error.toStdString();
     const ui::DocumentContent& c = *outcome.content;
     ui::DeviationTableModel model;
-    model.setAnalysis(ui::MotionAnalysis::create(c.bvh.skeleton, *c.poses, c.effective.frameTimeSeconds(),
-                                                 ui::defaultNormSet()));
+    const ui::AnalysisResult result = ui::MotionAnalysis::create(c.bvh.skeleton, *c.effective, *c.poses, ui::defaultNormSet());
+    ASSERT_TRUE(result.analysis) << result.error;
+    model.setAnalysis(result.analysis);
     EXPECT_EQ(model.rowCount(), 10);  // hip, knee, ankle, shoulder, elbow on both sides
     EXPECT_GE(model.rowOf(core::ClinicalJoint::Knee, core::Side::Left), 0);
     const QString text = model.toText();

@@ -92,7 +92,7 @@ TEST(FileLoaderTest, LoadsAFileInTheBackground) {
     auto content = loader.takeContent();
     ASSERT_TRUE(content);
     EXPECT_GT(content->poses->frameCount(), 10u);
-    EXPECT_EQ(content->effective, content->bvh.motion);
+    EXPECT_EQ(*content->effective, content->bvh.motion);
 }
 
 TEST(TimelineTest, StepsClampsAndShowsTheFrame) {

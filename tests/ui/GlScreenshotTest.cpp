@@ -2,12 +2,15 @@
 // window grab contains the 3D view (not a blank or uniform image).
 
 #include <QDir>
+#include <QHeaderView>
+#include <QLabel>
 #include <QTableView>
 #include <QTest>
 #include <gtest/gtest.h>
 
 #include "UiTestSupport.h"
 #include "support/TestData.h"
+#include "ui/AnalysisReactions.h"
 #include "ui/DeviationPanel.h"
 #include "ui/MainWindow.h"
 #include "ui/SceneView.h"
@@ -60,6 +63,37 @@ TEST(GlScreenshotTest, WritesTheDocumentationImages) {
     w.setCameraPreset(ui::CameraPreset::Side);
     w.timeline().setFrame(w.timeline().frameCount() / 2);
     shot(w, "real-capture-side");
-    // The table with out-of-range cells: the capture against the source paper's norm set.
+    // The table with out-of-range cells and its caption: the capture against the default norm set (AAOS).
     shot(*w.deviationPanel().parentWidget(), "deviation-table");
+}
+
+// A laptop's screen: the deviation caption (neutral, notes, norm set) stays whole under the table, and the
+// table keeps rows to read. Writes window-1280x800.png and deviation-table-1280x800.png to look at.
+TEST(GlScreenshotTest, TheDeviationCaptionFitsAt1280x800) {
+    ui::MainWindow w;
+    w.resize(1280, 800);
+    w.show();
+    ASSERT_TRUE(QTest::qWaitForWindowExposed(&w));
+    const auto file = test::sharedDataDir() / "bvh" / "neuron_xyz_milad_125fps_blankline.bvh";
+    w.openFile(QString::fromStdString(file.string()));
+    ASSERT_TRUE(test::waitUntil([&] { return !w.isBusy(); }));
+    ASSERT_TRUE(w.document().analysis());
+    QTest::qWait(100);
+    QLabel& caption = w.deviationPanel().caption();
+    EXPECT_TRUE(caption.isVisible());
+    EXPECT_GE(caption.height(), caption.heightForWidth(caption.width())) << "the caption is cut";
+    QTableView& table = w.deviationPanel().view();
+    EXPECT_GE(table.viewport()->height(), 4 * table.verticalHeader()->defaultSectionSize()) << "fewer than 4 rows show";
+    shot(w, "window-1280x800");
+    shot(*w.deviationPanel().parentWidget(), "deviation-table-1280x800");
+    // The longest caption: a chosen zero frame and the source paper's norm set with its caveat.
+    w.timeline().setFrame(100);
+    ui::useFrameAsZeroReaction(w.document(), w.timeline().frame());
+    w.deviationPanel().setCurrentNormSet(QStringLiteral("zhao2012"));
+    ASSERT_TRUE(test::waitUntil([&] { return !w.isBusy(); }));
+    QTest::qWait(100);
+    EXPECT_TRUE(caption.text().contains(QStringLiteral("frame 101 of the timeline")));
+    EXPECT_GE(caption.height(), caption.heightForWidth(caption.width())) << "the caption is cut";
+    EXPECT_GE(table.viewport()->height(), 3 * table.verticalHeader()->defaultSectionSize()) << "fewer than 3 rows show";
+    shot(*w.deviationPanel().parentWidget(), "deviation-table-1280x800-choices");
 }

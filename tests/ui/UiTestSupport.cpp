@@ -57,9 +57,10 @@ std::unique_ptr<ui::DocumentContent> demoContent() {
     ui::LoadOutcome outcome = ui::FileLoader::loadNow(QStringLiteral("demo:normal"), cancel);
     EXPECT_TRUE(outcome.content) << outcome.error.toStdString();
     if (!outcome.content) return nullptr;
-    outcome.content->analysis = ui::MotionAnalysis::create(outcome.content->bvh.skeleton, *outcome.content->poses,
-                                                           outcome.content->effective.frameTimeSeconds(),
-                                                           ui::defaultNormSet());
+    const ui::AnalysisResult result = ui::MotionAnalysis::create(
+        outcome.content->bvh.skeleton, *outcome.content->effective, *outcome.content->poses, ui::defaultNormSet());
+    EXPECT_TRUE(result.analysis) << result.error;
+    outcome.content->analysis = result.analysis;
     return std::move(outcome.content);
 }
 
