@@ -11,13 +11,10 @@
 #include <unordered_set>
 
 #include <fast_float/fast_float.h>
-#include <fcntl.h>
-#include <sys/mman.h>
-#include <sys/stat.h>
-#include <unistd.h>
 
 #include "core/Error.h"
 #include "core/HugePages.h"
+#include "core/Platform.h"
 #include "io/Bvh.h"
 #include "io/BvhLexer.h"
 
@@ -406,78 +403,6 @@ private:
     std::size_t m_framesLine = 0;
 };
 
-// A read-only mapping of a whole file, walked as a window: the pages ahead of the parser are
-// prefaulted in one call (MADV_POPULATE_READ, no page fault per 4 KiB), the pages behind it are
-// dropped from this process (MADV_DONTNEED; they stay in the page cache), so the text and all the
-// numbers are never resident at once.
-class MappedFile {
-public:
-    explicit MappedFile(const std::filesystem::path& path) {
-        m_fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC);
-        if (m_fd < 0) throw IoError("cannot open " + path.string() + ": " + std::strerror(errno));
-        struct stat st {};
-        if (::fstat(m_fd, &st) != 0 || !S_ISREG(st.st_mode)) {
-            ::close(m_fd);
-            throw IoError("cannot read " + path.string() + ": not a regular file");
-        }
-        m_size = static_cast<std::size_t>(st.st_size);
-        if (m_size > 0) {
-            void* m = ::mmap(nullptr, m_size, PROT_READ, MAP_PRIVATE, m_fd, 0);
-            if (m == MAP_FAILED) {
-                ::close(m_fd);
-                throw IoError("cannot map " + path.string() + ": " + std::strerror(errno));
-            }
-            m_data = static_cast<const char*>(m);
-            ::madvise(m, m_size, MADV_SEQUENTIAL);
-            m_page = static_cast<std::size_t>(::sysconf(_SC_PAGESIZE));
-            prefault(kWindowBytes);
-        }
-    }
-    ~MappedFile() {
-        if (m_data) ::munmap(const_cast<char*>(m_data), m_size);
-        if (m_fd >= 0) ::close(m_fd);
-    }
-    MappedFile(const MappedFile&) = delete;
-    MappedFile& operator=(const MappedFile&) = delete;
-
-    const char* data() const { return m_data ? m_data : ""; }
-    std::size_t size() const { return m_size; }
-    /// The parser has consumed everything before `upTo`: drop those pages, prefault the next window.
-    void consumed(const char* upTo) {
-        if (!m_data) return;
-        const std::size_t offset = static_cast<std::size_t>(upTo - m_data);
-        const std::size_t done = offset / m_page * m_page;
-        if (done > m_released) {
-            ::madvise(const_cast<char*>(m_data) + m_released, done - m_released, MADV_DONTNEED);
-            m_released = done;
-        }
-        prefault(offset + kWindowBytes);
-    }
-    std::size_t releasedBytes() const { return m_released; }
-
-private:
-    void prefault(std::size_t upTo) {
-#ifdef MADV_POPULATE_READ
-        upTo = std::min(upTo, m_size);
-        if (upTo > m_populated) {
-            const std::size_t from = m_populated / m_page * m_page;
-            ::madvise(const_cast<char*>(m_data) + from, upTo - from, MADV_POPULATE_READ);  // advice only
-            m_populated = upTo;
-        }
-#else
-        (void)upTo;
-#endif
-    }
-
-    static constexpr std::size_t kWindowBytes = 2u << 20;
-    int m_fd = -1;
-    const char* m_data = nullptr;
-    std::size_t m_size = 0;
-    std::size_t m_page = 4096;
-    std::size_t m_released = 0;
-    std::size_t m_populated = 0;
-};
-
 }  // namespace
 
 BvhDocument readBvhText(std::string_view text, const std::string& name, const BvhReadOptions& options) {
@@ -485,7 +410,7 @@ BvhDocument readBvhText(std::string_view text, const std::string& name, const Bv
 }
 
 BvhDocument readBvhFile(const std::filesystem::path& path, const BvhReadOptions& options) {
-    MappedFile file(path);
+    core::platform::MappedFile file(path);
     const std::string name = path.string();
     return Parser(file.data(), file.data() + file.size(), name, options,
                   [&file](const char* p) { file.consumed(p); })

@@ -5,10 +5,8 @@
 #include <cstdlib>
 #include <nlohmann/json.hpp>
 
-#include "core/CurveBake.h"
-#include "core/DefaultSkeleton.h"
 #include "core/Error.h"
-#include "core/SegmentFrames.h"
+#include "core/GaitSynthesis.h"
 #include "io/CurveSetFile.h"
 
 namespace kinema::io {
@@ -37,15 +35,6 @@ std::string memberString(const core::CurveSet& set, const char* name) {
     if (extra.is_object() && extra.contains(name) && extra[name].is_string())
         return extra[name].get<std::string>();
     return {};
-}
-
-/// Stance lasts 0-60 % of the cycle (toe off at 60 %).
-constexpr double kStancePercent = 60.0;
-/// Anterior pelvic tilt of the demos, degrees (about 10 in adults).
-constexpr double kPelvicTiltDeg = 10.0;
-
-double cyclePercentAt(double seconds, const core::BakeOptions& o) {
-    return o.startPercent + 100.0 * seconds / o.cycleSeconds;
 }
 
 }  // namespace
@@ -87,46 +76,11 @@ std::optional<double> cycleSecondsOf(const core::CurveSet& set) {
 }
 
 BvhDocument bakeGaitOnDefaultSkeleton(const core::CurveSet& set, int cycles, double frameRate) {
-    if (set.timeBase() != core::TimeBase::GaitCyclePercent)
-        throw Error("a demo gait must be a gait-cycle curve set (timeBase gaitCyclePercent)");
+    core::SynthesizedGait gait =
+        core::synthesizeGait(set, cycles, frameRate, cycleSecondsOf(set).value_or(kDefaultCycleSeconds));
     BvhDocument doc;
-    doc.skeleton = core::makeDefaultSkeleton();
-    const core::SegmentCalibration cal =
-        core::calibrateSegments(doc.skeleton, core::findJointRoles(doc.skeleton));
-    core::BakeOptions options;
-    options.cycles = cycles;
-    options.frameRate = frameRate;
-    options.cycleSeconds = cycleSecondsOf(set).value_or(kDefaultCycleSeconds);
-    // The base: the rest pose with the pelvis tilted forward (anterior tilt, as in standing and walking) and
-    // the lumbar spine extended by as much, so the trunk stays upright. Hip angles are measured from the
-    // pelvis, so without this tilt the thighs would swing too far forward and the pelvis bob too much.
-    const core::Skeleton& s = doc.skeleton;
-    if (!(frameRate > 0.0) || cycles < 1)
-        throw Error("a demo needs at least one cycle and a positive frame rate");
-    const std::size_t frames =
-        static_cast<std::size_t>(std::lround(cycles * options.cycleSeconds * frameRate));
-    core::Motion base(std::max<std::size_t>(frames, 1), static_cast<std::size_t>(s.channelCount()),
-                      1.0 / frameRate);
-    std::vector<double> row = core::restPoseRow(s);
-    auto setX = [&](const char* joint, double deg) {
-        const int j = s.find(joint);
-        if (j < 0) return;
-        for (int k = 0; k < s.joint(j).rotationCount; ++k)
-            if (s.joint(j).rotationAxes[static_cast<std::size_t>(k)] == core::Axis::X)
-                row[static_cast<std::size_t>(s.joint(j).rotationColumn[static_cast<std::size_t>(k)])] = deg;
-    };
-    setX("Hips", kPelvicTiltDeg);
-    setX("Spine", -kPelvicTiltDeg);
-    for (std::size_t f = 0; f < base.frameCount(); ++f) std::copy(row.begin(), row.end(), base.frame(f));
-    doc.motion = core::bakeCurveSet(s, cal, set, options, &base);
-    // Feet touch the floor in their stance phase only: left 0-60 %, right 50-110 % of the cycle.
-    core::WalkingRootOptions walk;
-    const double frameTime = doc.motion.frameTimeSeconds();
-    walk.contact = [&](std::size_t f) {
-        const double p = std::fmod(cyclePercentAt(static_cast<double>(f) * frameTime, options), 100.0);
-        return std::array<bool, 2>{p < kStancePercent, std::fmod(p + 50.0, 100.0) < kStancePercent};
-    };
-    core::applyWalkingRoot(doc.skeleton, cal, doc.motion, walk);
+    doc.skeleton = std::move(gait.skeleton);
+    doc.motion = std::move(gait.motion);
     doc.declaredFrames = doc.motion.frameCount();
     return doc;
 }

@@ -2,6 +2,7 @@
 
 #include <QApplication>
 
+#include "core/Version.h"
 #include "ui/MainWindow.h"
 
 namespace kinema::ui {
@@ -9,6 +10,7 @@ namespace kinema::ui {
 int runDesktop(const QString& file) {
     QCoreApplication::setOrganizationName(QStringLiteral("Kinema"));
     QCoreApplication::setApplicationName(QStringLiteral("Kinema"));
+    QCoreApplication::setApplicationVersion(QString::fromLatin1(core::kVersion));
     MainWindow window;
     window.show();
     if (file.isEmpty()) window.openDemo(QStringLiteral("normal"));

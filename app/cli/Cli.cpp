@@ -3,6 +3,7 @@
 #include <CLI/CLI.hpp>
 
 #include "core/Error.h"
+#include "core/Version.h"
 
 namespace kinema::cli {
 namespace {
@@ -33,7 +34,7 @@ bool isCliCommand(const std::string& firstArg) {
 
 int runCli(const std::vector<std::string>& args, std::ostream& out, std::ostream& err) {
     CLI::App app{"Kinema: clinical joint angles from motion capture (BVH)", "kinema"};
-    app.set_version_flag("--version", "kinema 0.1.0");
+    app.set_version_flag("--version", std::string("kinema ") + core::kVersion);
     app.require_subcommand(1);
     Commands commands;
     registerAll(app, commands);
@@ -47,7 +48,7 @@ int runCli(const std::vector<std::string>& args, std::ostream& out, std::ostream
         out << app.help("", CLI::AppFormatMode::All);
         return kExitOk;
     } catch (const CLI::CallForVersion& e) {
-        out << "kinema 0.1.0\n";
+        out << "kinema " << core::kVersion << "\n";
         return kExitOk;
     } catch (const CLI::ParseError& e) {
         // A --help on a subcommand arrives here with exit code 0 and the help in the app that asked.

@@ -147,3 +147,18 @@ TEST(FoundationCli, AnglesOffersTheIsbShoulderSequence) {
 }
 
 }  // namespace
+
+// The version comes from project() in CMakeLists.txt, the one place it is written.
+TEST(FoundationCli, VersionIsTheProjectVersion) {
+    std::ifstream cmake(std::string(KINEMA_SOURCE_DIR) + "/CMakeLists.txt");
+    std::string line, version;
+    while (std::getline(cmake, line))
+        if (const auto at = line.find("project(Kinema VERSION "); at != std::string::npos) {
+            const auto start = at + std::string("project(Kinema VERSION ").size();
+            version = line.substr(start, line.find(' ', start) - start);
+        }
+    ASSERT_FALSE(version.empty());
+    const auto r = kinema::test::runKinema({"--version"});
+    EXPECT_EQ(r.code, 0);
+    EXPECT_EQ(r.out, "kinema " + version + "\n");
+}

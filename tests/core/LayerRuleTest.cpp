@@ -1,4 +1,6 @@
-// The layer rule of docs/architecture.md: core/ is C++17 + GLM only.
+// The layer rules of docs/architecture.md: app -> ui -> io -> core (ui may use core directly); core is C++17
+// + GLM only; io uses no Qt or VTK; only core/Platform.cpp calls the operating system; only the hidapi
+// transport includes hidapi.
 
 #include <gtest/gtest.h>
 
@@ -46,6 +48,33 @@ const std::vector<std::string> kCoreForbidden = {"Q", "qt", "vtk", "hidapi", "nl
 TEST(LayerRule, CoreIncludesNoQtVtkHidapiOrJson) {
     const auto hits = forbiddenIncludes(kinema::test::sourceDir() / "core", kCoreForbidden);
     EXPECT_TRUE(hits.empty()) << "core/ must stay C++17 + GLM only; found:\n" << ::testing::PrintToString(hits);
+}
+
+// Each layer includes nothing of the layers above it.
+TEST(LayerRule, NoLayerIncludesALayerAboveIt) {
+    struct Rule {
+        const char* layer;
+        std::vector<std::string> forbidden;
+    };
+    const std::vector<Rule> rules = {{"core", {"io/", "ui/", "app/"}},
+                                     {"io", {"ui/", "app/", "Q", "qt", "vtk"}},
+                                     {"ui", {"app/"}}};
+    for (const Rule& r : rules) {
+        const auto hits = forbiddenIncludes(kinema::test::sourceDir() / r.layer, r.forbidden);
+        EXPECT_TRUE(hits.empty()) << r.layer << "/ includes a layer above it:\n" << ::testing::PrintToString(hits);
+    }
+}
+
+// Operating-system headers appear in one file only, so that the rest is portable C++17.
+TEST(LayerRule, OnlyPlatformCppCallsTheOperatingSystem) {
+    const std::vector<std::string> os = {"sys/", "unistd.h", "fcntl.h", "windows.h", "dlfcn.h", "pthread.h"};
+    std::vector<std::string> hits;
+    for (const char* layer : {"core", "io", "ui", "app"})
+        for (const std::string& h : forbiddenIncludes(kinema::test::sourceDir() / layer, os))
+            if (h.rfind("Platform.cpp:", 0) != 0) hits.push_back(std::string(layer) + "/" + h);
+    EXPECT_TRUE(hits.empty()) << "operating-system calls belong in core/Platform.cpp:\n" << ::testing::PrintToString(hits);
+    EXPECT_FALSE(forbiddenIncludes(kinema::test::sourceDir() / "core", os).empty())
+        << "core/Platform.cpp is expected to hold them";
 }
 
 TEST(LayerRule, CheckerFindsAForbiddenInclude) {

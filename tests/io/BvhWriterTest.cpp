@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include <fstream>
+
 #include <cmath>
 #include <limits>
 
@@ -80,6 +82,30 @@ TEST(BvhWriter, WritesFilesAtomically) {
     EXPECT_EQ(again.motion, doc.motion);
     EXPECT_EQ(again.skeleton, doc.skeleton);
     EXPECT_THROW(writeBvhFile(dir / "missing" / "out.bvh", doc.skeleton, doc.motion), IoError);
+}
+
+// Saving into a folder that does not exist says so, and names the file the user chose, not the
+// temporary file written beside it.
+TEST(BvhWriter, AMissingFolderIsNamedNotTheTemporaryFile) {
+    const BvhDocument doc = readBvhText(kText);
+    const auto dir = test::scratchDir("BvhWriterMissingFolder");
+    const auto target = dir / "missing" / "out.bvh";
+    try {
+        writeBvhFile(target, doc.skeleton, doc.motion);
+        FAIL() << "no error";
+    } catch (const IoError& e) {
+        const std::string what = e.what();
+        EXPECT_NE(what.find(target.string()), std::string::npos) << what;
+        EXPECT_NE(what.find("does not exist"), std::string::npos) << what;
+        EXPECT_EQ(what.find(".tmp"), std::string::npos) << what;
+    }
+    std::ofstream(dir / "plain") << "x";
+    try {
+        writeBvhFile(dir / "plain" / "out.bvh", doc.skeleton, doc.motion);
+        FAIL() << "no error";
+    } catch (const IoError& e) {
+        EXPECT_NE(std::string(e.what()).find("is not a folder"), std::string::npos) << e.what();
+    }
 }
 
 }  // namespace

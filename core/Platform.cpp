@@ -1,0 +1,108 @@
+#include "core/Platform.h"
+
+#include <algorithm>
+#include <cerrno>
+#include <cstdint>
+#include <cstring>
+#include <string>
+
+#include <fcntl.h>
+#include <sys/mman.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
+#include "core/Error.h"
+
+namespace kinema::core::platform {
+namespace {
+
+std::string osError(const std::string& what, const std::filesystem::path& path) {
+    return what + " " + path.string() + ": " + std::strerror(errno);
+}
+
+}  // namespace
+
+void adviseHugePages(void* data, std::size_t bytes) {
+    constexpr std::uintptr_t kHuge = std::uintptr_t{2} << 20;
+    if (bytes < 2 * kHuge) return;
+    const auto begin = (reinterpret_cast<std::uintptr_t>(data) + kHuge - 1) & ~(kHuge - 1);
+    const auto end = (reinterpret_cast<std::uintptr_t>(data) + bytes) & ~(kHuge - 1);
+    if (end > begin) ::madvise(reinterpret_cast<void*>(begin), end - begin, MADV_HUGEPAGE);
+}
+
+MappedFile::MappedFile(const std::filesystem::path& path) {
+    m_fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC);
+    if (m_fd < 0) throw IoError(osError("cannot open", path));
+    struct stat st {};
+    if (::fstat(m_fd, &st) != 0 || !S_ISREG(st.st_mode)) {
+        ::close(m_fd);
+        throw IoError("cannot read " + path.string() + ": not a regular file");
+    }
+    m_size = static_cast<std::size_t>(st.st_size);
+    if (m_size > 0) {
+        void* m = ::mmap(nullptr, m_size, PROT_READ, MAP_PRIVATE, m_fd, 0);
+        if (m == MAP_FAILED) {
+            const std::string message = osError("cannot map", path);
+            ::close(m_fd);
+            throw IoError(message);
+        }
+        m_data = static_cast<const char*>(m);
+        ::madvise(m, m_size, MADV_SEQUENTIAL);
+        m_page = static_cast<std::size_t>(::sysconf(_SC_PAGESIZE));
+        prefault(kWindowBytes);
+    }
+}
+
+MappedFile::~MappedFile() {
+    if (m_data) ::munmap(const_cast<char*>(m_data), m_size);
+    if (m_fd >= 0) ::close(m_fd);
+}
+
+void MappedFile::consumed(const char* upTo) {
+    if (!m_data) return;
+    const std::size_t offset = static_cast<std::size_t>(upTo - m_data);
+    const std::size_t done = offset / m_page * m_page;
+    if (done > m_released) {
+        ::madvise(const_cast<char*>(m_data) + m_released, done - m_released, MADV_DONTNEED);
+        m_released = done;
+    }
+    prefault(offset + kWindowBytes);
+}
+
+void MappedFile::prefault(std::size_t upTo) {
+#ifdef MADV_POPULATE_READ
+    upTo = std::min(upTo, m_size);
+    if (upTo > m_populated) {
+        const std::size_t from = m_populated / m_page * m_page;
+        ::madvise(const_cast<char*>(m_data) + from, upTo - from, MADV_POPULATE_READ);  // advice only
+        m_populated = upTo;
+    }
+#else
+    (void)upTo;
+#endif
+}
+
+void writeNewFileSynced(const std::filesystem::path& path, std::string_view content,
+                        const std::filesystem::path& errorPath) {
+    const int fd = ::open(path.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0644);
+    if (fd < 0) throw IoError(osError("cannot create", path));
+    std::size_t done = 0;
+    while (done < content.size()) {
+        const ssize_t n = ::write(fd, content.data() + done, content.size() - done);
+        if (n < 0) {
+            if (errno == EINTR) continue;
+            const std::string message = osError("cannot write", errorPath);
+            ::close(fd);
+            ::unlink(path.c_str());
+            throw IoError(message);
+        }
+        done += static_cast<std::size_t>(n);
+    }
+    if (::fsync(fd) != 0 || ::close(fd) != 0) {
+        const std::string message = osError("cannot flush", errorPath);
+        ::unlink(path.c_str());
+        throw IoError(message);
+    }
+}
+
+}  // namespace kinema::core::platform
