@@ -5,6 +5,25 @@ include(GoogleTest)
 set(KINEMA_SHARED_DATA_DIR "${PROJECT_SOURCE_DIR}/../shared/data" CACHE PATH "shared/data with bvh/ and reference/")
 get_filename_component(KINEMA_SHARED_DATA_DIR "${KINEMA_SHARED_DATA_DIR}" ABSOLUTE)
 
+# Under a sanitizer the ui tests read the suppressions for the libraries that are not instrumented (Qt,
+# Mesa, dbus: each line of the files says why), appended to whatever options the caller set (the
+# sanitizers take ':' as a separator, also a leading one), so that `ctest` in build/asan or build/tsan
+# needs no set-up. Under ASan the widget tests unwind every allocation fully: the offscreen platform's
+# leak is only named deep in the stack, below Qt frames the fast unwinder cannot cross (no frame
+# pointers); about twice as slow. Not the OpenGL tests: the full unwinder deadlocks in Mesa's threads.
+set(KINEMA_SANITIZER_UI_ENV)
+set(KINEMA_SANITIZER_GL_ENV)
+if(KINEMA_SANITIZE STREQUAL "thread")
+  set(KINEMA_SANITIZER_UI_ENV ENVIRONMENT_MODIFICATION
+    "TSAN_OPTIONS=string_append::suppressions=${CMAKE_CURRENT_SOURCE_DIR}/tsan.supp")
+  set(KINEMA_SANITIZER_GL_ENV ${KINEMA_SANITIZER_UI_ENV})
+elseif(KINEMA_SANITIZE STREQUAL "address" OR KINEMA_SANITIZE STREQUAL "ON")
+  set(KINEMA_SANITIZER_UI_ENV ENVIRONMENT_MODIFICATION
+    "LSAN_OPTIONS=string_append::suppressions=${CMAKE_CURRENT_SOURCE_DIR}/lsan.supp:fast_unwind_on_malloc=0")
+  set(KINEMA_SANITIZER_GL_ENV ENVIRONMENT_MODIFICATION
+    "LSAN_OPTIONS=string_append::suppressions=${CMAKE_CURRENT_SOURCE_DIR}/lsan.supp")
+endif()
+
 # One test executable per folder; the folder name is its CTest label.
 function(kinema_test_suite folder)
   cmake_parse_arguments(ARG "" "" "LIBS;LABELS" ${ARGN})
@@ -27,8 +46,9 @@ function(kinema_test_suite folder)
     # by the discovery script.
     target_link_libraries(${target} PRIVATE PkgConfig::OIIO Qt5::Test)
     gtest_discover_tests(${target} TEST_FILTER "-Gl*" DISCOVERY_TIMEOUT 60
-      PROPERTIES LABELS "ui" ENVIRONMENT "QT_QPA_PLATFORM=offscreen")
-    gtest_discover_tests(${target} TEST_FILTER "Gl*" DISCOVERY_TIMEOUT 60 PROPERTIES LABELS "ui-gl")
+      PROPERTIES LABELS "ui" ENVIRONMENT "QT_QPA_PLATFORM=offscreen" ${KINEMA_SANITIZER_UI_ENV})
+    gtest_discover_tests(${target} TEST_FILTER "Gl*" DISCOVERY_TIMEOUT 60
+      PROPERTIES LABELS "ui-gl" ${KINEMA_SANITIZER_GL_ENV})
     return()
   endif()
   # One label per suite: a list value would be split by the discovery script.

@@ -11,6 +11,7 @@
 
 #include "io/JointMappingFile.h"
 #include "ui/Document.h"
+#include "ui/ViewState.h"
 
 namespace kinema::ui {
 
@@ -79,41 +80,50 @@ void clearJointMappingReaction(Document& doc) {
     doc.setAnalysisChoices(c);
 }
 
-void populateAnalysisMenu(QMenu& menu, Document& doc, QWidget* dialogParent,
-                          std::function<int()> currentFrame) {
-    Document* d = &doc;
-    QAction* zero = menu.addAction(QObject::tr("Use current frame as &zero"), &menu,
-                                   [d, currentFrame] { useFrameAsZeroReaction(*d, currentFrame()); });
-    zero->setObjectName(QStringLiteral("useFrameAsZero"));
-    zero->setStatusTip(
-        QObject::tr("Every joint reads zero at the frame shown, except the shoulder's elevation "
-                    "(kinema analyze --reference-frame N)"));
-    QAction* motion = menu.addAction(QObject::tr("&Neutral from the motion"), &menu,
-                                     [d] { neutralFromMotionReaction(*d); });
-    motion->setObjectName(QStringLiteral("neutralFromMotion"));
-    motion->setStatusTip(
-        QObject::tr("The default: the zero found from the motion itself (knee and elbow axes from "
-                    "the frames where they bend, feet levelled where they stand flat)"));
-    menu.addSeparator();
-    QAction* load = menu.addAction(QObject::tr("Load joint &mapping…"), &menu,
-                                   [d, dialogParent] { loadJointMappingReaction(dialogParent, *d); });
-    load->setObjectName(QStringLiteral("loadJointMapping"));
-    load->setStatusTip(
-        QObject::tr("A JSON file naming which joint is the pelvis, each hip, knee, ... when the "
-                    "names do not say (kinema analyze --mapping FILE)"));
-    QAction* clear =
-        menu.addAction(QObject::tr("&Clear joint mapping"), &menu, [d] { clearJointMappingReaction(*d); });
-    clear->setObjectName(QStringLiteral("clearJointMapping"));
-    const auto update = [d, zero, motion, load, clear] {
-        const bool open = d->hasContent();
-        zero->setEnabled(open);
-        motion->setEnabled(open && d->analysisChoices().referenceFrame.has_value());
-        load->setEnabled(open);
-        clear->setEnabled(open && d->analysisChoices().hasMapping());
-    };
-    QObject::connect(&doc, &Document::contentReset, &menu, update);
-    QObject::connect(&doc, &Document::analysisChoicesChanged, &menu, update);
-    update();
+AnalysisChoiceReaction::AnalysisChoiceReaction(QAction* action, ViewState& viewState, Kind kind, QWidget* dialogParent)
+    : Reaction(action), m_viewState(viewState), m_kind(kind), m_dialogParent(dialogParent) {
+    updateOn(&viewState.document(), &Document::contentReset);
+    updateOn(&viewState.document(), &Document::analysisChoicesChanged);
+    updateEnabledState();
+}
+
+void AnalysisChoiceReaction::updateEnabledState() {
+    const Document& doc = m_viewState.document();
+    bool enabled = doc.hasContent();
+    if (m_kind == Kind::NeutralFromMotion) enabled = enabled && doc.analysisChoices().referenceFrame.has_value();
+    if (m_kind == Kind::ClearJointMapping) enabled = enabled && doc.analysisChoices().hasMapping();
+    action()->setEnabled(enabled);
+}
+
+void AnalysisChoiceReaction::onTriggered() {
+    Document& doc = m_viewState.document();
+    switch (m_kind) {
+    case Kind::UseFrameAsZero: useFrameAsZeroReaction(doc, m_viewState.frame()); break;
+    case Kind::NeutralFromMotion: neutralFromMotionReaction(doc); break;
+    case Kind::LoadJointMapping: loadJointMappingReaction(m_dialogParent, doc); break;
+    case Kind::ClearJointMapping: clearJointMappingReaction(doc); break;
+    }
+}
+
+void populateAnalysisMenu(QMenu& menu, ViewState& viewState, QWidget* dialogParent) {
+    using Kind = AnalysisChoiceReaction::Kind;
+    const struct { Kind kind; QString text, name, tip; } items[] = {
+        {Kind::UseFrameAsZero, QObject::tr("Use current frame as &zero"), QStringLiteral("useFrameAsZero"),
+         QObject::tr("Every joint reads zero at the frame shown, except the shoulder's elevation "
+                     "(kinema analyze --reference-frame N)")},
+        {Kind::NeutralFromMotion, QObject::tr("&Neutral from the motion"), QStringLiteral("neutralFromMotion"),
+         QObject::tr("The default: the zero found from the motion itself (knee and elbow axes from "
+                     "the frames where they bend, feet levelled where they stand flat)")},
+        {Kind::LoadJointMapping, QObject::tr("Load joint &mapping…"), QStringLiteral("loadJointMapping"),
+         QObject::tr("A JSON file naming which joint is the pelvis, each hip, knee, ... when the "
+                     "names do not say (kinema analyze --mapping FILE)")},
+        {Kind::ClearJointMapping, QObject::tr("&Clear joint mapping"), QStringLiteral("clearJointMapping"), QString()}};
+    for (const auto& item : items) {
+        if (item.kind == Kind::LoadJointMapping) menu.addSeparator();
+        QAction* a = addReaction<AnalysisChoiceReaction>(&menu, item.text, viewState, item.kind, dialogParent);
+        a->setObjectName(item.name);
+        a->setStatusTip(item.tip);
+    }
 }
 
 }  // namespace kinema::ui

@@ -1,11 +1,12 @@
 #pragma once
-// The Analysis menu's actions (ParaView's "reactions"): what `kinema analyze --reference-frame N` and
+// The Analysis menu's actions as reactions (ui/Reaction.h): what `kinema analyze --reference-frame N` and
 // `--mapping FILE` do, in the program. Each changes the document's analysis choices; AnalysisUpdater then
-// analyses from scratch and the table's caption says what was chosen. None throws.
-
-#include <functional>
+// analyses from scratch and the table's caption says what was chosen. The functions below do the work
+// (tests call them); the reactions add when each applies. None throws.
 
 #include <QString>
+
+#include "ui/Reaction.h"
 
 class QMenu;
 class QWidget;
@@ -13,6 +14,7 @@ class QWidget;
 namespace kinema::ui {
 
 class Document;
+class ViewState;
 
 /// Analysis ▸ Use current frame as zero: every joint reads zero at `frame` (0-based) but the shoulder's
 /// elevation, as --reference-frame. Does nothing without a document or for a frame outside it.
@@ -29,9 +31,27 @@ void loadJointMappingReaction(QWidget* parent, Document& doc);
 void loadJointMappingFileReaction(QWidget* parent, Document& doc, const QString& path);
 /// Analysis ▸ Clear joint mapping: roles from the names (and the shape) again.
 void clearJointMappingReaction(Document& doc);
-/// Adds those actions to `menu`, each enabled when it applies (a document is open; a reference frame or a
-/// mapping is set). `currentFrame` gives the timeline's frame; dialogs open over `dialogParent`.
-void populateAnalysisMenu(QMenu& menu, Document& doc, QWidget* dialogParent,
-                          std::function<int()> currentFrame);
+/// One Analysis menu action; enabled while a motion is open, Neutral from the motion only while a
+/// reference frame is chosen, Clear joint mapping only while a mapping is.
+class AnalysisChoiceReaction : public Reaction {
+    Q_OBJECT
+public:
+    enum class Kind { UseFrameAsZero, NeutralFromMotion, LoadJointMapping, ClearJointMapping };
+    /// The frame used as zero is `viewState`'s; dialogs open over `dialogParent`.
+    AnalysisChoiceReaction(QAction* action, ViewState& viewState, Kind kind, QWidget* dialogParent = nullptr);
+    void updateEnabledState() override;
+
+protected:
+    void onTriggered() override;
+
+private:
+    ViewState& m_viewState;
+    Kind m_kind;
+    QWidget* m_dialogParent;
+};
+
+/// Adds those actions to `menu` (object names useFrameAsZero, neutralFromMotion, loadJointMapping,
+/// clearJointMapping).
+void populateAnalysisMenu(QMenu& menu, ViewState& viewState, QWidget* dialogParent);
 
 }  // namespace kinema::ui

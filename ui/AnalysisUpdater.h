@@ -1,15 +1,18 @@
 #pragma once
 // Computes the document's analysis off the UI thread: the whole analysis when a new content arrives
 // (the loader leaves it out so that the first frame shows sooner) or the user's analysis choices change,
-// then keeps it current after edits and norm set changes. Jobs run one at a time in a worker; edits made
-// while one runs are gathered into the next job.
+// then keeps it current after edits and norm set changes. Jobs run one at a time in a worker; the frames
+// edits change are gathered as ranges (merged as they come) and the next job recomputes them once, with the
+// report, in one copy of the analysis.
 
+#include <cstdint>
 #include <memory>
-#include <set>
+#include <vector>
 
 #include <QFutureWatcher>
 #include <QObject>
 
+#include "core/FrameRanges.h"
 #include "core/NormSet.h"
 #include "ui/MotionAnalysis.h"
 
@@ -20,6 +23,10 @@ class Document;
 class AnalysisUpdater : public QObject {
     Q_OBJECT
 public:
+    /// Edits of at most this many frames are analysed from a copy of their poses (the UI stays free to edit
+    /// meanwhile); larger ones read the document's poses in place (an edit made meanwhile waits for them).
+    static constexpr std::size_t kCopiedFrames = 4096;
+
     AnalysisUpdater(Document* document, QObject* parent = nullptr);
     ~AnalysisUpdater() override;
 
@@ -41,9 +48,22 @@ private:
     void startNext();
     void onFinished();
 
+    /// What a job made: the analysis (or why none), and frames after an edit whose unwrapping changed but
+    /// whose poses the job did not have (recomputed by the next job, in place).
+    struct JobResult {
+        AnalysisResult result;
+        std::vector<std::size_t> left;
+        bool failed = false;  ///< an update threw (no analysis made): analyse from scratch instead
+    };
+
     Document* m_document;
     std::shared_ptr<const core::NormSet> m_norms;
-    std::set<int> m_pendingFrames;
+    core::FrameRanges m_pendingFrames;  ///< edited frames not yet analysed
+    bool m_readInPlaceNext =
+        false;  ///< the next job reads the document's poses (re-unwrapping after an edit)
+    std::uint64_t m_jobRevision = 0;  ///< the document's edit revision the running job reads
+    /// The analysis the last update replaced, when nothing else held it: the next update copies into it.
+    std::shared_ptr<MotionAnalysis> m_spare;
     bool m_normsPending = false;
     bool m_fullPending = false;  ///< a new content (or a first norm set) needs an analysis from scratch
     int m_generation = 0;
@@ -51,7 +71,7 @@ private:
     bool m_jobRunning = false;
     bool m_startQueued = false;  ///< a new content's analysis starts once the event loop turns
     bool m_jobReadsDocument = false;  ///< the running job reads the document's motion and poses
-    QFutureWatcher<AnalysisResult> m_watcher;
+    QFutureWatcher<JobResult> m_watcher;
 };
 
 }  // namespace kinema::ui

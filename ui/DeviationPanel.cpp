@@ -19,6 +19,7 @@
 #include "ui/DeviationTableModel.h"
 #include "ui/MotionAnalysis.h"
 #include "ui/NormLibrary.h"
+#include "ui/ViewState.h"
 
 namespace kinema::ui {
 namespace {
@@ -103,8 +104,9 @@ QString deviationCaptionDetails(const MotionAnalysis& a) {
     return QStringLiteral("<p style='white-space:pre-wrap'>%1</p>").arg(tip);
 }
 
-DeviationPanel::DeviationPanel(QWidget* parent)
+DeviationPanel::DeviationPanel(ViewState* viewState, QWidget* parent)
     : QWidget(parent),
+      m_viewState(viewState),
       m_model(new DeviationTableModel(this)),
       m_proxy(new QSortFilterProxyModel(this)),
       m_view(new QTableView(this)),
@@ -158,14 +160,38 @@ DeviationPanel::DeviationPanel(QWidget* parent)
     m_view->setContextMenuPolicy(Qt::ActionsContextMenu);
     connect(copyAction, &QAction::triggered, this, &DeviationPanel::copyAsText);
     connect(copy, &QPushButton::clicked, this, &DeviationPanel::copyAsText);
-    connect(m_norms, qOverload<int>(&QComboBox::currentIndexChanged), this,
-            [this](int i) { emit normSetChosen(m_norms->itemData(i).toString()); });
+    connect(m_norms, qOverload<int>(&QComboBox::currentIndexChanged), this, [this](int i) {
+        const QString id = m_norms->itemData(i).toString();
+        if (m_viewState) m_viewState->setNormSet(findNormSet(id));
+        emit normSetChosen(id);
+    });
     connect(m_view, &QTableView::clicked, this, [this](const QModelIndex& proxyIndex) {
         const QModelIndex index = m_proxy->mapToSource(proxyIndex);
         const auto dof = m_model->dofAt(index);
         const auto frame = m_model->worstFrameAt(index);
-        if (dof && frame) emit dofActivated(*dof, *frame);
+        if (!dof || !frame) return;
+        if (m_viewState) {
+            m_viewState->selectDof(*dof);
+            m_viewState->setPlaying(false);
+            m_viewState->setFrame(*frame);
+        }
+        emit dofActivated(*dof, *frame);
     });
+    if (!viewState) return;
+    connect(viewState, &ViewState::selectionChanged, this, &DeviationPanel::showSelection);
+    const auto showNormSet = [this] {
+        if (const auto n = m_viewState->normSet()) setCurrentNormSet(QString::fromStdString(n->id));
+    };
+    connect(viewState, &ViewState::normSetChanged, this, showNormSet);
+    showNormSet();
+}
+
+void DeviationPanel::showSelection() {
+    const auto& target = m_viewState->selection().clinical;
+    if (target)
+        selectJointRow(target->joint, target->side);
+    else
+        clearJointRow();
 }
 
 void DeviationPanel::setAnalysis(std::shared_ptr<const MotionAnalysis> analysis, const QString& failure) {
@@ -181,6 +207,7 @@ void DeviationPanel::setAnalysis(std::shared_ptr<const MotionAnalysis> analysis,
         m_status->setToolTip(QString());
     }
     m_model->setAnalysis(std::move(analysis));
+    if (m_viewState) showSelection();  // the new rows
 }
 
 void DeviationPanel::showAnalysing() {

@@ -20,6 +20,7 @@ namespace kinema::ui {
 
 class DeviationTableModel;
 class MotionAnalysis;
+class ViewState;
 
 /// The caption of `analysis` (rich text): "Neutral: ...", the choices, at most `shownNotes` notes (then
 /// "… N more"), the norm set, the frames analysed and the margins.
@@ -27,10 +28,13 @@ QString deviationCaption(const MotionAnalysis& analysis, int shownNotes = 3);
 /// Every note of `analysis` and the norm set's caveat, one per line (rich text, for the tooltip).
 QString deviationCaptionDetails(const MotionAnalysis& analysis);
 
+/// With a view state, a view of it: the chooser shows and sets its norm set, the selected joint-side's row
+/// is selected, and a click on a cell selects that DOF, stops playback and goes to its worst frame.
 class DeviationPanel : public QWidget {
     Q_OBJECT
 public:
-    explicit DeviationPanel(QWidget* parent = nullptr);
+    /// `viewState` (not owned; must outlive this) may be null: the panel then only shows and signals.
+    explicit DeviationPanel(ViewState* viewState = nullptr, QWidget* parent = nullptr);
 
     /// Shows `analysis`; when null, `failure` says why (the analysis's own message), else a default.
     void setAnalysis(std::shared_ptr<const MotionAnalysis> analysis, const QString& failure = {});
@@ -43,8 +47,8 @@ public:
     QLabel& caption() { return *m_status; }
     /// Selects the norm set `id` in the chooser (emits normSetChosen when it changed).
     void setCurrentNormSet(const QString& id);
-    /// Selects the row of a joint-side (a joint picked in the 3D view); clears the selection when the
-    /// table has no such row. Emits nothing.
+    /// Selects the row of a joint-side (the view state does, for a joint picked in the 3D view); clears
+    /// the selection when the table has no such row. Emits nothing.
     void selectJointRow(core::ClinicalJoint joint, core::Side side);
     void clearJointRow();
     /// The joint-side of the selected row, if one is selected.
@@ -53,11 +57,16 @@ public:
     void copyAsText();
 
 signals:
+    /// The user chose norm set `id` in the chooser (the view state's norm set is set already).
     void normSetChosen(const QString& id);
-    /// A cell was clicked: the DOF and its worst frame.
+    /// A cell was clicked: the DOF and its worst frame (the view state shows them already).
     void dofActivated(const core::DofId& dof, int frame);
 
 private:
+    /// Selects the row of the view state's selection.
+    void showSelection();
+
+    ViewState* m_viewState;
     DeviationTableModel* m_model;
     QSortFilterProxyModel* m_proxy;
     QTableView* m_view;

@@ -2,17 +2,21 @@
 // The document: one model object for the open motion (skeleton, captured motion, edit layer, the
 // effective motion's cached poses, analysis). Views observe it; edits go through its QUndoStack.
 
+#include <cstdint>
+#include <limits>
 #include <memory>
+#include <optional>
 #include <vector>
 
 #include <QObject>
 #include <QString>
 #include <QUndoStack>
 
+#include "core/ClinicalAngles.h"
+#include "core/EditLayer.h"
 #include "core/ForwardKinematics.h"
 #include "io/Bvh.h"
 #include "ui/AnalysisChoices.h"
-#include "ui/EditLayer.h"
 
 namespace kinema::ui {
 
@@ -37,10 +41,7 @@ struct DocumentContent {
 };
 
 /// One channel value to set: column in the frame row, value in file units or degrees.
-struct ChannelValue {
-    int column = 0;
-    double value = 0.0;
-};
+using ChannelValue = core::ChannelValue;
 
 /// The open document. All methods run on the UI thread.
 class Document : public QObject {
@@ -74,7 +75,14 @@ public:
     /// Why there is no analysis (empty while there is one, or none was tried yet).
     QString analysisError() const { return m_content ? m_content->analysisError : QString(); }
     /// Installs a new analysis (from AnalysisUpdater), or none with the reason, and emits analysisChanged().
-    void setAnalysis(std::shared_ptr<const MotionAnalysis> analysis, const QString& error = {});
+    /// `ofEditRevision`: the editRevision() whose effective motion it was computed from (none: the current
+    /// one; kAnalysisIncomplete: frames of it are still to be recomputed).
+    void setAnalysis(std::shared_ptr<const MotionAnalysis> analysis, const QString& error = {},
+                     std::optional<std::uint64_t> ofEditRevision = std::nullopt);
+    /// For setAnalysis: an analysis with frames still to be recomputed, never current.
+    static constexpr std::uint64_t kAnalysisIncomplete = std::numeric_limits<std::uint64_t>::max();
+    /// True when there is an analysis and it was computed from the effective motion as it is now.
+    bool analysisIsCurrent() const;
 
     /// The user's analysis choices (reference frame, joint mapping); none for a new content.
     const AnalysisChoices& analysisChoices() const;
@@ -82,12 +90,25 @@ public:
     /// they differ. Validate a mapping before (its text must parse for this skeleton).
     void setAnalysisChoices(const AnalysisChoices& choices);
 
-    const EditLayer& edits() const { return m_edits; }
-    /// Sets overrides at one frame, updates the effective motion and poses, emits framesChanged().
-    /// Use an undo command (SetChannelValuesCommand) rather than calling this directly.
-    void setOverrides(int frame, const std::vector<ChannelValue>& values);
-    /// Removes the overrides of `columns` at `frame` (back to the captured values).
-    void clearOverrides(int frame, const std::vector<int>& columns);
+    /// The edit layer: what the user changed (the captured motion is never written).
+    const core::EditLayer& edits() const { return m_edits; }
+    /// Counts the edits applied (each redo and undo) since the content was set.
+    std::uint64_t editRevision() const { return m_editRevision; }
+    /// What the edit layer holds for `columns` over frames [first, last] now (an edit's before).
+    core::EditRegion editRegion(const std::vector<int>& columns, std::size_t first, std::size_t last) const {
+        return m_edits.region(columns, first, last);
+    }
+    /// Makes the edit layer hold `region` over its columns and frames, then updates the effective motion and
+    /// the poses of those frames as one range and emits framesChanged(first, last) once (AnalysisUpdater
+    /// then updates the analysis of that range). Ignored when the region lies outside the motion. Use an
+    /// undo command (SetChannelValuesCommand, SetDofCurveCommand) rather than calling this directly.
+    void applyEdits(const core::EditRegion& region);
+    /// The region of a curve over a span: `dof` takes valuesDeg[i] (degrees) at frame first + i while the
+    /// joint-side's other two DOFs keep their current angles (from the analysis when it is current, else
+    /// computed from the poses); solved to the rotation channels of the joint carrying it. Throws
+    /// kinema::Error when there is no analysis, the frames lie outside the motion or the joint-side cannot be
+    /// solved.
+    core::EditRegion dofCurveEdit(core::DofId dof, int first, const std::vector<double>& valuesDeg) const;
 
     QUndoStack* undoStack() { return &m_undo; }
     /// True when there are edits not yet saved.
@@ -110,10 +131,10 @@ signals:
     void modifiedChanged(bool modified);
 
 private:
-    void refreshFrame(int frame);
-
     std::unique_ptr<DocumentContent> m_content;
-    EditLayer m_edits;
+    core::EditLayer m_edits;
+    std::uint64_t m_editRevision = 0;
+    std::uint64_t m_analysisRevision = 0;  ///< the edit revision the analysis was computed from
     QUndoStack m_undo;
     QString m_savedPath;
 };

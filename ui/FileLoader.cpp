@@ -33,7 +33,7 @@ std::unique_ptr<DocumentContent> finishContent(io::BvhDocument bvh, const std::a
 
 }  // namespace
 
-FileLoader::FileLoader(QObject* parent) : QObject(parent) {}
+FileLoader::FileLoader(QObject* parent, Work work) : QObject(parent), m_work(std::move(work)) {}
 
 FileLoader::~FileLoader() {
     cancel();
@@ -92,7 +92,7 @@ void FileLoader::start(const QString& source, bool /*demo*/) {
     FileLoader* self = this;  // outlives the job: the destructor waits for it
     m_watcher = new QFutureWatcher<LoadOutcome*>(this);
     connect(m_watcher, &QFutureWatcher<LoadOutcome*>::finished, this, &FileLoader::onFinished);
-    m_watcher->setFuture(QtConcurrent::run([source, cancelFlag, self]() {
+    m_watcher->setFuture(QtConcurrent::run([work = m_work, source, cancelFlag, self]() {
         // At most ten updates a second: with a QVTKOpenGLNativeWidget in the window every repaint of the
         // progress bar recomposes the whole window in OpenGL (llvmpipe), which cost the loader its core.
         using Clock = std::chrono::steady_clock;
@@ -105,7 +105,7 @@ void FileLoader::start(const QString& source, bool /*demo*/) {
             last = now;
             QMetaObject::invokeMethod(self, [self, f] { emit self->progressChanged(f); }, Qt::QueuedConnection);
         };
-        return new LoadOutcome(loadNow(source, *cancelFlag, progress));
+        return new LoadOutcome(work(source, *cancelFlag, progress));
     }));
 }
 

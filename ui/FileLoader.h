@@ -4,6 +4,7 @@
 // of loading: AnalysisUpdater computes it after the document is shown (first frame sooner).
 
 #include <atomic>
+#include <functional>
 #include <memory>
 
 #include <QFutureWatcher>
@@ -25,7 +26,9 @@ struct LoadOutcome {
 class FileLoader : public QObject {
     Q_OBJECT
 public:
-    explicit FileLoader(QObject* parent = nullptr);
+    using Work = std::function<LoadOutcome(const QString& source, const std::atomic<bool>& cancelFlag,
+                                           const std::function<void(double)>& progress)>;
+    explicit FileLoader(QObject* parent = nullptr, Work work = &FileLoader::loadNow);
     ~FileLoader() override;
 
     /// Starts reading `path` in a worker thread.
@@ -60,6 +63,7 @@ private:
     void start(const QString& source, bool demo);
     void onFinished();
 
+    Work m_work;
     QFutureWatcher<LoadOutcome*>* m_watcher = nullptr;
     std::shared_ptr<std::atomic<bool>> m_cancel;
     std::unique_ptr<DocumentContent> m_content;

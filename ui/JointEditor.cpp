@@ -10,16 +10,18 @@
 #include <QMouseEvent>
 #include <QVBoxLayout>
 
+#include "core/ClinicalEdit.h"
 #include "core/Error.h"
 #include "core/Rounding.h"
 #include "ui/Document.h"
 #include "ui/MotionAnalysis.h"
 #include "ui/SetChannelValuesCommand.h"
+#include "ui/ViewState.h"
 
 namespace kinema::ui {
 
-JointEditor::JointEditor(Document* document, QWidget* parent)
-    : QWidget(parent), m_document(document), m_title(new QLabel(this)), m_beyond(new QCheckBox(this)),
+JointEditor::JointEditor(Document* document, ViewState* viewState, QWidget* parent)
+    : QWidget(parent), m_document(document), m_viewState(viewState), m_title(new QLabel(this)), m_beyond(new QCheckBox(this)),
       m_grid(new QGridLayout) {
     auto* layout = new QVBoxLayout(this);
     m_title->setWordWrap(true);
@@ -40,6 +42,12 @@ JointEditor::JointEditor(Document* document, QWidget* parent)
         if (m_frame >= first && m_frame <= last) refresh();
     });
     connect(document, &Document::analysisChanged, this, [this] { rebuild(); });
+    if (viewState) {
+        m_joint = viewState->selectedJoint();
+        m_frame = viewState->frame();
+        connect(viewState, &ViewState::selectionChanged, this, [this] { setJoint(m_viewState->selectedJoint()); });
+        connect(viewState, &ViewState::frameChanged, this, &JointEditor::setFrame);
+    }
     rebuild();
 }
 
@@ -173,12 +181,9 @@ void JointEditor::onValueEdited(int fieldIndex, double value) {
             glm::dvec3 desired;
             for (int k = 0; k < 3; ++k) desired[k] = m_fields[static_cast<std::size_t>(k)].spin->property("current").toDouble();
             desired[edited.slotOrColumn] = value;
-            const core::Skeleton& s = m_document->skeleton();
-            const auto result = core::solveRotationChannels(s, analysis->calibration(),
-                                                            m_document->motion().frame(static_cast<std::size_t>(frame)),
-                                                            m_clinicalJoint, m_side, desired);
-            const int cj = core::channelJoint(analysis->calibration(), m_clinicalJoint, m_side);
-            for (int k = 0; k < 3; ++k) values.push_back({s.joint(cj).rotationColumn[static_cast<std::size_t>(k)], result[static_cast<std::size_t>(k)]});
+            values = core::clinicalFrameEdit(m_document->skeleton(), analysis->calibration(),
+                                             m_document->motion().frame(static_cast<std::size_t>(frame)),
+                                             m_clinicalJoint, m_side, desired);
         } else {
             values.push_back({edited.slotOrColumn, value});
         }
@@ -193,7 +198,8 @@ void JointEditor::onValueEdited(int fieldIndex, double value) {
 bool JointEditor::eventFilter(QObject* watched, QEvent* event) {
     for (std::size_t i = 0; i < m_fields.size(); ++i) {
         if (watched != m_fields[i].label) continue;
-        auto* e = static_cast<QMouseEvent*>(event);
+        auto* e = dynamic_cast<QMouseEvent*>(event);  // a label gets other events too (UBSan: bad downcast)
+        if (!e) break;
         if (event->type() == QEvent::MouseButtonPress && e->button() == Qt::LeftButton) {
             m_dragField = static_cast<int>(i);
             m_dragY = e->pos().y();

@@ -18,11 +18,14 @@ class QLabel;
 namespace kinema::ui {
 
 class Document;
+class ViewState;
 
 class JointEditor : public QWidget {
     Q_OBJECT
 public:
-    explicit JointEditor(Document* document, QWidget* parent = nullptr);
+    /// Edits `document`; with a `viewState` (neither owned; both must outlive this) it follows that one's
+    /// selected joint and frame, else setJoint() and setFrame() say what to show.
+    explicit JointEditor(Document* document, ViewState* viewState = nullptr, QWidget* parent = nullptr);
 
     /// The joint being edited (skeleton index, -1 for none) and the frame shown.
     void setJoint(int joint);
@@ -54,6 +57,7 @@ private:
     void onValueEdited(int fieldIndex, double value);
 
     Document* m_document;
+    ViewState* m_viewState;
     int m_joint = -1;
     int m_frame = 0;
     bool m_clinical = false;

@@ -1,13 +1,12 @@
 #pragma once
 // The main window: the 3D view in the centre with the timeline below it; dockable panels for the
-// deviation table, the numeric joint editor, the chart and the file info; menus and a toolbar. Thin:
-// the menu actions live in Reactions.cpp.
+// deviation table, the numeric joint editor, the chart and the file info; menus and a toolbar. Thin: it
+// owns the document and its view state (ui/ViewState.h: frame, playback, selection, range, norm set) and
+// wires the views to them; the menu actions are reactions (Reactions.h, ViewReactions.h,
+// AnalysisReactions.h); loading and saving are here.
 
 #include <QMainWindow>
 
-#include "ui/Scene.h"
-
-class QAction;
 class QLabel;
 class QMessageBox;
 class QProgressBar;
@@ -21,9 +20,11 @@ class Document;
 class FileInfoPanel;
 class FileLoader;
 class JointEditor;
+class Playback;
 class RecentFiles;
 class SceneView;
 class TimelineWidget;
+class ViewState;
 
 class MainWindow : public QMainWindow {
     Q_OBJECT
@@ -43,6 +44,8 @@ public:
     bool saveEditedMotion(const QString& path);
 
     Document& document() { return *m_document; }
+    /// What the views show: frame, playback, selection, range, norm set.
+    ViewState& viewState() { return *m_viewState; }
     FileLoader& loader() { return *m_loader; }
     AnalysisUpdater& analysisUpdater() { return *m_analysis; }
     SceneView& sceneView() { return *m_view; }
@@ -54,13 +57,6 @@ public:
     QString lastError() const { return m_lastError; }
     /// The error dialog of the last failed load (null when none is shown).
     QMessageBox* errorDialog() const { return m_errorDialog; }
-
-    int selectedJoint() const { return m_selectedJoint; }
-    void selectJoint(int joint);
-    void setBodyModel(BodyModel model);
-    void setCameraPreset(CameraPreset preset);
-    /// Draws the trails of the selected joint (on) or none.
-    void setTrailsVisible(bool visible);
 
 protected:
     void closeEvent(QCloseEvent* event) override;
@@ -75,14 +71,14 @@ private:
     void onLoadEnded();
     void pauseForLoad();
     void resumeAfterFailedLoad();
-    void onContentReset();
-    void onFrameChanged(int frame);
-    void onAnalysisChanged();
+    void showAnalysis();
     void updateTitle();
-    void updateCaption();
     void showLoadProgress(bool on);
 
+    // In this order: the view state observes the document before any view does.
     Document* m_document;
+    ViewState* m_viewState;
+    Playback* m_playback;
     FileLoader* m_loader;
     AnalysisUpdater* m_analysis;
     SceneView* m_view;
@@ -94,13 +90,10 @@ private:
     QProgressBar* m_progress;
     QPushButton* m_cancel;
     QLabel* m_statusLabel;
-    QAction* m_followAction = nullptr;
     QMessageBox* m_errorDialog = nullptr;
     QString m_lastError;
     QString m_loadingPath;
     bool m_resumeAfterLoad = false;  ///< playback was on when the running load started
-    int m_selectedJoint = -1;
-    bool m_trails = false;
 };
 
 }  // namespace kinema::ui

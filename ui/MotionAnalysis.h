@@ -1,7 +1,9 @@
 #pragma once
 // The analysis the views read: the one clinical analysis pipeline (core/ClinicalAnalysis.h, the same as
 // `kinema analyze`) run on the effective motion, with the user's analysis choices, compared with the chosen
-// norm set; computed off the UI thread.
+// norm set; computed off the UI thread. The model (joint-sides, DOF states, the update after an edit) is
+// core::MotionAnalysis; this adapter adds what needs io or Qt: creation with the choices (a mapping file)
+// and captions with the severity marks.
 
 #include <memory>
 #include <optional>
@@ -11,7 +13,9 @@
 #include "core/ClinicalAnalysis.h"
 #include "core/DeviationAnalysis.h"
 #include "core/ForwardKinematics.h"
+#include "core/FrameRanges.h"
 #include "core/Motion.h"
+#include "core/MotionAnalysis.h"
 #include "core/SegmentFrames.h"
 #include "ui/AnalysisChoices.h"
 #include "ui/JointState.h"
@@ -21,16 +25,16 @@ namespace kinema::ui {
 class MotionAnalysis;
 
 /// Which clinical joint-side a skeleton joint carries (its rotation channels hold those angles).
-struct ClinicalTarget {
-    core::ClinicalJoint joint = core::ClinicalJoint::Hip;
-    core::Side side = core::Side::Left;
-};
+using ClinicalTarget = core::ClinicalTarget;
 
 /// What MotionAnalysis::create made: the analysis, or null and why (a sentence for the table).
 struct AnalysisResult {
     std::shared_ptr<const MotionAnalysis> analysis;
     std::string error;  ///< empty when `analysis` is set; one sentence a line
 };
+
+/// The view's colour state of a core DOF state.
+JointState toJointState(core::DofState state);
 
 /// Immutable once built; shared between the worker that made it and the views.
 class MotionAnalysis {
@@ -45,48 +49,60 @@ public:
     static AnalysisResult create(const core::Skeleton& skeleton, const core::Motion& motion,
                                  const core::PoseCache& poses, std::shared_ptr<const core::NormSet> norms,
                                  const AnalysisChoices& choices = {});
-    /// A copy with frame `frame`'s angles recomputed from `rotations` (world, one per joint) and the
-    /// report redone over the same frames (after an edit).
-    std::shared_ptr<const MotionAnalysis> withFrame(int frame, const std::vector<glm::dquat>& rotations) const;
+    /// A copy with the angles of `frames` recomputed from `rotationsOf` and the report redone once (after an
+    /// edit; core::MotionAnalysis::updateFrames). Frames after a range that needed recomputing but whose
+    /// rotations `rotationsOf` did not give go to `left` (when given). `into`: an analysis nobody else holds
+    /// (the one this replaced), made the copy so that its memory is reused: copying into fresh pages cost
+    /// more than the update on long motions. Throws as updateFrames.
+    std::shared_ptr<const MotionAnalysis> withFrames(const core::FrameRanges& frames,
+                                                     const core::RotationsOfFrame& rotationsOf,
+                                                     std::vector<std::size_t>* left = nullptr,
+                                                     std::shared_ptr<MotionAnalysis> into = nullptr) const;
+    /// A copy with frames [first, last] recomputed from `poses` (which hold every frame), and the frames
+    /// after them re-unwrapped as needed: equal to an analysis of `poses` with the same calibration.
+    std::shared_ptr<const MotionAnalysis> withFrames(std::size_t first, std::size_t last,
+                                                     const core::PoseCache& poses) const;
     /// A copy compared with another norm set (same frames and margin).
     std::shared_ptr<const MotionAnalysis> withNorms(std::shared_ptr<const core::NormSet> norms) const;
 
+    /// The model: analysis, norm set, joint-sides, DOF states.
+    const core::MotionAnalysis& model() const { return m_model; }
     /// The whole pipeline's result: roles, calibration, angles, leading reference frames, report.
-    const core::ClinicalAnalysis& clinical() const { return m_clinical; }
-    const core::SegmentCalibration& calibration() const { return m_clinical.calibration; }
-    const core::ClinicalAngleSeries& angles() const { return m_clinical.angles; }
-    const core::DeviationReport& report() const { return m_clinical.report; }
-    const core::NormSet& norms() const { return *m_norms; }
-    std::shared_ptr<const core::NormSet> normsPtr() const { return m_norms; }
+    const core::ClinicalAnalysis& clinical() const { return m_model.clinical(); }
+    const core::SegmentCalibration& calibration() const { return m_model.calibration(); }
+    const core::ClinicalAngleSeries& angles() const { return m_model.angles(); }
+    const core::DeviationReport& report() const { return m_model.report(); }
+    const core::NormSet& norms() const { return *m_model.norms(); }
+    std::shared_ptr<const core::NormSet> normsPtr() const { return m_model.norms(); }
     /// The choices this analysis was made with.
     const AnalysisChoices& choices() const { return m_choices; }
     /// Where the zero comes from ("from the motion: knee axes from 291/286 bent frames, ...").
-    const std::string& neutralText() const { return m_clinical.neutralText(); }
-    /// Sentences for the user: how roles were found, what is missing, the cross-checks, gimbal lock.
+    const std::string& neutralText() const { return m_model.clinical().neutralText(); }
+    /// Sentences for the user: how roles were found, what is missing, the cross-checks, gimbal lock (as
+    /// found when the analysis was made).
     const std::vector<std::string>& notes() const { return m_notes; }
 
     /// State of one DOF's value against the norm set (NotAnalysed when the DOF has no bound or is NaN).
-    JointState dofState(const core::DofId& dof, double valueDeg) const;
+    JointState dofState(const core::DofId& dof, double valueDeg) const {
+        return toJointState(m_model.dofState(dof, valueDeg));
+    }
     /// Deviation state of every skeleton joint at `frame`: the worst of its DOFs.
     std::vector<JointState> jointStates(int frame) const;
     /// The clinical joint-side carried by skeleton joint `joint`, if any.
-    std::optional<ClinicalTarget> targetOf(int joint) const;
+    std::optional<ClinicalTarget> targetOf(int joint) const { return m_model.targetOf(joint); }
     /// The skeleton joint carrying (joint, side), -1 when unavailable.
-    int jointOf(core::ClinicalJoint joint, core::Side side) const;
+    int jointOf(core::ClinicalJoint joint, core::Side side) const { return m_model.jointOf(joint, side); }
     /// Caption text for skeleton joint `joint` at `frame` ("left knee  flexion 12.3° ...").
     std::string caption(const core::Skeleton& skeleton, int joint, int frame) const;
 
 private:
-    core::ClinicalAnalysis m_clinical;
-    std::shared_ptr<const core::NormSet> m_norms;
+    core::MotionAnalysis m_model;
     AnalysisChoices m_choices;
     std::vector<std::string> m_notes;
-    std::vector<int> m_targetOfJoint;  ///< per skeleton joint: joint*2+side, or -1
-    int m_jointCount = 0;
 };
 
 /// Human words: "left knee", "flexion".
-std::string clinicalName(core::ClinicalJoint joint, core::Side side);
-std::string dofLabel(core::ClinicalJoint joint, int slot);
+using core::clinicalName;
+using core::dofLabel;
 
 }  // namespace kinema::ui

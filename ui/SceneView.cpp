@@ -1,8 +1,11 @@
 #include "ui/SceneView.h"
 
+#include <algorithm>
+
 #include <QHBoxLayout>
 #include <QLabel>
 #include <QMouseEvent>
+#include <QSettings>
 #include <QVBoxLayout>
 #include <QVTKOpenGLNativeWidget.h>
 #include <vtkGenericOpenGLRenderWindow.h>
@@ -10,7 +13,10 @@
 #include <vtkNew.h>
 #include <vtkRenderWindowInteractor.h>
 
+#include "ui/Document.h"
+#include "ui/MotionAnalysis.h"
 #include "ui/SceneAccess.h"
+#include "ui/ViewState.h"
 
 namespace kinema::ui {
 namespace {
@@ -36,7 +42,8 @@ QWidget* makeLegend(QWidget* parent) {
 
 }  // namespace
 
-SceneView::SceneView(QWidget* parent) : QWidget(parent) {
+SceneView::SceneView(Document* document, ViewState* viewState, QWidget* parent)
+    : QWidget(parent), m_document(document), m_viewState(viewState) {
     auto* layout = new QVBoxLayout(this);
     layout->setContentsMargins(0, 0, 0, 0);
     layout->setSpacing(0);
@@ -51,11 +58,112 @@ SceneView::SceneView(QWidget* parent) : QWidget(parent) {
     m_vtk->installEventFilter(this);
     layout->addWidget(m_vtk, 1);
     layout->addWidget(makeLegend(this));
+    const int savedModel = QSettings().value(QStringLiteral("bodyModel"), 1).toInt();
+    m_scene.setBodyModel(static_cast<BodyModel>(std::clamp(savedModel, 0, 2)));
+
+    connect(document, &Document::contentReset, this, &SceneView::onContentReset);
+    connect(document, &Document::analysisChanged, this, &SceneView::showCurrentFrame);
+    connect(document, &Document::framesChanged, this, [this](int first, int last) {
+        if (m_viewState->frame() >= first && m_viewState->frame() <= last) showCurrentFrame();
+    });
+    connect(viewState, &ViewState::frameChanged, this, &SceneView::showCurrentFrame);
+    connect(viewState, &ViewState::selectionChanged, this, &SceneView::onSelectionChanged);
 }
 
 SceneView::~SceneView() { detail::SceneAccess::attach(m_scene, nullptr); }
 
 void SceneView::render() { m_vtk->renderWindow()->Render(); }
+
+bool SceneView::showsDocument() const { return m_document->hasContent() && m_document->sharedPoses() == m_poses; }
+
+void SceneView::onContentReset() {
+    // Keeps the new poses alive as long as the scene draws them (the old ones go with the old content).
+    m_poses = m_document->sharedPoses();
+    if (!m_document->hasContent()) {
+        m_scene.clear();
+        m_caption.clear();
+        render();
+        return;
+    }
+    m_scene.setSkeleton(m_document->skeleton(), m_document->poses());
+    m_scene.setSelectedJoint(m_viewState->selectedJoint());
+    updateTrails();
+    showCurrentFrame();
+    emit optionsChanged();  // a walking capture turned follow on
+}
+
+void SceneView::onSelectionChanged() {
+    if (!showsDocument()) return;  // onContentReset shows the selection
+    m_scene.setSelectedJoint(m_viewState->selectedJoint());
+    updateTrails();
+    updateCaption();
+    render();
+}
+
+void SceneView::showCurrentFrame() {
+    if (!showsDocument()) return;
+    const int frame = m_viewState->frame();
+    m_scene.showFrame(frame);
+    const auto analysis = m_document->analysis();
+    m_scene.setJointStates(analysis ? analysis->jointStates(frame) : std::vector<JointState>{});
+    updateCaption();
+    render();
+}
+
+void SceneView::updateCaption() {
+    const int joint = m_viewState->selectedJoint();
+    const auto analysis = m_document->analysis();
+    if (joint < 0)
+        m_caption.clear();
+    else
+        m_caption = analysis ? analysis->caption(m_document->skeleton(), joint, m_viewState->frame())
+                             : m_document->skeleton().joint(joint).name;
+    m_scene.setCaption(m_caption);
+}
+
+void SceneView::updateTrails() {
+    std::vector<int> joints;
+    if (m_trails && m_viewState->selectedJoint() >= 0) joints.push_back(m_viewState->selectedJoint());
+    m_scene.setTrailJoints(joints, 1.5, m_document->frameTimeSeconds());
+}
+
+void SceneView::setBodyModel(BodyModel model) {
+    m_scene.setBodyModel(model);
+    QSettings().setValue(QStringLiteral("bodyModel"), static_cast<int>(model));
+    render();
+    emit optionsChanged();
+}
+
+void SceneView::setCameraPreset(CameraPreset preset) {
+    m_scene.setCameraPreset(preset);
+    render();
+}
+
+void SceneView::resetCamera() {
+    m_scene.resetCamera();
+    render();
+}
+
+void SceneView::setFollowRoot(bool follow) {
+    if (follow == followRoot()) return;
+    m_scene.setFollowRoot(follow);
+    render();
+    emit optionsChanged();
+}
+
+void SceneView::setShadowVisible(bool visible) {
+    m_shadow = visible;
+    m_scene.setShadowVisible(visible);
+    render();
+    emit optionsChanged();
+}
+
+void SceneView::setTrailsVisible(bool visible) {
+    m_trails = visible;
+    if (showsDocument()) updateTrails();
+    render();
+    emit optionsChanged();
+}
 
 int SceneView::jointAt(const QPoint& pos) const {
     const double ratio = m_vtk->devicePixelRatioF();
@@ -74,7 +182,11 @@ bool SceneView::eventFilter(QObject* watched, QEvent* event) {
             auto* e = static_cast<QMouseEvent*>(event);
             if (e->button() == Qt::LeftButton && m_pressed) {
                 m_pressed = false;
-                if ((e->pos() - m_pressPos).manhattanLength() <= 3) emit jointPicked(jointAt(e->pos()));
+                if ((e->pos() - m_pressPos).manhattanLength() <= 3) {
+                    const int joint = jointAt(e->pos());
+                    m_viewState->selectJoint(joint);
+                    emit jointPicked(joint);
+                }
             }
         }
     }

@@ -1,9 +1,8 @@
 #pragma once
-// The timeline: play/pause, step, loop, speed (0.1x to 4x), a frame slider, frame and time display.
-// Playback follows the wall clock (frames are skipped when rendering is slower than the motion).
+// The timeline, a view of the view state: play/pause, step, loop, speed (0.1x to 4x), a frame slider,
+// frame and time display. Its controls set the view state; it shows what the view state says. The clock
+// that plays is Playback's (ui/Playback.h), not this widget's.
 
-#include <QElapsedTimer>
-#include <QTimer>
 #include <QWidget>
 
 class QCheckBox;
@@ -14,45 +13,28 @@ class QToolButton;
 
 namespace kinema::ui {
 
+class ViewState;
+
 class TimelineWidget : public QWidget {
     Q_OBJECT
 public:
-    explicit TimelineWidget(QWidget* parent = nullptr);
+    /// Shows and sets `viewState` (not owned; must outlive this); the frame count and frame time come
+    /// from its document.
+    explicit TimelineWidget(ViewState* viewState, QWidget* parent = nullptr);
 
-    /// New motion: frameCount frames of frameTimeSeconds; goes to frame 0 and stops.
-    void setMotion(int frameCount, double frameTimeSeconds);
-    int frame() const { return m_frame; }
-    int frameCount() const { return m_frameCount; }
-    bool isPlaying() const { return m_timer.isActive(); }
-    bool loops() const;
-    /// Speed factor, 0.1 to 4.
-    double speed() const;
-    void setSpeed(double factor);
-    void setLoop(bool loop);
-
-public slots:
-    /// Goes to `frame` (clamped) and emits frameChanged when it changed.
-    void setFrame(int frame);
-    void play();
-    void pause();
-    void togglePlay();
-    void stepForward();
-    void stepBackward();
-
-signals:
-    void frameChanged(int frame);
-    void playingChanged(bool playing);
+    QSlider& slider() { return *m_slider; }
+    QToolButton& playButton() { return *m_play; }
+    QCheckBox& loopBox() { return *m_loop; }
+    QComboBox& speedChooser() { return *m_speed; }
+    /// "frame 12 / 300   0.367 s / 10.00 s"
+    QString frameText() const;
 
 private:
-    void tick();
-    void updateLabels();
+    void onContentReset();
+    void showFrame();
+    void showPlayback();
 
-    int m_frame = 0;
-    int m_frameCount = 0;
-    double m_frameTime = 1.0 / 30.0;
-    double m_playStartFrame = 0.0;
-    QTimer m_timer;
-    QElapsedTimer m_clock;
+    ViewState* m_viewState;
     QToolButton* m_play = nullptr;
     QSlider* m_slider = nullptr;
     QLabel* m_label = nullptr;

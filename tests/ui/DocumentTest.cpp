@@ -1,4 +1,5 @@
-// The document, its edit layer and undo; the loader; the timeline; the joint editor (no OpenGL).
+// The document, its edit layer and undo; the loader; the joint editor (no OpenGL). The timeline and
+// playback: ViewStateTest.cpp.
 
 #include <QCheckBox>
 #include <QDoubleSpinBox>
@@ -14,7 +15,6 @@
 #include "ui/JointEditor.h"
 #include "ui/MotionAnalysis.h"
 #include "ui/SetChannelValuesCommand.h"
-#include "ui/TimelineWidget.h"
 
 using namespace kinema;
 
@@ -93,34 +93,6 @@ TEST(FileLoaderTest, LoadsAFileInTheBackground) {
     ASSERT_TRUE(content);
     EXPECT_GT(content->poses->frameCount(), 10u);
     EXPECT_EQ(*content->effective, content->bvh.motion);
-}
-
-TEST(TimelineTest, StepsClampsAndShowsTheFrame) {
-    ui::TimelineWidget timeline;
-    QSignalSpy changed(&timeline, &ui::TimelineWidget::frameChanged);
-    timeline.setMotion(100, 0.01);
-    timeline.stepForward();
-    timeline.stepForward();
-    EXPECT_EQ(timeline.frame(), 2);
-    timeline.setFrame(500);
-    EXPECT_EQ(timeline.frame(), 99);
-    timeline.stepBackward();
-    EXPECT_EQ(timeline.frame(), 98);
-    timeline.setSpeed(0.1);
-    EXPECT_DOUBLE_EQ(timeline.speed(), 0.1);
-    timeline.setSpeed(9.0);
-    EXPECT_DOUBLE_EQ(timeline.speed(), 4.0);
-    EXPECT_GE(changed.count(), 4);
-}
-
-TEST(TimelineTest, PlaysForward) {
-    ui::TimelineWidget timeline;
-    timeline.setMotion(1000, 0.01);
-    timeline.play();
-    EXPECT_TRUE(timeline.isPlaying());
-    ASSERT_TRUE(test::waitUntil([&] { return timeline.frame() > 3; }, 5000));
-    timeline.pause();
-    EXPECT_FALSE(timeline.isPlaying());
 }
 
 TEST(JointEditorTest, EditingAFieldPosesTheBodyAndUndoRestoresIt) {

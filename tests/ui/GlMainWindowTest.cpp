@@ -1,8 +1,11 @@
 // The main window with its 3D view (needs OpenGL: run under xvfb-run -a).
 
+#include <QAction>
 #include <QDoubleSpinBox>
+#include <QLabel>
 #include <QMessageBox>
 #include <QPushButton>
+#include <QSlider>
 #include <QSignalSpy>
 #include <QTableView>
 #include <QTest>
@@ -21,6 +24,7 @@
 #include "ui/MotionAnalysis.h"
 #include "ui/SceneView.h"
 #include "ui/TimelineWidget.h"
+#include "ui/ViewState.h"
 
 using namespace kinema;
 
@@ -64,9 +68,86 @@ TEST(GlMainWindowTest, ClickingATableCellMovesTheTimelineAndSelectsTheJoint) {
     const QModelIndex proxy = view.model()->index(2, ui::DeviationTableModel::kFirstDofColumn);
     view.scrollTo(proxy);
     QTest::mouseClick(view.viewport(), Qt::LeftButton, {}, view.visualRect(proxy).center());
-    EXPECT_EQ(win.w.timeline().frame(), *frame);
-    EXPECT_EQ(win.w.selectedJoint(), win.w.document().analysis()->jointOf(dof->joint, dof->side));
-    EXPECT_EQ(win.w.jointEditor().joint(), win.w.selectedJoint());
+    // The table wrote the view state; the editor, the scene, its caption and the timeline follow it.
+    const ui::ViewState& state = win.w.viewState();
+    const int joint = win.w.document().analysis()->jointOf(dof->joint, dof->side);
+    ASSERT_GE(joint, 0);
+    EXPECT_EQ(state.frame(), *frame);
+    EXPECT_EQ(state.selectedJoint(), joint);
+    ASSERT_TRUE(state.selection().dof().has_value());
+    EXPECT_EQ(*state.selection().dof(), *dof);
+    EXPECT_EQ(win.w.jointEditor().joint(), joint);
+    EXPECT_EQ(win.w.sceneView().scene().selectedJoint(), joint);
+    EXPECT_EQ(win.w.sceneView().scene().currentFrame(), *frame);
+    EXPECT_EQ(win.w.sceneView().caption(),
+              win.w.document().analysis()->caption(win.w.document().skeleton(), joint, *frame));
+    EXPECT_EQ(win.w.timeline().slider().value(), *frame);
+    const auto row = win.w.deviationPanel().selectedJointRow();
+    ASSERT_TRUE(row.has_value());
+    EXPECT_EQ(row->first, dof->joint);
+    EXPECT_EQ(row->second, dof->side);
+}
+
+// The timeline is a view of the view state: its slider sets the frame, and the scene and the caption follow.
+TEST(GlMainWindowTest, MovingTheSliderSetsTheFrameAndTheSceneAndCaptionFollow) {
+    Window win;
+    ASSERT_TRUE(win.open(walkingFile()));
+    ui::ViewState& state = win.w.viewState();
+    const int knee = win.w.document().analysis()->jointOf(core::ClinicalJoint::Knee, core::Side::Left);
+    state.selectJoint(knee);
+    const std::string atStart = win.w.sceneView().caption();
+    EXPECT_FALSE(atStart.empty());
+    QSlider& slider = win.w.timeline().slider();
+    ASSERT_GT(slider.maximum(), 100);
+    EXPECT_EQ(slider.maximum(), win.w.document().frameCount() - 1);
+    QSignalSpy frames(&state, &ui::ViewState::frameChanged);
+    slider.setFocus();
+    QTest::keyClick(&slider, Qt::Key_PageUp);  // as the user pages the slider (a page forward)
+    ASSERT_EQ(frames.count(), 1);
+    const int frame = slider.value();
+    EXPECT_GT(frame, 0);
+    EXPECT_EQ(state.frame(), frame);
+    EXPECT_EQ(win.w.sceneView().scene().currentFrame(), frame);
+    EXPECT_EQ(win.w.sceneView().caption(), win.w.document().analysis()->caption(win.w.document().skeleton(), knee, frame));
+    EXPECT_NE(win.w.sceneView().caption(), atStart);
+    auto* label = win.w.timeline().findChild<QLabel*>(QStringLiteral("frameLabel"));
+    ASSERT_NE(label, nullptr);
+    EXPECT_TRUE(label->text().startsWith(QStringLiteral("frame %1 /").arg(frame + 1))) << label->text().toStdString();
+    slider.setValue(40);
+    EXPECT_EQ(state.frame(), 40);
+    EXPECT_EQ(win.w.sceneView().scene().currentFrame(), 40);
+    // The other way: the view state moves the slider.
+    state.setFrame(77);
+    EXPECT_EQ(slider.value(), 77);
+    EXPECT_EQ(win.w.sceneView().scene().currentFrame(), 77);
+}
+
+// File ▸ Save edited motion is a reaction that knows when it applies: only with edits not yet saved.
+TEST(GlMainWindowTest, SaveIsEnabledOnlyWithUnsavedEdits) {
+    Window win;
+    auto* save = win.w.findChild<QAction*>(QStringLiteral("saveEditedMotion"));
+    auto* undo = win.w.findChild<QAction*>(QStringLiteral("undo"));
+    ASSERT_NE(save, nullptr);
+    ASSERT_NE(undo, nullptr);
+    EXPECT_FALSE(save->isEnabled());  // no document
+    ASSERT_TRUE(win.open(walkingFile()));
+    EXPECT_FALSE(save->isEnabled());  // no edit
+    EXPECT_FALSE(undo->isEnabled());
+    ui::Document& doc = win.w.document();
+    win.w.viewState().selectJoint(doc.analysis()->jointOf(core::ClinicalJoint::Knee, core::Side::Left));
+    win.w.jointEditor().field(0)->setValue(win.w.jointEditor().field(0)->value() + 10.0);
+    EXPECT_TRUE(save->isEnabled());
+    EXPECT_TRUE(undo->isEnabled());
+    EXPECT_TRUE(undo->text().startsWith(QStringLiteral("&Undo Edit "))) << undo->text().toStdString();
+    undo->trigger();  // back to the state as loaded
+    EXPECT_FALSE(doc.isModified());
+    EXPECT_FALSE(save->isEnabled());
+    EXPECT_FALSE(undo->isEnabled());
+    win.w.findChild<QAction*>(QStringLiteral("redo"))->trigger();
+    EXPECT_TRUE(save->isEnabled());
+    const auto out = test::scratchDir("ui-save-enabled") / "edited.bvh";
+    ASSERT_TRUE(win.w.saveEditedMotion(QString::fromStdString(out.string())));
+    EXPECT_FALSE(save->isEnabled());  // saved: nothing new to save
 }
 
 // "Click a joint: it is selected in the table and editor."
@@ -83,7 +164,7 @@ TEST(GlMainWindowTest, ClickingAJointInTheViewSelectsItInTheTableAndTheEditor) {
     const double ratio = vtk->devicePixelRatioF();
     const QPointF p = win.w.sceneView().scene().projectJoint(knee) / ratio;
     QTest::mouseClick(vtk, Qt::LeftButton, {}, p.toPoint());
-    EXPECT_EQ(win.w.selectedJoint(), knee);
+    EXPECT_EQ(win.w.viewState().selectedJoint(), knee);
     EXPECT_EQ(win.w.jointEditor().joint(), knee);
     const auto row = win.w.deviationPanel().selectedJointRow();
     ASSERT_TRUE(row.has_value());
@@ -91,7 +172,7 @@ TEST(GlMainWindowTest, ClickingAJointInTheViewSelectsItInTheTableAndTheEditor) {
     EXPECT_EQ(row->second, core::Side::Right);
     // A click on empty floor clears the selection in both.
     QTest::mouseClick(vtk, Qt::LeftButton, {}, QPoint(3, vtk->height() - 3));
-    EXPECT_EQ(win.w.selectedJoint(), -1);
+    EXPECT_EQ(win.w.viewState().selectedJoint(), -1);
     EXPECT_FALSE(win.w.deviationPanel().selectedJointRow().has_value());
 }
 
@@ -141,9 +222,9 @@ TEST(GlMainWindowTest, EveryRealFileOpensFramesTheFigureAndPlays) {
             inside += p.x() >= 0 && p.y() >= 0 && p.x() < size.width() && p.y() < size.height();
         }
         EXPECT_EQ(inside, win.w.document().skeleton().jointCount());
-        win.w.timeline().play();
-        EXPECT_TRUE(test::waitUntil([&] { return win.w.timeline().frame() > 2; }, 10000));
-        win.w.timeline().pause();
+        win.w.viewState().setPlaying(true);
+        EXPECT_TRUE(test::waitUntil([&] { return win.w.viewState().frame() > 2; }, 10000));
+        win.w.viewState().setPlaying(false);
     }
 }
 
@@ -153,11 +234,11 @@ TEST(GlMainWindowTest, TheDemoWalksOnStartAndAFileWaitsAtItsFirstFrame) {
     Window win;
     win.w.openDemo();
     ASSERT_TRUE(test::waitUntil([&] { return !win.w.isBusy(); }));
-    EXPECT_TRUE(win.w.timeline().isPlaying());
-    EXPECT_TRUE(test::waitUntil([&] { return win.w.timeline().frame() > 2; }, 10000));
+    EXPECT_TRUE(win.w.viewState().isPlaying());
+    EXPECT_TRUE(test::waitUntil([&] { return win.w.viewState().frame() > 2; }, 10000));
     ASSERT_TRUE(win.open(walkingFile()));
-    EXPECT_FALSE(win.w.timeline().isPlaying());
-    EXPECT_EQ(win.w.timeline().frame(), 0);
+    EXPECT_FALSE(win.w.viewState().isPlaying());
+    EXPECT_EQ(win.w.viewState().frame(), 0);
 }
 
 // Playback pauses while a file loads (rendering beside the loader slowed both) and goes on when the
@@ -166,14 +247,14 @@ TEST(GlMainWindowTest, PlaybackPausesDuringALoadAndGoesOnWhenItFails) {
     Window win;
     win.w.openDemo();
     ASSERT_TRUE(test::waitUntil([&] { return !win.w.isBusy(); }));
-    ASSERT_TRUE(win.w.timeline().isPlaying());
+    ASSERT_TRUE(win.w.viewState().isPlaying());
     const auto file = test::scratchDir("ui-broken-playing") / "broken.bvh";
     std::ofstream(file) << "HIERARCHY\nROOT Hips\n{\n  OFFSET 0 0\n";
     win.w.openFile(QString::fromStdString(file.string()));
-    EXPECT_FALSE(win.w.timeline().isPlaying());
+    EXPECT_FALSE(win.w.viewState().isPlaying());
     ASSERT_TRUE(test::waitUntil([&] { return !win.w.isBusy(); }));
     EXPECT_TRUE(win.w.document().isDemo());
-    EXPECT_TRUE(win.w.timeline().isPlaying());
+    EXPECT_TRUE(win.w.viewState().isPlaying());
 }
 
 TEST(GlMainWindowTest, SaveWritesTheEditedMotionToANewFile) {
@@ -181,7 +262,7 @@ TEST(GlMainWindowTest, SaveWritesTheEditedMotionToANewFile) {
     ASSERT_TRUE(win.open(walkingFile()));
     ui::Document& doc = win.w.document();
     const int knee = doc.analysis()->jointOf(core::ClinicalJoint::Knee, core::Side::Left);
-    win.w.selectJoint(knee);
+    win.w.viewState().selectJoint(knee);
     win.w.jointEditor().field(0)->setValue(win.w.jointEditor().field(0)->value() + 10.0);
     EXPECT_TRUE(doc.isModified());
     EXPECT_TRUE(win.w.isWindowModified());

@@ -14,7 +14,7 @@
 #include "ui/DeviationPanel.h"
 #include "ui/MainWindow.h"
 #include "ui/SceneView.h"
-#include "ui/TimelineWidget.h"
+#include "ui/ViewState.h"
 
 using namespace kinema;
 
@@ -46,22 +46,22 @@ TEST(GlScreenshotTest, WritesTheDocumentationImages) {
     ASSERT_TRUE(QTest::qWaitForWindowExposed(&w));
     w.openDemo();
     ASSERT_TRUE(test::waitUntil([&] { return !w.isBusy(); }));
-    w.timeline().pause();  // the demo walks on start; the picture needs a fixed frame
-    w.timeline().setFrame(40);
+    w.viewState().setPlaying(false);  // the demo walks on start; the picture needs a fixed frame
+    w.viewState().setFrame(40);
     shot(w, "demo-start");
     for (auto [model, name] : {std::pair{ui::BodyModel::Lines, "model-lines"},
                                std::pair{ui::BodyModel::Surfaces, "model-surfaces"},
                                std::pair{ui::BodyModel::Mesh, "model-mesh"}}) {
-        w.setBodyModel(model);
+        w.sceneView().setBodyModel(model);
         shot(w.sceneView(), name);
     }
-    w.setBodyModel(ui::BodyModel::Surfaces);
+    w.sceneView().setBodyModel(ui::BodyModel::Surfaces);
     const auto files = test::realWalkingFiles();
     ASSERT_FALSE(files.empty());
     w.openFile(QString::fromStdString(files.front().string()));
     ASSERT_TRUE(test::waitUntil([&] { return !w.isBusy(); }));
-    w.setCameraPreset(ui::CameraPreset::Side);
-    w.timeline().setFrame(w.timeline().frameCount() / 2);
+    w.sceneView().setCameraPreset(ui::CameraPreset::Side);
+    w.viewState().setFrame(w.viewState().frameCount() / 2);
     shot(w, "real-capture-side");
     // The table with out-of-range cells and its caption: the capture against the default norm set (AAOS).
     shot(*w.deviationPanel().parentWidget(), "deviation-table");
@@ -87,8 +87,8 @@ TEST(GlScreenshotTest, TheDeviationCaptionFitsAt1280x800) {
     shot(w, "window-1280x800");
     shot(*w.deviationPanel().parentWidget(), "deviation-table-1280x800");
     // The longest caption: a chosen zero frame and the source paper's norm set with its caveat.
-    w.timeline().setFrame(100);
-    ui::useFrameAsZeroReaction(w.document(), w.timeline().frame());
+    w.viewState().setFrame(100);
+    ui::useFrameAsZeroReaction(w.document(), w.viewState().frame());
     w.deviationPanel().setCurrentNormSet(QStringLiteral("zhao2012"));
     ASSERT_TRUE(test::waitUntil([&] { return !w.isBusy(); }));
     QTest::qWait(100);

@@ -1,0 +1,49 @@
+#pragma once
+// A menu or toolbar action as an object that knows when it applies (ParaView's pqReaction): a Reaction is
+// a child of its QAction, runs onTriggered() when the user triggers it, and keeps the action's enabled
+// state (and its checked state or text, where it has one) in updateEnabledState(), which it calls on the
+// signals of the document, the view state or the undo stack that it names with updateOn(). Subclasses call
+// updateEnabledState() at the end of their constructor (a base constructor cannot call the override).
+// onTriggered() never throws: errors are shown in a dialog there.
+
+#include <utility>
+
+#include <QAction>
+#include <QObject>
+#include <QWidget>
+
+
+namespace kinema::ui {
+
+class Reaction : public QObject {
+    Q_OBJECT
+public:
+    /// Binds to `action`, which owns the reaction.
+    explicit Reaction(QAction* action);
+    QAction* action() const { return m_action; }
+    /// Enables the action when it applies (and sets its checked state, text); the base enables it.
+    virtual void updateEnabledState();
+
+protected:
+    /// The user triggered the action (for a checkable one, action()->isChecked() is the new state).
+    virtual void onTriggered() = 0;
+    /// Calls updateEnabledState() whenever `sender` emits `signal` (its arguments are ignored).
+    template <typename Sender, typename Signal>
+    void updateOn(const Sender* sender, Signal signal) {
+        connect(sender, signal, this, [this] { updateEnabledState(); });
+    }
+
+private:
+    QAction* m_action;
+};
+
+/// A new action with `text`, added to `menu` (a QMenu or QToolBar), bound to a new R(action, args...).
+template <typename R, typename... Args>
+QAction* addReaction(QWidget* menu, const QString& text, Args&&... args) {
+    auto* action = new QAction(text, menu);
+    menu->addAction(action);
+    new R(action, std::forward<Args>(args)...);
+    return action;
+}
+
+}  // namespace kinema::ui
