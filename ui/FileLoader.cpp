@@ -35,10 +35,7 @@ std::unique_ptr<DocumentContent> finishContent(io::BvhDocument bvh, const std::a
 
 FileLoader::FileLoader(QObject* parent, Work work) : QObject(parent), m_work(std::move(work)) {}
 
-FileLoader::~FileLoader() {
-    cancel();
-    waitForFinished();
-}
+FileLoader::~FileLoader() { discardJob(); }
 
 LoadOutcome FileLoader::loadNow(const QString& source, const std::atomic<bool>& cancelFlag,
                                 const std::function<void(double)>& progress) {
@@ -74,24 +71,30 @@ LoadOutcome FileLoader::loadNow(const QString& source, const std::atomic<bool>& 
     return outcome;
 }
 
-void FileLoader::loadFile(const QString& path) { start(path, false); }
+void FileLoader::loadFile(const QString& path) { start(path); }
 
-void FileLoader::loadDemo(const QString& name) { start(QStringLiteral("demo:") + name, true); }
+void FileLoader::loadDemo(const QString& name) { start(QStringLiteral("demo:") + name); }
 
-void FileLoader::start(const QString& source, bool /*demo*/) {
-    if (m_watcher) {
-        cancel();
-        m_watcher->disconnect(this);
-        m_watcher->waitForFinished();
-        delete m_watcher->result();
-        m_watcher->deleteLater();
-        m_watcher = nullptr;
-    }
+void FileLoader::discardJob() {
+    if (!m_watcher) return;
+    cancel();
+    m_watcher->disconnect(this);
+    m_watcher->waitForFinished();
+    // A job that ended before it saw the cancel made a whole document's content: free it now rather
+    // than when the worker thread drops its copy of the future.
+    if (const std::shared_ptr<LoadOutcome> outcome = m_watcher->result()) outcome->content.reset();
+    delete m_watcher;  // not emitting: none of its signals is connected any more
+    m_watcher = nullptr;
+}
+
+void FileLoader::start(const QString& source) {
+    discardJob();
+    m_content.reset();  // a delivered content nobody took belongs to the load being replaced
     m_cancel = std::make_shared<std::atomic<bool>>(false);
     auto cancelFlag = m_cancel;
     FileLoader* self = this;  // outlives the job: the destructor waits for it
-    m_watcher = new QFutureWatcher<LoadOutcome*>(this);
-    connect(m_watcher, &QFutureWatcher<LoadOutcome*>::finished, this, &FileLoader::onFinished);
+    m_watcher = new QFutureWatcher<std::shared_ptr<LoadOutcome>>(this);
+    connect(m_watcher, &QFutureWatcher<std::shared_ptr<LoadOutcome>>::finished, this, &FileLoader::onFinished);
     m_watcher->setFuture(QtConcurrent::run([work = m_work, source, cancelFlag, self]() {
         // At most ten updates a second: with a QVTKOpenGLNativeWidget in the window every repaint of the
         // progress bar recomposes the whole window in OpenGL (llvmpipe), which cost the loader its core.
@@ -105,7 +108,13 @@ void FileLoader::start(const QString& source, bool /*demo*/) {
             last = now;
             QMetaObject::invokeMethod(self, [self, f] { emit self->progressChanged(f); }, Qt::QueuedConnection);
         };
-        return new LoadOutcome(work(source, *cancelFlag, progress));
+        auto outcome = std::make_shared<LoadOutcome>();
+        try {
+            *outcome = work(source, *cancelFlag, progress);  // loadNow never throws; a stand-in might
+        } catch (const std::exception& e) {
+            outcome->error = QString::fromStdString(e.what());
+        }
+        return outcome;
     }));
 }
 
@@ -120,8 +129,8 @@ void FileLoader::waitForFinished() {
 }
 
 void FileLoader::onFinished() {
-    std::unique_ptr<LoadOutcome> outcome(m_watcher->result());
-    m_watcher->deleteLater();
+    const std::shared_ptr<LoadOutcome> outcome = m_watcher->result();
+    m_watcher->deleteLater();  // we are in its finished() signal
     m_watcher = nullptr;
     if (outcome->content) {
         m_content = std::move(outcome->content);

@@ -22,16 +22,21 @@ struct LoadOutcome {
     bool cancelled = false;
 };
 
-/// One load at a time; starting a new one cancels the running one.
+/// One load at a time; starting a new one cancels the running one. The loader owns what its jobs make:
+/// a job replaced or still running when the loader is destroyed is cancelled, waited for and freed.
 class FileLoader : public QObject {
     Q_OBJECT
 public:
+    /// The work of one job (loadNow's signature): `source` is a path or "demo:NAME".
     using Work = std::function<LoadOutcome(const QString& source, const std::atomic<bool>& cancelFlag,
                                            const std::function<void(double)>& progress)>;
+
+    /// `work` runs each job: loadNow, or a stand-in in tests.
     explicit FileLoader(QObject* parent = nullptr, Work work = &FileLoader::loadNow);
+    /// Cancels the running job, waits for it and frees its content.
     ~FileLoader() override;
 
-    /// Starts reading `path` in a worker thread.
+    /// Starts reading `path` in a worker thread (after cancelling, waiting for and freeing a running job).
     void loadFile(const QString& path);
     /// Starts baking the built-in demo `name` ("normal", ...) in a worker thread.
     void loadDemo(const QString& name);
@@ -60,11 +65,15 @@ public:
     std::unique_ptr<DocumentContent> takeContent() { return std::move(m_content); }
 
 private:
-    void start(const QString& source, bool demo);
+    void start(const QString& source);
+    /// Cancels the running job, waits for it and frees what it made (nothing to deliver).
+    void discardJob();
     void onFinished();
 
     Work m_work;
-    QFutureWatcher<LoadOutcome*>* m_watcher = nullptr;
+    /// The running job; its outcome is shared with the future's result store, never owned by a raw
+    /// pointer, so that a job that is not delivered (replaced, or the loader destroyed) frees it.
+    QFutureWatcher<std::shared_ptr<LoadOutcome>>* m_watcher = nullptr;
     std::shared_ptr<std::atomic<bool>> m_cancel;
     std::unique_ptr<DocumentContent> m_content;
 };
