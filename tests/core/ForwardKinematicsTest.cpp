@@ -173,10 +173,16 @@ TEST(ForwardKinematics, PoseCacheProgressAndCancel) {
     const Skeleton s({makeJoint("a", -1, {0, 0, 0}, {Channel::Xrotation})});
     const Motion motion(20000, 1, 0.01);
     int calls = 0;
-    PoseCache done(s, motion, [&calls](double f) {
-        ++calls;
-        return f >= 0.0 && f <= 1.0;
-    });
+    // One thread: the calling thread then computes (and reports) every chunk. With a worker thread, a busy
+    // machine can let the worker take every chunk, leaving only the final report (this test failed so on
+    // CI-like load).
+    PoseCache done(
+        s, motion,
+        [&calls](double f) {
+            ++calls;
+            return f >= 0.0 && f <= 1.0;
+        },
+        1);
     EXPECT_GE(calls, 2);
     EXPECT_THROW(PoseCache(s, motion, [](double) { return false; }), CancelledError);
     EXPECT_THROW(PoseCache(s, Motion(3, 2, 0.01)), Error);  // channel count mismatch

@@ -19,12 +19,7 @@ using namespace kinema;
 
 namespace {
 
-std::unique_ptr<ui::DocumentContent> load(const QString& source) {
-    std::atomic<bool> cancel{false};
-    ui::LoadOutcome outcome = ui::FileLoader::loadNow(source, cancel);
-    EXPECT_TRUE(outcome.content) << outcome.error.toStdString();
-    return std::move(outcome.content);
-}
+std::unique_ptr<ui::DocumentContent> load(const QString& source) { return test::loadedContent(source); }
 
 TEST(AnalysisUpdaterTest, ALoadedDocumentGetsItsAnalysisInTheBackground) {
     ui::Document doc;

@@ -52,16 +52,21 @@ bool waitUntil(const std::function<bool()>& done, int timeoutMs) {
     return done();
 }
 
-std::unique_ptr<ui::DocumentContent> demoContent() {
+std::unique_ptr<ui::DocumentContent> loadedContent(const QString& source) {
     std::atomic<bool> cancel{false};
-    ui::LoadOutcome outcome = ui::FileLoader::loadNow(QStringLiteral("demo:normal"), cancel);
+    ui::LoadOutcome outcome = ui::FileLoader::loadNow(source, cancel);
     EXPECT_TRUE(outcome.content) << outcome.error.toStdString();
-    if (!outcome.content) return nullptr;
-    const ui::AnalysisResult result = ui::MotionAnalysis::create(
-        outcome.content->bvh.skeleton, *outcome.content->effective, *outcome.content->poses, ui::defaultNormSet());
-    EXPECT_TRUE(result.analysis) << result.error;
-    outcome.content->analysis = result.analysis;
     return std::move(outcome.content);
+}
+
+std::unique_ptr<ui::DocumentContent> demoContent() {
+    std::unique_ptr<ui::DocumentContent> content = loadedContent(QStringLiteral("demo:normal"));
+    if (!content) return nullptr;
+    const ui::AnalysisResult result = ui::MotionAnalysis::create(content->bvh.skeleton, *content->effective,
+                                                                 *content->poses, ui::defaultNormSet());
+    EXPECT_TRUE(result.analysis) << result.error;
+    content->analysis = result.analysis;
+    return content;
 }
 
 QString bigBvhFile() {

@@ -13,6 +13,9 @@ namespace kinema::test {
 
 /// Processes events until `done` is true or `timeoutMs` passed; returns done().
 bool waitUntil(const std::function<bool()>& done, int timeoutMs = 30000);
+/// A file or "demo:NAME" as document content, loaded synchronously (without analysis); a test failure
+/// and null when it cannot be loaded.
+std::unique_ptr<ui::DocumentContent> loadedContent(const QString& source);
 /// The baked normal demo as document content (loaded synchronously, with analysis).
 std::unique_ptr<ui::DocumentContent> demoContent();
 /// A big BVH file (the demo baked with many cycles) written once to the scratch folder.
