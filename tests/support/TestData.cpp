@@ -35,6 +35,12 @@ std::filesystem::path scratchDir(const std::string& testName) {
     return dir;
 }
 
+std::filesystem::path sharedOutputDir(const std::string& name) {
+    std::filesystem::path dir = std::filesystem::path(KINEMA_TEST_OUTPUT_DIR) / name;
+    std::filesystem::create_directories(dir);
+    return dir;
+}
+
 std::filesystem::path sourceDir() { return KINEMA_SOURCE_DIR; }
 
 }  // namespace kinema::test

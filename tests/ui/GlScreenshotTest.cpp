@@ -28,7 +28,7 @@ int distinctColours(const QImage& image) {
 }
 
 QString shot(QWidget& w, const std::string& name) {
-    static const auto dir = test::scratchDir("ui-screenshots");
+    static const auto dir = test::sharedOutputDir("ui-screenshots");
     QTest::qWait(100);
     const QImage image = w.grab().toImage();
     const QString path = QString::fromStdString((dir / (name + ".png")).string());

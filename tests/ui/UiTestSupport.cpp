@@ -4,6 +4,7 @@
 #include <QElapsedTimer>
 #include <QSettings>
 #include <QSurfaceFormat>
+#include <QTemporaryDir>
 #include <QThread>
 #include <QVTKOpenGLNativeWidget.h>
 #include <gtest/gtest.h>
@@ -18,6 +19,11 @@
 namespace kinema::test {
 namespace {
 
+/// A folder name of this process's own under the build tree's test output (see QTemporaryDir).
+QString privateDirTemplate(const std::string& name) {
+    return QString::fromStdString((sharedOutputDir("private") / (name + "-XXXXXX")).string());
+}
+
 class QtEnvironment : public ::testing::Environment {
 public:
     void SetUp() override {
@@ -29,13 +35,18 @@ public:
         QCoreApplication::setOrganizationName(QStringLiteral("KinemaTests"));
         QCoreApplication::setApplicationName(QStringLiteral("KinemaTests"));
         QSettings::setDefaultFormat(QSettings::IniFormat);
-        QSettings::setPath(QSettings::IniFormat, QSettings::UserScope,
-                           QString::fromStdString(scratchDir("ui-settings").string()));
+        // Settings of this process only: ctest runs the tests in parallel processes.
+        m_settings = std::make_unique<QTemporaryDir>(privateDirTemplate("ui-settings"));
+        QSettings::setPath(QSettings::IniFormat, QSettings::UserScope, m_settings->path());
     }
-    void TearDown() override { m_app.reset(); }
+    void TearDown() override {
+        m_app.reset();
+        m_settings.reset();
+    }
 
 private:
     std::unique_ptr<QApplication> m_app;
+    std::unique_ptr<QTemporaryDir> m_settings;
 };
 
 [[maybe_unused]] const auto* kEnvironment = ::testing::AddGlobalTestEnvironment(new QtEnvironment);
@@ -70,8 +81,13 @@ std::unique_ptr<ui::DocumentContent> demoContent() {
 }
 
 QString bigBvhFile() {
+    // Each test runs in its own process and ctest runs several at once: every process writes its own
+    // copy in a folder of its own (a shared one was emptied by one process while another wrote into it),
+    // removed when the process ends.
+    static const QTemporaryDir dir(privateDirTemplate("ui-big"));
     static const QString path = [] {
-        const auto file = scratchDir("ui-big") / "big_demo.bvh";
+        if (!dir.isValid()) throw std::runtime_error("cannot make a folder for the big BVH file");
+        const std::filesystem::path file = dir.filePath(QStringLiteral("big_demo.bvh")).toStdString();
         const io::BvhDocument doc = io::bakeDemoGait("normal", 300, 120.0);
         io::writeBvhFile(file, doc.skeleton, doc.motion);
         return QString::fromStdString(file.string());
