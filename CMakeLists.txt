@@ -11,7 +11,10 @@ option(KINEMA_BUILD_UI "Build the Qt/VTK desktop program and its tests" ON)
 option(KINEMA_BUILD_TESTS "Build the tests" ON)
 option(KINEMA_BUILD_BENCH "Build the benchmarks" ON)
 option(KINEMA_WERROR "Treat warnings as errors" OFF)
-option(KINEMA_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+# "address": AddressSanitizer + UndefinedBehaviorSanitizer (LeakSanitizer included); "thread": ThreadSanitizer.
+# The two cannot be combined. ON (the former boolean) means "address".
+set(KINEMA_SANITIZE "" CACHE STRING "Sanitizers to build with: empty, address (ASan+UBSan) or thread (TSan)")
+set_property(CACHE KINEMA_SANITIZE PROPERTY STRINGS "" address thread)
 
 find_program(CCACHE_PROGRAM ccache)
 if(CCACHE_PROGRAM)
@@ -22,9 +25,14 @@ endif()
 add_library(kinema_warnings INTERFACE)
 target_compile_options(kinema_warnings INTERFACE -Wall -Wextra -Wpedantic $<$<BOOL:${KINEMA_WERROR}>:-Werror>)
 
-if(KINEMA_SANITIZE)
+if(KINEMA_SANITIZE STREQUAL "address" OR KINEMA_SANITIZE STREQUAL "ON")
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
   add_link_options(-fsanitize=address,undefined)
+elseif(KINEMA_SANITIZE STREQUAL "thread")
+  add_compile_options(-fsanitize=thread -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=thread)
+elseif(KINEMA_SANITIZE AND NOT KINEMA_SANITIZE STREQUAL "OFF")
+  message(FATAL_ERROR "KINEMA_SANITIZE must be empty, address or thread (is \"${KINEMA_SANITIZE}\")")
 endif()
 
 find_package(glm REQUIRED)

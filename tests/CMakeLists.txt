@@ -8,14 +8,15 @@ get_filename_component(KINEMA_SHARED_DATA_DIR "${KINEMA_SHARED_DATA_DIR}" ABSOLU
 # Under a sanitizer the ui tests read the suppressions for the libraries that are not instrumented (Qt,
 # Mesa, dbus: each line of the files says why), appended to whatever options the caller set (the
 # sanitizers take ':' as a separator, also a leading one), so that `ctest` in build/asan or build/tsan
-# needs no set-up. Under ASan the widget tests unwind every allocation fully: the offscreen platform's
+# needs no set-up. Under TSan the accesses of uninstrumented libraries are not checked
+# (ignore_noninstrumented_modules; tests/tsan.supp says why). Under ASan the widget tests unwind every allocation fully: the offscreen platform's
 # leak is only named deep in the stack, below Qt frames the fast unwinder cannot cross (no frame
 # pointers); about twice as slow. Not the OpenGL tests: the full unwinder deadlocks in Mesa's threads.
 set(KINEMA_SANITIZER_UI_ENV)
 set(KINEMA_SANITIZER_GL_ENV)
 if(KINEMA_SANITIZE STREQUAL "thread")
   set(KINEMA_SANITIZER_UI_ENV ENVIRONMENT_MODIFICATION
-    "TSAN_OPTIONS=string_append::suppressions=${CMAKE_CURRENT_SOURCE_DIR}/tsan.supp")
+    "TSAN_OPTIONS=string_append::suppressions=${CMAKE_CURRENT_SOURCE_DIR}/tsan.supp:ignore_noninstrumented_modules=1")
   set(KINEMA_SANITIZER_GL_ENV ${KINEMA_SANITIZER_UI_ENV})
 elseif(KINEMA_SANITIZE STREQUAL "address" OR KINEMA_SANITIZE STREQUAL "ON")
   set(KINEMA_SANITIZER_UI_ENV ENVIRONMENT_MODIFICATION

@@ -1,9 +1,6 @@
 #include "ui/FileLoader.h"
 
-#include <chrono>
-
 #include <QFileInfo>
-#include <QMetaObject>
 #include <QtConcurrent/QtConcurrentRun>
 
 #include "core/Error.h"
@@ -33,7 +30,13 @@ std::unique_ptr<DocumentContent> finishContent(io::BvhDocument bvh, const std::a
 
 }  // namespace
 
-FileLoader::FileLoader(QObject* parent, Work work) : QObject(parent), m_work(std::move(work)) {}
+FileLoader::FileLoader(QObject* parent, Work work) : QObject(parent), m_work(std::move(work)) {
+    // At most ten updates a second: with a QVTKOpenGLNativeWidget in the window every repaint of the
+    // progress bar recomposes the whole window in OpenGL (llvmpipe), which cost the loader its core. The
+    // job only stores its progress; nothing crosses from its thread to this one but the outcome.
+    m_progressTimer.setInterval(100);
+    connect(&m_progressTimer, &QTimer::timeout, this, &FileLoader::pollProgress);
+}
 
 FileLoader::~FileLoader() { discardJob(); }
 
@@ -78,48 +81,51 @@ void FileLoader::loadDemo(const QString& name) { start(QStringLiteral("demo:") +
 void FileLoader::discardJob() {
     if (!m_watcher) return;
     cancel();
+    m_progressTimer.stop();
     m_watcher->disconnect(this);
     m_watcher->waitForFinished();
-    // A job that ended before it saw the cancel made a whole document's content: free it now rather
-    // than when the worker thread drops its copy of the future.
-    if (const std::shared_ptr<LoadOutcome> outcome = m_watcher->result()) outcome->content.reset();
     delete m_watcher;  // not emitting: none of its signals is connected any more
     m_watcher = nullptr;
+    // A job that ended before it saw the cancel made a whole document's content: freed here, now.
+    takeOutcome();
+}
+
+LoadOutcome FileLoader::takeOutcome() {
+    LoadOutcome outcome;
+    if (m_job && m_job->done.load(std::memory_order_acquire)) outcome = std::move(m_job->outcome);
+    m_job.reset();
+    return outcome;
 }
 
 void FileLoader::start(const QString& source) {
     discardJob();
     m_content.reset();  // a delivered content nobody took belongs to the load being replaced
-    m_cancel = std::make_shared<std::atomic<bool>>(false);
-    auto cancelFlag = m_cancel;
-    FileLoader* self = this;  // outlives the job: the destructor waits for it
-    m_watcher = new QFutureWatcher<std::shared_ptr<LoadOutcome>>(this);
-    connect(m_watcher, &QFutureWatcher<std::shared_ptr<LoadOutcome>>::finished, this, &FileLoader::onFinished);
-    m_watcher->setFuture(QtConcurrent::run([work = m_work, source, cancelFlag, self]() {
-        // At most ten updates a second: with a QVTKOpenGLNativeWidget in the window every repaint of the
-        // progress bar recomposes the whole window in OpenGL (llvmpipe), which cost the loader its core.
-        using Clock = std::chrono::steady_clock;
-        Clock::time_point last{};
-        bool first = true;
-        auto progress = [&](double f) {
-            const Clock::time_point now = Clock::now();
-            if (!first && now - last < std::chrono::milliseconds(100)) return;
-            first = false;
-            last = now;
-            QMetaObject::invokeMethod(self, [self, f] { emit self->progressChanged(f); }, Qt::QueuedConnection);
-        };
-        auto outcome = std::make_shared<LoadOutcome>();
-        try {
-            *outcome = work(source, *cancelFlag, progress);  // loadNow never throws; a stand-in might
-        } catch (const std::exception& e) {
-            outcome->error = QString::fromStdString(e.what());
+    m_job = std::make_shared<JobState>();
+    // The job's first read of the flag pairs with this store, so that ThreadSanitizer sees the hand-off
+    // of the new state to the pool thread (Qt makes it under its own lock, which it cannot see).
+    m_job->cancel.store(false, std::memory_order_release);
+    m_shownProgress = -1.0;
+    m_watcher = new QFutureWatcher<void>(this);
+    connect(m_watcher, &QFutureWatcher<void>::finished, this, &FileLoader::onFinished);
+    m_watcher->setFuture(QtConcurrent::run([work = m_work, source, job = m_job] {
+        const auto progress = [&job](double f) { job->progress.store(f, std::memory_order_relaxed); };
+        if (job->cancel.load(std::memory_order_acquire)) {  // pairs with the store above
+            job->outcome.cancelled = true;  // cancelled before it began
+        } else {
+            try {
+                job->outcome = work(source, job->cancel, progress);  // loadNow never throws; a stand-in might
+            } catch (const std::exception& e) {
+                job->outcome = LoadOutcome{};
+                job->outcome.error = QString::fromStdString(e.what());
+            }
         }
-        return outcome;
+        job->done.store(true, std::memory_order_release);  // the outcome is the UI thread's from here on
     }));
+    m_progressTimer.start();
 }
 
 void FileLoader::cancel() {
-    if (m_cancel) m_cancel->store(true);
+    if (m_job) m_job->cancel.store(true);
 }
 
 bool FileLoader::isRunning() const { return m_watcher != nullptr; }  // until its result is delivered
@@ -128,17 +134,26 @@ void FileLoader::waitForFinished() {
     if (m_watcher) m_watcher->waitForFinished();
 }
 
+void FileLoader::pollProgress() {
+    if (!m_job) return;
+    const double f = m_job->progress.load(std::memory_order_relaxed);
+    if (f < 0.0 || f == m_shownProgress) return;
+    m_shownProgress = f;
+    emit progressChanged(f);
+}
+
 void FileLoader::onFinished() {
-    const std::shared_ptr<LoadOutcome> outcome = m_watcher->result();
+    m_progressTimer.stop();
     m_watcher->deleteLater();  // we are in its finished() signal
     m_watcher = nullptr;
-    if (outcome->content) {
-        m_content = std::move(outcome->content);
+    LoadOutcome outcome = takeOutcome();
+    if (outcome.content) {
+        m_content = std::move(outcome.content);
         emit loaded();
-    } else if (outcome->cancelled) {
+    } else if (outcome.cancelled) {
         emit cancelled();
     } else {
-        emit failed(outcome->error);
+        emit failed(outcome.error);
     }
 }
 

@@ -10,6 +10,7 @@
 #include <QFutureWatcher>
 #include <QObject>
 #include <QString>
+#include <QTimer>
 
 #include "ui/Document.h"
 
@@ -53,7 +54,7 @@ public:
                                const std::function<void(double)>& progress = {});
 
 signals:
-    /// Fraction in [0, 1]; emitted at most ten times a second.
+    /// Fraction in [0, 1]; emitted at most ten times a second (the UI thread polls the job's progress).
     void progressChanged(double fraction);
     /// Success: take the content with takeContent().
     void loaded();
@@ -65,16 +66,29 @@ public:
     std::unique_ptr<DocumentContent> takeContent() { return std::move(m_content); }
 
 private:
+    /// What the UI thread and one job share. The job writes its outcome, then sets `done` (release); the
+    /// UI thread reads the outcome only after it saw `done` (acquire), so the hand-off does not rely on
+    /// Qt's locks (which ThreadSanitizer cannot see). Whoever holds the last pointer frees the outcome.
+    struct JobState {
+        std::atomic<bool> cancel{false};
+        std::atomic<double> progress{-1.0};  ///< none yet
+        LoadOutcome outcome;
+        std::atomic<bool> done{false};
+    };
+
     void start(const QString& source);
     /// Cancels the running job, waits for it and frees what it made (nothing to deliver).
     void discardJob();
+    /// Moves the ended job's outcome out and forgets the job.
+    LoadOutcome takeOutcome();
     void onFinished();
+    void pollProgress();
 
     Work m_work;
-    /// The running job; its outcome is shared with the future's result store, never owned by a raw
-    /// pointer, so that a job that is not delivered (replaced, or the loader destroyed) frees it.
-    QFutureWatcher<std::shared_ptr<LoadOutcome>>* m_watcher = nullptr;
-    std::shared_ptr<std::atomic<bool>> m_cancel;
+    QFutureWatcher<void>* m_watcher = nullptr;  ///< the running job; null once its outcome is taken
+    std::shared_ptr<JobState> m_job;
+    QTimer m_progressTimer;
+    double m_shownProgress = -1.0;
     std::unique_ptr<DocumentContent> m_content;
 };
 
