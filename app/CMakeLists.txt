@@ -1,5 +1,18 @@
-file(GLOB KINEMA_CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli/*.cpp ${CMAKE_CURRENT_SOURCE_DIR}/cli/*.h)
-# The command-line front end as a library, so tests can call it in-process.
+# The command-line front end as a library, so tests can call it in-process. Sources are listed, not globbed.
+set(KINEMA_CLI_SOURCES
+  AngleInput.h
+  Cli.h Cli.cpp
+  CmdAnalyze.cpp
+  CmdAngles.cpp
+  CmdBake.cpp
+  CmdConvert.cpp
+  CmdDemo.cpp
+  CmdFit.cpp
+  CmdInfo.cpp
+  CmdNorms.cpp
+  CmdPositions.cpp
+  FrameSelection.h FrameSelection.cpp)
+list(TRANSFORM KINEMA_CLI_SOURCES PREPEND cli/)
 add_library(kinema_cli STATIC ${KINEMA_CLI_SOURCES})
 target_include_directories(kinema_cli PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(kinema_cli PUBLIC kinema_io CLI11::CLI11 PRIVATE kinema_warnings)

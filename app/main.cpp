@@ -9,17 +9,16 @@
 
 #ifdef KINEMA_HAVE_UI
 #include <QApplication>
-#include <QSurfaceFormat>
-#include <QVTKOpenGLNativeWidget.h>
 
-#include "ui/DesktopApp.h"
+#include "ui/app/DesktopApp.h"
+#include "ui/scene/SceneView.h"
 #endif
 
 int main(int argc, char** argv) {
     std::vector<std::string> args(argv + 1, argv + argc);
 #ifdef KINEMA_HAVE_UI
     if (args.empty() || !kinema::cli::isCliCommand(args.front())) {
-        QSurfaceFormat::setDefaultFormat(QVTKOpenGLNativeWidget::defaultFormat());
+        kinema::ui::useSceneSurfaceFormat();
         QApplication app(argc, argv);
         const QStringList rest = QApplication::arguments().mid(1);
         return kinema::ui::runDesktop(rest.isEmpty() ? QString() : rest.front());

@@ -1,18 +1,18 @@
 find_package(benchmark REQUIRED)
-# Each bench/*.cpp is one Google Benchmark executable: kinema_bench_<name>.
-file(GLOB bench_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
-foreach(src ${bench_sources})
-  get_filename_component(name ${src} NAME_WE)
-  if((name STREQUAL "RenderBench" OR name STREQUAL "EditBench") AND NOT KINEMA_BUILD_UI)
-    continue()  # the 3D scene, the document and its undo stack: need the desktop program's library
-  endif()
-  add_executable(kinema_bench_${name} ${src})
+# Each benchmark is one Google Benchmark executable, kinema_bench_<name>, from bench/<name>.cpp (listed, not
+# globbed: a new benchmark is added here). RenderBench and EditBench measure the 3D scene and the document's
+# undo stack, so they need the desktop program's library.
+set(KINEMA_BENCHMARKS AnglesBench BakeBench BvhBench CurveBench FkBench)
+set(KINEMA_UI_BENCHMARKS RenderBench EditBench)
+if(KINEMA_BUILD_UI)
+  list(APPEND KINEMA_BENCHMARKS ${KINEMA_UI_BENCHMARKS})
+endif()
+foreach(name ${KINEMA_BENCHMARKS})
+  add_executable(kinema_bench_${name} ${name}.cpp)
   target_include_directories(kinema_bench_${name} PRIVATE ${PROJECT_SOURCE_DIR})
   target_link_libraries(kinema_bench_${name} PRIVATE kinema_cli benchmark::benchmark kinema_warnings)
   target_compile_definitions(kinema_bench_${name} PRIVATE KINEMA_SHARED_DATA_DIR="${PROJECT_SOURCE_DIR}/../shared/data")
-endforeach()
-foreach(name RenderBench EditBench)
-  if(TARGET kinema_bench_${name})
+  if(name IN_LIST KINEMA_UI_BENCHMARKS)
     target_link_libraries(kinema_bench_${name} PRIVATE kinema_ui)
   endif()
 endforeach()

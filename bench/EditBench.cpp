@@ -24,12 +24,12 @@
 
 #include "core/ClinicalAngles.h"
 #include "io/Bvh.h"
-#include "ui/AnalysisUpdater.h"
-#include "ui/Document.h"
-#include "ui/EditCommand.h"
-#include "ui/MotionAnalysis.h"
-#include "ui/NormLibrary.h"
-#include "ui/SetDofCurveCommand.h"
+#include "ui/document/AnalysisUpdater.h"
+#include "ui/document/Document.h"
+#include "ui/document/EditCommand.h"
+#include "ui/document/MotionAnalysis.h"
+#include "ui/document/NormLibrary.h"
+#include "ui/document/SetDofCurveCommand.h"
 
 using namespace kinema;
 

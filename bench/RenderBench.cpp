@@ -25,16 +25,16 @@
 #include <QElapsedTimer>
 #include <QSurfaceFormat>
 #include <QTimer>
-#include <QVTKOpenGLNativeWidget.h>
 
-#include "ui/DeviationPanel.h"
-#include "ui/DeviationTableModel.h"
-#include "ui/Document.h"
-#include "ui/FileLoader.h"
-#include "ui/MainWindow.h"
-#include "ui/MotionAnalysis.h"
-#include "ui/NormLibrary.h"
-#include "ui/Scene.h"
+#include "ui/scene/SceneView.h"
+#include "ui/panels/DeviationPanel.h"
+#include "ui/panels/DeviationTableModel.h"
+#include "ui/document/Document.h"
+#include "ui/document/FileLoader.h"
+#include "ui/app/MainWindow.h"
+#include "ui/document/MotionAnalysis.h"
+#include "ui/document/NormLibrary.h"
+#include "ui/scene/Scene.h"
 
 using namespace kinema;
 
@@ -185,7 +185,7 @@ BENCHMARK(BM_LongestUiStallWhileOpening)->UseManualTime()->Unit(benchmark::kMill
 
 // A QApplication for the desktop program's benchmark; the others need none.
 int main(int argc, char** argv) {
-    QSurfaceFormat::setDefaultFormat(QVTKOpenGLNativeWidget::defaultFormat());
+    kinema::ui::useSceneSurfaceFormat();
     QApplication app(argc, argv);
     QCoreApplication::setOrganizationName(QStringLiteral("KinemaBench"));
     benchmark::Initialize(&argc, argv);

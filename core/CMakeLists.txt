@@ -1,6 +1,39 @@
 # kinema_core: C++17 and GLM only (no Qt, no VTK, no hidapi; tests/core/LayerRuleTest checks it).
-file(GLOB KINEMA_CORE_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp ${CMAKE_CURRENT_SOURCE_DIR}/*.h)
-add_library(kinema_core STATIC ${KINEMA_CORE_SOURCES})
+# Sources are listed, not globbed: a new file is added here.
+add_library(kinema_core STATIC
+  Bezier.h Bezier.cpp
+  ClinicalAnalysis.h ClinicalAnalysis.cpp
+  ClinicalAngles.h ClinicalAngles.cpp
+  ClinicalEdit.h ClinicalEdit.cpp
+  Curve.h Curve.cpp
+  CurveAnalysis.cpp
+  CurveBake.h CurveBake.cpp
+  CurveEdit.h CurveEdit.cpp
+  CurveFit.h CurveFit.cpp
+  CurveSet.h CurveSet.cpp
+  DefaultSkeleton.h DefaultSkeleton.cpp
+  DeviationAnalysis.h DeviationAnalysis.cpp
+  EditLayer.h EditLayer.cpp
+  Error.h
+  ForwardKinematics.h ForwardKinematics.cpp
+  FrameRanges.h FrameRanges.cpp
+  GaitSynthesis.h GaitSynthesis.cpp
+  HugePages.h HugePages.cpp
+  JointRoleShape.h JointRoleShape.cpp
+  JointRoles.h JointRoles.cpp
+  Motion.h
+  MotionAnalysis.h MotionAnalysis.cpp
+  MotionCalibration.cpp
+  MotionFit.h MotionFit.cpp
+  NormSet.h NormSet.cpp
+  Platform.h Platform.cpp
+  Rotation.h Rotation.cpp
+  Rounding.h
+  SegmentFrames.h SegmentFrames.cpp
+  ShoulderIsb.h ShoulderIsb.cpp
+  Skeleton.h Skeleton.cpp
+  SkeletonMetrics.h SkeletonMetrics.cpp
+  Version.h)
 target_include_directories(kinema_core PUBLIC ${PROJECT_SOURCE_DIR})
 find_package(Threads REQUIRED)
 target_link_libraries(kinema_core PUBLIC glm::glm Threads::Threads PRIVATE kinema_warnings)

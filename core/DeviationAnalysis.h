@@ -18,6 +18,24 @@ enum class Severity : std::uint8_t { Within = 0, Borderline = 1, Outside = 2 };
 /// "within", "borderline", "outside".
 std::string_view toString(Severity severity);
 
+/// A value (a DOF's at a frame, a joint's worst DOF, a table cell) against the norm set: a Severity, or
+/// not analysed. The one vocabulary of the table, the 3D figure's colours, the chart and the reports.
+enum class RangeState : std::uint8_t {
+    NotAnalysed,  ///< no bound for the DOF, NaN, or the joint carries no clinical angle
+    Within,       ///< inside the normal range
+    Borderline,   ///< outside by at most the norm set's borderline margin
+    Outside,      ///< outside by more
+};
+/// The state of a judged value.
+constexpr RangeState toRangeState(Severity severity) {
+    switch (severity) {
+        case Severity::Within: return RangeState::Within;
+        case Severity::Borderline: return RangeState::Borderline;
+        case Severity::Outside: return RangeState::Outside;
+    }
+    return RangeState::NotAnalysed;
+}
+
 /// Options of analyzeDeviations.
 struct DeviationOptions {
     std::size_t firstFrame = 0;                                       ///< first frame analysed

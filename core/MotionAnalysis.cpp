@@ -110,28 +110,28 @@ std::optional<ClinicalTarget> MotionAnalysis::targetOf(int joint) const {
     return ClinicalTarget{static_cast<ClinicalJoint>(t / 2), static_cast<Side>(t % 2)};
 }
 
-DofState MotionAnalysis::dofState(const DofId& dof, double v) const {
-    if (!m_norms) return DofState::NotAnalysed;
+RangeState MotionAnalysis::dofState(const DofId& dof, double v) const {
+    if (!m_norms) return RangeState::NotAnalysed;
     const NormLimit lim = m_norms->effectiveLimit(dof.joint, dof.slot);
-    if (lim.empty() || std::isnan(v)) return DofState::NotAnalysed;
+    if (lim.empty() || std::isnan(v)) return RangeState::NotAnalysed;
     double exceed = 0.0;
     if (lim.maxDeg && v > *lim.maxDeg) exceed = v - *lim.maxDeg;
     if (lim.minDeg && v < *lim.minDeg) exceed = std::max(exceed, *lim.minDeg - v);
-    if (exceed <= 0.0) return DofState::Within;
-    return exceed <= m_clinical.report.borderlineMarginDeg ? DofState::Borderline : DofState::Outside;
+    if (exceed <= 0.0) return RangeState::Within;
+    return exceed <= m_clinical.report.borderlineMarginDeg ? RangeState::Borderline : RangeState::Outside;
 }
 
-std::vector<DofState> MotionAnalysis::jointStates(std::size_t frame) const {
-    std::vector<DofState> states(static_cast<std::size_t>(m_jointCount), DofState::NotAnalysed);
+std::vector<RangeState> MotionAnalysis::jointStates(std::size_t frame) const {
+    std::vector<RangeState> states(static_cast<std::size_t>(m_jointCount), RangeState::NotAnalysed);
     if (frame >= m_clinical.angles.frameCount()) return states;
     const double* row = m_clinical.angles.frame(frame);
     for (int j = 0; j < m_jointCount; ++j) {
         const auto t = targetOf(j);
         if (!t) continue;
-        DofState worst = DofState::NotAnalysed;
+        RangeState worst = RangeState::NotAnalysed;
         for (int slot = 0; slot < 3; ++slot) {
             const DofId dof{t->joint, t->side, slot};
-            const DofState s = dofState(dof, row[dof.column()]);
+            const RangeState s = dofState(dof, row[dof.column()]);
             if (static_cast<int>(s) > static_cast<int>(worst)) worst = s;
         }
         states[static_cast<std::size_t>(j)] = worst;

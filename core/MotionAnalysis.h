@@ -27,14 +27,6 @@ struct ClinicalTarget {
     Side side = Side::Left;
 };
 
-/// A DOF's value against the norm set, or a joint's worst DOF.
-enum class DofState : std::uint8_t {
-    NotAnalysed,  ///< no bound for the DOF, NaN, or the joint carries no clinical angle
-    Within,       ///< inside the normal range
-    Borderline,   ///< outside by at most the report's borderline margin
-    Outside,      ///< outside by more
-};
-
 /// World rotations (child-to-world, one per skeleton joint, as PoseCache::rotations) of `frame`, or null
 /// when the caller does not hold that frame.
 using RotationsOfFrame = std::function<const glm::dquat*(std::size_t frame)>;
@@ -75,9 +67,9 @@ public:
 
     /// State of one DOF's value against the norm set (NotAnalysed when it has no bound, is NaN, or there is
     /// no norm set).
-    DofState dofState(const DofId& dof, double valueDeg) const;
+    RangeState dofState(const DofId& dof, double valueDeg) const;
     /// State of every skeleton joint at `frame`: the worst of its DOFs.
-    std::vector<DofState> jointStates(std::size_t frame) const;
+    std::vector<RangeState> jointStates(std::size_t frame) const;
     /// The clinical joint-side carried by skeleton joint `joint`, if any.
     std::optional<ClinicalTarget> targetOf(int joint) const;
     /// The skeleton joint carrying (joint, side), -1 when unavailable.

@@ -1,7 +1,17 @@
 # kinema_io: file formats, devices and reports on top of kinema_core.
-file(GLOB KINEMA_IO_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp ${CMAKE_CURRENT_SOURCE_DIR}/*.h)
-add_library(kinema_io STATIC ${KINEMA_IO_SOURCES})
+# Sources are listed, not globbed: a new file is added here.
+add_library(kinema_io STATIC
+  AtomicFile.h AtomicFile.cpp
+  Bvh.h
+  BvhLexer.h
+  BvhReader.cpp
+  BvhWriter.cpp
+  CurveSetFile.h CurveSetFile.cpp
+  DemoGaits.h DemoGaits.cpp
+  JointMappingFile.h JointMappingFile.cpp
+  NormSetFile.h NormSetFile.cpp)
 target_include_directories(kinema_io PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(kinema_io PUBLIC kinema_core nlohmann_json::nlohmann_json PRIVATE FastFloat::fast_float kinema_warnings)
-# Built-in data (norm sets, demo curve sets) compiled in, so the command line needs no install paths.
+# Built-in data (norm sets, demo curve sets) is read at run time from this source tree's resources/ (or from
+# $KINEMA_NORMS_DIR and $KINEMA_DEMOS_DIR); it is not compiled in.
 target_compile_definitions(kinema_io PUBLIC KINEMA_RESOURCE_DIR="${PROJECT_SOURCE_DIR}/resources")

@@ -25,13 +25,11 @@ elseif(KINEMA_SANITIZE STREQUAL "address" OR KINEMA_SANITIZE STREQUAL "ON")
     "LSAN_OPTIONS=string_append::suppressions=${CMAKE_CURRENT_SOURCE_DIR}/lsan.supp")
 endif()
 
-# One test executable per folder; the folder name is its CTest label.
+# One test executable per folder, from the FILES listed (not globbed: a new test file is added here); the
+# folder name is its CTest label.
 function(kinema_test_suite folder)
-  cmake_parse_arguments(ARG "" "" "LIBS;LABELS" ${ARGN})
-  file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${folder}/*.cpp ${CMAKE_CURRENT_SOURCE_DIR}/${folder}/*.h)
-  if(NOT sources)
-    return()
-  endif()
+  cmake_parse_arguments(ARG "" "" "LIBS;LABELS;FILES" ${ARGN})
+  list(TRANSFORM ARG_FILES PREPEND ${CMAKE_CURRENT_SOURCE_DIR}/${folder}/ OUTPUT_VARIABLE sources)
   set(target kinema_${folder}_tests)
   add_executable(${target} ${sources} ${CMAKE_CURRENT_SOURCE_DIR}/support/TestData.cpp
     ${CMAKE_CURRENT_SOURCE_DIR}/support/Reparameterise.cpp)
@@ -60,14 +58,28 @@ function(kinema_test_suite folder)
   gtest_discover_tests(${target} PROPERTIES LABELS "${label}" DISCOVERY_TIMEOUT 60)
 endfunction()
 
-kinema_test_suite(core LIBS kinema_core)
-kinema_test_suite(io LIBS kinema_io)
-kinema_test_suite(cli LIBS kinema_cli)
-kinema_test_suite(realdata LIBS kinema_cli LABELS real-data)
+kinema_test_suite(core LIBS kinema_core FILES
+  ClinicalAnglesTest.cpp CurveAnalysisTest.cpp CurveBakeTest.cpp CurveEditTest.cpp CurveFitTest.cpp
+  CurveSetTest.cpp CurveTest.cpp CurveTestSupport.h DefaultSkeletonTest.cpp DeviationAnalysisTest.cpp
+  EditLayerTest.cpp ForwardKinematicsTest.cpp JointRolesShapeTest.cpp JointRolesTest.cpp LayerRuleTest.cpp
+  MotionAnalysisTest.cpp NormSetTest.cpp RotationTest.cpp RoundingTest.cpp ShoulderIsbTest.cpp)
+kinema_test_suite(io LIBS kinema_io FILES
+  BvhErrorTest.cpp BvhReaderTest.cpp BvhWriterTest.cpp ClinicalSignsTest.cpp CurveSetFileTest.cpp
+  DemoGaitsTest.cpp NormSetFileTest.cpp)
+kinema_test_suite(cli LIBS kinema_cli FILES
+  AnglesCliTest.cpp BakeFitCliTest.cpp FoundationCliTest.cpp)
+kinema_test_suite(realdata LIBS kinema_cli LABELS real-data FILES
+  AnalyzeTextTest.cpp AngleInvarianceTest.cpp BlenderReferenceTest.cpp FitBakeRealTest.cpp
+  FlavourEquivalenceTest.cpp RealFilesInfoTest.cpp ReparameteriseTest.cpp RoundTripTest.cpp
+  WalkingAnglesTest.cpp)
 if(KINEMA_BUILD_UI)
   # OpenImageIO through pkg-config (its CMake config names a missing /usr/include/opencv4).
   pkg_check_modules(OIIO REQUIRED IMPORTED_TARGET OpenImageIO)
   find_package(Qt5 5.15 REQUIRED COMPONENTS Test)
   # kinema_cli: the program's table is checked against `kinema analyze` run in-process.
-  kinema_test_suite(ui LIBS kinema_ui kinema_cli)
+  kinema_test_suite(ui LIBS kinema_ui kinema_ui_scene_internals kinema_cli FILES
+    AnalysisUpdaterTest.cpp ClinicalPipelineTest.cpp DeviationTableModelTest.cpp DocumentTest.cpp
+    EditDuringAnalysisTest.cpp EditRangeTest.cpp FileLoaderTest.cpp GlMainWindowTest.cpp GlSceneCameraTest.cpp
+    GlSceneFramingTest.cpp GlSceneImageTest.cpp GlSceneMeshPartTest.cpp GlScreenshotTest.cpp ReactionTest.cpp
+    SanitizerSupport.cpp UiTestSupport.cpp UiTestSupport.h ViewStateTest.cpp)
 endif()

@@ -1,4 +1,10 @@
-# kinema_ui: the desktop program (Qt Widgets + VTK). VTK types stay inside this folder.
+# The desktop program (Qt Widgets + VTK), one static library per room (docs/architecture.md, "Rooms"):
+#   document  the model beside core: document, view state, playback, loading, analysis, undo commands
+#   scene     the 3D view; the only room with VTK (linked privately: no other room can include it)
+#   panels    the Qt views of the document: deviation table, joint editor, file info, timeline
+#   app       the main window, menus as reactions, recent files, start-up: composes the rest
+# A room includes only the rooms listed before it that it links; tests/core/LayerRuleTest checks it.
+# Sources are listed, not globbed: a new file is added here, in its room.
 find_package(Qt5 5.15 REQUIRED COMPONENTS Widgets Concurrent)
 # Debian's VTK 9.1 config needs the MPI::MPI_C target (hence C in project() and MPI first).
 find_package(MPI COMPONENTS C)
@@ -8,8 +14,62 @@ find_package(VTK 9.1 REQUIRED COMPONENTS
 
 set(CMAKE_AUTOMOC ON)
 set(CMAKE_AUTORCC ON)
-file(GLOB KINEMA_UI_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp ${CMAKE_CURRENT_SOURCE_DIR}/*.h)
-add_library(kinema_ui STATIC ${KINEMA_UI_SOURCES} ${PROJECT_SOURCE_DIR}/resources/ui/kinema_ui.qrc)
-target_include_directories(kinema_ui PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(kinema_ui PUBLIC kinema_io Qt5::Widgets Qt5::Concurrent ${VTK_LIBRARIES} PRIVATE kinema_warnings)
-vtk_module_autoinit(TARGETS kinema_ui MODULES ${VTK_LIBRARIES})
+
+# room: the library kinema_ui_<room> from ui/<room>/ FILES..., linking LIBS publicly.
+function(kinema_ui_room room)
+  cmake_parse_arguments(ARG "" "" "FILES;LIBS" ${ARGN})
+  list(TRANSFORM ARG_FILES PREPEND ${CMAKE_CURRENT_SOURCE_DIR}/${room}/)
+  add_library(kinema_ui_${room} STATIC ${ARG_FILES})
+  target_include_directories(kinema_ui_${room} PUBLIC ${PROJECT_SOURCE_DIR})
+  target_link_libraries(kinema_ui_${room} PUBLIC ${ARG_LIBS} PRIVATE kinema_warnings)
+endfunction()
+
+kinema_ui_room(document LIBS kinema_io Qt5::Widgets Qt5::Concurrent FILES
+  AnalysisChoices.h
+  AnalysisUpdater.h AnalysisUpdater.cpp
+  Document.h Document.cpp
+  EditCommand.h EditCommand.cpp
+  FileLoader.h FileLoader.cpp
+  MotionAnalysis.h MotionAnalysis.cpp
+  NormLibrary.h NormLibrary.cpp
+  Playback.h Playback.cpp
+  RangeStateStyle.h RangeStateStyle.cpp
+  SetChannelValuesCommand.h SetChannelValuesCommand.cpp
+  SetDofCurveCommand.h SetDofCurveCommand.cpp
+  UndoCommandIds.h
+  ViewState.h ViewState.cpp)
+
+kinema_ui_room(scene LIBS kinema_ui_document FILES
+  Scene.h Scene.cpp
+  SceneAccess.h
+  SceneBodies.h SceneBodies.cpp
+  SceneMeshBody.cpp
+  SceneView.h SceneView.cpp)
+target_link_libraries(kinema_ui_scene PRIVATE ${VTK_LIBRARIES})
+vtk_module_autoinit(TARGETS kinema_ui_scene MODULES ${VTK_LIBRARIES})
+
+kinema_ui_room(panels LIBS kinema_ui_document FILES
+  DeviationPanel.h DeviationPanel.cpp
+  DeviationTableModel.h DeviationTableModel.cpp
+  FileInfoPanel.h FileInfoPanel.cpp
+  JointEditor.h JointEditor.cpp
+  TimelineWidget.h TimelineWidget.cpp)
+
+kinema_ui_room(app LIBS kinema_ui_scene kinema_ui_panels kinema_ui_document FILES
+  AnalysisReactions.h AnalysisReactions.cpp
+  DesktopApp.h DesktopApp.cpp
+  MainWindow.h MainWindow.cpp
+  Reaction.h Reaction.cpp
+  Reactions.h Reactions.cpp
+  RecentFiles.h RecentFiles.cpp
+  ViewReactions.h ViewReactions.cpp)
+target_sources(kinema_ui_app PRIVATE ${PROJECT_SOURCE_DIR}/resources/ui/kinema_ui.qrc)
+
+# The whole desktop program, for the executable, the tests and the benchmarks.
+add_library(kinema_ui INTERFACE)
+target_link_libraries(kinema_ui INTERFACE kinema_ui_app)
+
+# VTK for the scene's own tests, which look inside it (its renderer, its camera); nothing else links it.
+add_library(kinema_ui_scene_internals INTERFACE)
+target_link_libraries(kinema_ui_scene_internals INTERFACE kinema_ui_scene ${VTK_LIBRARIES})
+vtk_module_autoinit(TARGETS kinema_ui_scene_internals MODULES ${VTK_LIBRARIES})

@@ -1,6 +1,6 @@
 // The layer rules of docs/architecture.md: app -> ui -> io -> core (ui may use core directly); core is C++17
 // + GLM only; io uses no Qt or VTK; only core/Platform.cpp calls the operating system; only the hidapi
-// transport includes hidapi.
+// transport includes hidapi. Inside ui/ the rooms: document <- scene, panels <- app, and only scene has VTK.
 
 #include <gtest/gtest.h>
 
@@ -63,6 +63,37 @@ TEST(LayerRule, NoLayerIncludesALayerAboveIt) {
         const auto hits = forbiddenIncludes(kinema::test::sourceDir() / r.layer, r.forbidden);
         EXPECT_TRUE(hits.empty()) << r.layer << "/ includes a layer above it:\n" << ::testing::PrintToString(hits);
     }
+}
+
+// The rooms of ui/ (docs/architecture.md): the document knows no view; the scene and the panels know the
+// document, not each other or the app; VTK only in the scene. ui/CMakeLists.txt links them the same way.
+TEST(LayerRule, UiRoomsIncludeOnlyTheRoomsBelowThem) {
+    struct Rule {
+        const char* room;
+        std::vector<std::string> forbidden;
+    };
+    const std::vector<std::string> vtk = {"vtk", "QVTK"};
+    auto with = [](std::vector<std::string> a, const std::vector<std::string>& b) {
+        a.insert(a.end(), b.begin(), b.end());
+        return a;
+    };
+    const std::vector<Rule> rules = {{"document", with({"ui/scene/", "ui/panels/", "ui/app/"}, vtk)},
+                                     {"scene", {"ui/panels/", "ui/app/"}},
+                                     {"panels", with({"ui/scene/", "ui/app/"}, vtk)},
+                                     {"app", vtk}};
+    std::size_t rooms = 0;
+    for (const auto& entry : std::filesystem::directory_iterator(kinema::test::sourceDir() / "ui"))
+        if (entry.is_directory()) ++rooms;
+    EXPECT_EQ(rooms, rules.size()) << "a new room in ui/ needs its rule here and in docs/architecture.md";
+    for (const Rule& r : rules) {
+        const auto dir = kinema::test::sourceDir() / "ui" / r.room;
+        ASSERT_TRUE(std::filesystem::is_directory(dir)) << dir;
+        const auto hits = forbiddenIncludes(dir, r.forbidden);
+        EXPECT_TRUE(hits.empty()) << "ui/" << r.room << " includes a room it must not:\n" << ::testing::PrintToString(hits);
+    }
+    EXPECT_FALSE(forbiddenIncludes(kinema::test::sourceDir() / "ui" / "scene", vtk).empty())
+        << "ui/scene is expected to hold the VTK code";
+    EXPECT_TRUE(forbiddenIncludes(kinema::test::sourceDir() / "app", vtk).empty()) << "app/ includes VTK";
 }
 
 // Operating-system headers appear in one file only, so that the rest is portable C++17.

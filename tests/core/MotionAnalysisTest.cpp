@@ -153,7 +153,7 @@ TEST(MotionAnalysisUpdate, JointSidesAndStates) {
     EXPECT_EQ(fx.analysis.targetOf(knee)->joint, ClinicalJoint::Knee);
     EXPECT_FALSE(fx.analysis.targetOf(0));  // the hips carry no clinical joint-side
     // No norm set: nothing is analysed.
-    EXPECT_EQ(fx.analysis.dofState({ClinicalJoint::Knee, Side::Left, 0}, 200.0), DofState::NotAnalysed);
+    EXPECT_EQ(fx.analysis.dofState({ClinicalJoint::Knee, Side::Left, 0}, 200.0), RangeState::NotAnalysed);
     EXPECT_EQ(fx.analysis.jointStates(5).size(), static_cast<std::size_t>(fx.skeleton.jointCount()));
     EXPECT_EQ(clinicalName(ClinicalJoint::Knee, Side::Left), "left knee");
     EXPECT_EQ(dofLabel(ClinicalJoint::Hip, 2), "internal rotation");

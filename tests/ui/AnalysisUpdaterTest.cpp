@@ -8,12 +8,12 @@
 #include <gtest/gtest.h>
 
 #include "UiTestSupport.h"
-#include "ui/AnalysisUpdater.h"
-#include "ui/Document.h"
-#include "ui/FileLoader.h"
-#include "ui/MotionAnalysis.h"
-#include "ui/NormLibrary.h"
-#include "ui/SetChannelValuesCommand.h"
+#include "ui/document/AnalysisUpdater.h"
+#include "ui/document/Document.h"
+#include "ui/document/FileLoader.h"
+#include "ui/document/MotionAnalysis.h"
+#include "ui/document/NormLibrary.h"
+#include "ui/document/SetChannelValuesCommand.h"
 
 using namespace kinema;
 

@@ -23,14 +23,14 @@
 #include "io/DemoGaits.h"
 #include "support/CliRun.h"
 #include "support/TestData.h"
-#include "ui/AnalysisReactions.h"
-#include "ui/AnalysisUpdater.h"
-#include "ui/DeviationPanel.h"
-#include "ui/DeviationTableModel.h"
-#include "ui/Document.h"
-#include "ui/FileLoader.h"
-#include "ui/MotionAnalysis.h"
-#include "ui/NormLibrary.h"
+#include "ui/app/AnalysisReactions.h"
+#include "ui/document/AnalysisUpdater.h"
+#include "ui/panels/DeviationPanel.h"
+#include "ui/panels/DeviationTableModel.h"
+#include "ui/document/Document.h"
+#include "ui/document/FileLoader.h"
+#include "ui/document/MotionAnalysis.h"
+#include "ui/document/NormLibrary.h"
 
 using namespace kinema;
 using Json = nlohmann::json;

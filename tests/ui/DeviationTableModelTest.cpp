@@ -8,10 +8,10 @@
 
 #include "UiTestSupport.h"
 #include "support/TestData.h"
-#include "ui/DeviationTableModel.h"
-#include "ui/FileLoader.h"
-#include "ui/MotionAnalysis.h"
-#include "ui/NormLibrary.h"
+#include "ui/panels/DeviationTableModel.h"
+#include "ui/document/FileLoader.h"
+#include "ui/document/MotionAnalysis.h"
+#include "ui/document/NormLibrary.h"
 
 using namespace kinema;
 

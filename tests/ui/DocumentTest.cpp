@@ -11,10 +11,10 @@
 #include "UiTestSupport.h"
 #include "core/JointRoles.h"
 #include "support/TestData.h"
-#include "ui/FileLoader.h"
-#include "ui/JointEditor.h"
-#include "ui/MotionAnalysis.h"
-#include "ui/SetChannelValuesCommand.h"
+#include "ui/document/FileLoader.h"
+#include "ui/panels/JointEditor.h"
+#include "ui/document/MotionAnalysis.h"
+#include "ui/document/SetChannelValuesCommand.h"
 
 using namespace kinema;
 

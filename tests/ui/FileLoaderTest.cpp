@@ -16,8 +16,8 @@
 #include <gtest/gtest.h>
 
 #include "UiTestSupport.h"
-#include "ui/FileLoader.h"
-#include "ui/MainWindow.h"
+#include "ui/document/FileLoader.h"
+#include "ui/app/MainWindow.h"
 
 using namespace kinema;
 

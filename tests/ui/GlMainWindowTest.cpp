@@ -15,16 +15,16 @@
 
 #include "UiTestSupport.h"
 #include "support/TestData.h"
-#include "ui/DeviationPanel.h"
-#include "ui/DeviationTableModel.h"
-#include "ui/Document.h"
-#include "ui/FileLoader.h"
-#include "ui/JointEditor.h"
-#include "ui/MainWindow.h"
-#include "ui/MotionAnalysis.h"
-#include "ui/SceneView.h"
-#include "ui/TimelineWidget.h"
-#include "ui/ViewState.h"
+#include "ui/panels/DeviationPanel.h"
+#include "ui/panels/DeviationTableModel.h"
+#include "ui/document/Document.h"
+#include "ui/document/FileLoader.h"
+#include "ui/panels/JointEditor.h"
+#include "ui/app/MainWindow.h"
+#include "ui/document/MotionAnalysis.h"
+#include "ui/scene/SceneView.h"
+#include "ui/panels/TimelineWidget.h"
+#include "ui/document/ViewState.h"
 
 using namespace kinema;
 

@@ -10,8 +10,8 @@
 #include "UiTestSupport.h"
 #include "io/Bvh.h"
 #include "support/TestData.h"
-#include "ui/Scene.h"
-#include "ui/SceneAccess.h"
+#include "ui/scene/Scene.h"
+#include "ui/scene/SceneAccess.h"
 
 using namespace kinema;
 

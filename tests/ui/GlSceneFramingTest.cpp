@@ -12,7 +12,7 @@
 #include "support/TestData.h"
 #include "core/ForwardKinematics.h"
 #include "core/Skeleton.h"
-#include "ui/Scene.h"
+#include "ui/scene/Scene.h"
 
 using namespace kinema;
 

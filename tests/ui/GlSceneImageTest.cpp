@@ -9,7 +9,7 @@
 #include "UiTestSupport.h"
 #include "support/TestData.h"
 #include "io/Bvh.h"
-#include "ui/Scene.h"
+#include "ui/scene/Scene.h"
 
 using namespace kinema;
 
@@ -47,9 +47,9 @@ const Capture& jumpingJacks() {
 }
 
 // Every state's colour appears: joint j gets state j % 4.
-std::vector<ui::JointState> fixedStates(int jointCount) {
-    std::vector<ui::JointState> states;
-    for (int j = 0; j < jointCount; ++j) states.push_back(static_cast<ui::JointState>(j % 4));
+std::vector<ui::RangeState> fixedStates(int jointCount) {
+    std::vector<ui::RangeState> states;
+    for (int j = 0; j < jointCount; ++j) states.push_back(static_cast<ui::RangeState>(j % 4));
     return states;
 }
 

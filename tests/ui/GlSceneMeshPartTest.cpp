@@ -17,8 +17,8 @@
 #include "core/Error.h"
 #include "io/DemoGaits.h"
 #include "support/TestData.h"
-#include "ui/Scene.h"
-#include "ui/SceneAccess.h"
+#include "ui/scene/Scene.h"
+#include "ui/scene/SceneAccess.h"
 
 using namespace kinema;
 

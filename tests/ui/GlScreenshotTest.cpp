@@ -10,11 +10,11 @@
 
 #include "UiTestSupport.h"
 #include "support/TestData.h"
-#include "ui/AnalysisReactions.h"
-#include "ui/DeviationPanel.h"
-#include "ui/MainWindow.h"
-#include "ui/SceneView.h"
-#include "ui/ViewState.h"
+#include "ui/app/AnalysisReactions.h"
+#include "ui/panels/DeviationPanel.h"
+#include "ui/app/MainWindow.h"
+#include "ui/scene/SceneView.h"
+#include "ui/document/ViewState.h"
 
 using namespace kinema;
 

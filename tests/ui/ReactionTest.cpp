@@ -1,4 +1,4 @@
-// Menu actions as reactions (ui/Reaction.h): each one's enabled state follows the document, the undo stack
+// Menu actions as reactions (ui/app/Reaction.h): each one's enabled state follows the document, the undo stack
 // or the view state (no OpenGL; File ▸ Save, which needs the window: GlMainWindowTest.cpp).
 
 #include <QAction>
@@ -8,11 +8,11 @@
 #include <gtest/gtest.h>
 
 #include "UiTestSupport.h"
-#include "ui/AnalysisReactions.h"
-#include "ui/Document.h"
-#include "ui/Reactions.h"
-#include "ui/ViewReactions.h"
-#include "ui/ViewState.h"
+#include "ui/app/AnalysisReactions.h"
+#include "ui/document/Document.h"
+#include "ui/app/Reactions.h"
+#include "ui/app/ViewReactions.h"
+#include "ui/document/ViewState.h"
 
 using namespace kinema;
 

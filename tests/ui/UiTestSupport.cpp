@@ -6,15 +6,15 @@
 #include <QSurfaceFormat>
 #include <QTemporaryDir>
 #include <QThread>
-#include <QVTKOpenGLNativeWidget.h>
 #include <gtest/gtest.h>
 
 #include "io/Bvh.h"
 #include "io/DemoGaits.h"
-#include "ui/MotionAnalysis.h"
+#include "ui/scene/SceneView.h"
+#include "ui/document/MotionAnalysis.h"
 #include "support/TestData.h"
-#include "ui/FileLoader.h"
-#include "ui/NormLibrary.h"
+#include "ui/document/FileLoader.h"
+#include "ui/document/NormLibrary.h"
 
 namespace kinema::test {
 namespace {
@@ -27,7 +27,7 @@ QString privateDirTemplate(const std::string& name) {
 class QtEnvironment : public ::testing::Environment {
 public:
     void SetUp() override {
-        QSurfaceFormat::setDefaultFormat(QVTKOpenGLNativeWidget::defaultFormat());
+        kinema::ui::useSceneSurfaceFormat();
         static int argc = 1;
         static char name[] = "kinema_ui_tests";
         static char* argv[] = {name, nullptr};

@@ -7,7 +7,7 @@
 
 #include <QString>
 
-#include "ui/Document.h"
+#include "ui/document/Document.h"
 
 namespace kinema::test {
 

@@ -15,15 +15,15 @@
 #include <gtest/gtest.h>
 
 #include "UiTestSupport.h"
-#include "ui/DeviationPanel.h"
-#include "ui/DeviationTableModel.h"
-#include "ui/Document.h"
-#include "ui/JointEditor.h"
-#include "ui/MotionAnalysis.h"
-#include "ui/NormLibrary.h"
-#include "ui/Playback.h"
-#include "ui/TimelineWidget.h"
-#include "ui/ViewState.h"
+#include "ui/panels/DeviationPanel.h"
+#include "ui/panels/DeviationTableModel.h"
+#include "ui/document/Document.h"
+#include "ui/panels/JointEditor.h"
+#include "ui/document/MotionAnalysis.h"
+#include "ui/document/NormLibrary.h"
+#include "ui/document/Playback.h"
+#include "ui/panels/TimelineWidget.h"
+#include "ui/document/ViewState.h"
 
 using namespace kinema;
 

@@ -1,0 +1,274 @@
+#include "ui/app/MainWindow.h"
+
+#include <QApplication>
+#include <QCloseEvent>
+#include <QDockWidget>
+#include <QFileInfo>
+#include <QLabel>
+#include <QMenuBar>
+#include <QMessageBox>
+#include <QMimeData>
+#include <QProgressBar>
+#include <QPushButton>
+#include <QSettings>
+#include <QStatusBar>
+#include <QToolBar>
+#include <QVBoxLayout>
+
+#include "core/ClinicalAnalysis.h"
+#include "io/Bvh.h"
+#include "ui/app/AnalysisReactions.h"
+#include "ui/document/AnalysisUpdater.h"
+#include "ui/panels/DeviationPanel.h"
+#include "ui/document/Document.h"
+#include "ui/panels/FileInfoPanel.h"
+#include "ui/document/FileLoader.h"
+#include "ui/panels/JointEditor.h"
+#include "ui/document/NormLibrary.h"
+#include "ui/document/Playback.h"
+#include "ui/app/Reactions.h"
+#include "ui/app/RecentFiles.h"
+#include "ui/scene/SceneView.h"
+#include "ui/panels/TimelineWidget.h"
+#include "ui/app/ViewReactions.h"
+#include "ui/document/ViewState.h"
+
+static void initKinemaResources() { Q_INIT_RESOURCE(kinema_ui); }
+
+namespace kinema::ui {
+
+MainWindow::MainWindow(QWidget* parent)
+    : QMainWindow(parent),
+      m_document(new Document(this)),
+      m_viewState(new ViewState(m_document, this)),
+      m_playback(new Playback(m_viewState, this)),
+      m_loader(new FileLoader(this)),
+      m_analysis(new AnalysisUpdater(m_document, this)),
+      m_view(new SceneView(m_document, m_viewState, this)),
+      m_timeline(new TimelineWidget(m_viewState, this)),
+      m_deviations(new DeviationPanel(m_viewState, this)),
+      m_editor(new JointEditor(m_document, m_viewState, this)),
+      m_info(new FileInfoPanel(this)),
+      m_progress(new QProgressBar(this)),
+      m_cancel(new QPushButton(tr("Cancel"), this)),
+      m_statusLabel(new QLabel(this)) {
+    initKinemaResources();
+    setObjectName(QStringLiteral("kinemaMainWindow"));
+    setWindowIcon(QIcon(QStringLiteral(":/kinema/icons/kinema.svg")));
+    setAcceptDrops(true);
+    auto* centre = new QWidget(this);
+    auto* layout = new QVBoxLayout(centre);
+    layout->setContentsMargins(0, 0, 0, 0);
+    layout->setSpacing(0);
+    layout->addWidget(m_view, 1);
+    layout->addWidget(m_timeline);
+    setCentralWidget(centre);
+
+    m_progress->setRange(0, 100);
+    m_progress->setMaximumWidth(220);
+    m_cancel->setObjectName(QStringLiteral("cancelLoad"));
+    statusBar()->addWidget(m_statusLabel, 1);
+    statusBar()->addPermanentWidget(m_progress);
+    statusBar()->addPermanentWidget(m_cancel);
+    showLoadProgress(false);
+
+    createDocks();
+    createMenus();
+
+    // The norm set is view state; the analysis compares with it, and the user's choice is remembered.
+    connect(m_viewState, &ViewState::normSetChanged, this, [this] { m_analysis->setNormSet(m_viewState->normSet()); });
+    m_viewState->setNormSet(findNormSet(
+        QSettings().value(QStringLiteral("normSet"), QString::fromLatin1(core::kDefaultNormSetId)).toString()));
+    connect(m_viewState, &ViewState::normSetChanged, this, [this] {
+        if (const auto n = m_viewState->normSet()) QSettings().setValue(QStringLiteral("normSet"), QString::fromStdString(n->id));
+    });
+
+    connect(m_loader, &FileLoader::progressChanged, this, [this](double f) { m_progress->setValue(static_cast<int>(f * 100.0)); });
+    connect(m_loader, &FileLoader::loaded, this, &MainWindow::onLoaded);
+    connect(m_loader, &FileLoader::failed, this, &MainWindow::onLoadFailed);
+    connect(m_loader, &FileLoader::cancelled, this, [this] {
+        onLoadEnded();
+        resumeAfterFailedLoad();
+        m_statusLabel->setText(tr("Loading cancelled; %1 stays open.").arg(m_document->displayName()));
+    });
+    connect(m_cancel, &QPushButton::clicked, m_loader, &FileLoader::cancel);
+    // The views observe the document and the view state themselves; the table's analysis and the file
+    // info are given here.
+    connect(m_document, &Document::contentReset, this, [this] {
+        m_info->showDocument(*m_document);
+        showAnalysis();
+        updateTitle();
+    });
+    connect(m_document, &Document::framesChanged, this, [this] { m_info->showDocument(*m_document); });
+    connect(m_document, &Document::analysisChanged, this, &MainWindow::showAnalysis);
+    connect(m_analysis, &AnalysisUpdater::busyChanged, this, [this](bool busy) {
+        if (m_document->analysis()) return;
+        if (busy)
+            m_deviations->showAnalysing();
+        else
+            m_deviations->setAnalysis(nullptr, m_document->analysisError());
+    });
+    connect(m_document, &Document::modifiedChanged, this, [this] { updateTitle(); });
+
+    QSettings settings;
+    resize(1560, 940);
+    restoreGeometry(settings.value(QStringLiteral("window/geometry")).toByteArray());
+    restoreState(settings.value(QStringLiteral("window/state")).toByteArray());
+    updateTitle();
+}
+
+MainWindow::~MainWindow() {
+    m_loader->cancel();
+    m_loader->waitForFinished();
+}
+
+void MainWindow::createDocks() {
+    auto dock = [this](QWidget* w, const QString& title, const QString& name, Qt::DockWidgetArea area) {
+        auto* d = new QDockWidget(title, this);
+        d->setObjectName(name);  // needed by saveState/restoreState
+        d->setWidget(w);
+        addDockWidget(area, d);
+        return d;
+    };
+    auto* table = dock(m_deviations, tr("Deviations"), QStringLiteral("dockDeviations"), Qt::BottomDockWidgetArea);
+    auto* editor = dock(m_editor, tr("Joint editor"), QStringLiteral("dockEditor"), Qt::RightDockWidgetArea);
+    auto* chart = new QLabel(tr("Joint-angle chart: coming with its own issue."), this);
+    chart->setAlignment(Qt::AlignCenter);
+    auto* chartDock = dock(chart, tr("Chart"), QStringLiteral("dockChart"), Qt::BottomDockWidgetArea);
+    auto* info = dock(m_info, tr("File info"), QStringLiteral("dockInfo"), Qt::RightDockWidgetArea);
+    tabifyDockWidget(table, chartDock);
+    table->raise();
+    splitDockWidget(editor, info, Qt::Vertical);
+    resizeDocks({table}, {330}, Qt::Vertical);
+    resizeDocks({editor}, {340}, Qt::Horizontal);
+}
+
+void MainWindow::createMenus() {
+    QToolBar* tools = addToolBar(tr("Main"));
+    tools->setObjectName(QStringLiteral("mainToolBar"));
+    m_recent = populateFileMenu(*menuBar()->addMenu(tr("&File")), *tools, *this);
+    populateEditMenu(*menuBar()->addMenu(tr("&Edit")), *tools, *this);
+    tools->addSeparator();
+    QMenu* view = menuBar()->addMenu(tr("&View"));
+    populateViewMenu(*view, *tools, *m_view, *m_viewState);
+    view->addSeparator();
+    for (QDockWidget* d : findChildren<QDockWidget*>()) view->addAction(d->toggleViewAction());
+    populateAnalysisMenu(*menuBar()->addMenu(tr("&Analysis")), *m_viewState, this);
+    populatePlaybackMenu(*menuBar()->addMenu(tr("&Playback")), *m_viewState);
+    addReaction<AboutReaction>(menuBar()->addMenu(tr("&Help")), tr("&About Kinema"), this);
+}
+
+void MainWindow::pauseForLoad() {
+    // Playback pauses while a file loads: on two cores with software OpenGL, rendering 60 frames a
+    // second beside the loader made both crawl (each frame waited 50-80 ms for a core). It resumes if the
+    // load fails or is cancelled.
+    if (!m_loader->isRunning()) m_resumeAfterLoad = m_viewState->isPlaying();
+    m_viewState->setPlaying(false);
+}
+
+void MainWindow::resumeAfterFailedLoad() {
+    if (m_resumeAfterLoad) m_viewState->setPlaying(true);
+    m_resumeAfterLoad = false;
+}
+
+void MainWindow::openFile(const QString& path) {
+    pauseForLoad();
+    m_loadingPath = path;
+    m_statusLabel->setText(tr("Loading %1…").arg(QFileInfo(path).fileName()));
+    showLoadProgress(true);
+    m_loader->loadFile(path);
+}
+
+void MainWindow::openDemo(const QString& name) {
+    pauseForLoad();
+    m_loadingPath.clear();
+    m_statusLabel->setText(tr("Preparing the demo…"));
+    showLoadProgress(true);
+    m_loader->loadDemo(name);
+}
+
+bool MainWindow::isLoading() const { return m_loader->isRunning(); }
+
+bool MainWindow::isBusy() const { return m_loader->isRunning() || m_analysis->isBusy(); }
+
+void MainWindow::showLoadProgress(bool on) {
+    m_progress->setValue(0);
+    m_progress->setVisible(on);
+    m_cancel->setVisible(on);
+}
+
+void MainWindow::onLoadEnded() { showLoadProgress(false); }
+
+void MainWindow::onLoaded() {
+    onLoadEnded();
+    m_lastError.clear();
+    if (!m_loadingPath.isEmpty()) m_recent->add(m_loadingPath);
+    m_document->setContent(m_loader->takeContent());
+    m_statusLabel->setText(tr("%1 open.").arg(m_document->displayName()));
+    // A demo walks at once (the classroom's first sight); a patient's file waits at its first frame.
+    m_resumeAfterLoad = false;
+    m_viewState->setPlaying(m_document->isDemo());
+}
+
+void MainWindow::onLoadFailed(const QString& message) {
+    onLoadEnded();
+    resumeAfterFailedLoad();
+    m_lastError = message;
+    m_statusLabel->setText(tr("Could not open the file; %1 stays open.").arg(m_document->displayName()));
+    delete m_errorDialog;
+    m_errorDialog = new QMessageBox(QMessageBox::Critical, tr("Could not open the file"), message, QMessageBox::Ok, this);
+    m_errorDialog->setObjectName(QStringLiteral("loadErrorDialog"));
+    m_errorDialog->setInformativeText(tr("The previous document stays open."));
+    m_errorDialog->setTextInteractionFlags(Qt::TextSelectableByMouse);
+    m_errorDialog->open();
+}
+
+void MainWindow::showAnalysis() {
+    m_deviations->setAnalysis(m_document->analysis(), m_document->analysisError());
+    if (!m_document->analysis() && m_analysis->isBusy()) m_deviations->showAnalysing();
+}
+
+bool MainWindow::saveEditedMotion(const QString& path) {
+    try {
+        io::writeBvhFile(path.toStdString(), m_document->skeleton(), m_document->motion());
+    } catch (const std::exception& e) {
+        m_lastError = QString::fromStdString(e.what());
+        QMessageBox::critical(this, tr("Could not save"), m_lastError);
+        return false;
+    }
+    m_document->markSaved(path);
+    m_info->showDocument(*m_document);
+    m_statusLabel->setText(tr("Edited motion saved to %1.").arg(path));
+    updateTitle();
+    return true;
+}
+
+void MainWindow::updateTitle() {
+    const QString name = m_document->hasContent() ? m_document->displayName() : tr("no motion");
+    setWindowTitle(QStringLiteral("%1[*] — Kinema").arg(name));
+    setWindowModified(m_document->isModified());
+}
+
+void MainWindow::closeEvent(QCloseEvent* event) {
+    if (!confirmDiscardEdits(*this)) {
+        event->ignore();
+        return;
+    }
+    QSettings settings;
+    settings.setValue(QStringLiteral("window/geometry"), saveGeometry());
+    settings.setValue(QStringLiteral("window/state"), saveState());
+    event->accept();
+}
+
+void MainWindow::dragEnterEvent(QDragEnterEvent* event) {
+    if (event->mimeData()->hasUrls()) event->acceptProposedAction();
+}
+
+void MainWindow::dropEvent(QDropEvent* event) {
+    const auto urls = event->mimeData()->urls();
+    if (urls.isEmpty() || !urls.first().isLocalFile()) return;
+    event->acceptProposedAction();
+    if (confirmDiscardEdits(*this)) openFile(urls.first().toLocalFile());
+}
+
+}  // namespace kinema::ui

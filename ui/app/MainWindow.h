@@ -1,0 +1,99 @@
+#pragma once
+// The main window: the 3D view in the centre with the timeline below it; dockable panels for the
+// deviation table, the numeric joint editor, the chart and the file info; menus and a toolbar. Thin: it
+// owns the document and its view state (ui/document/ViewState.h: frame, playback, selection, range, norm set) and
+// wires the views to them; the menu actions are reactions (Reactions.h, ViewReactions.h,
+// AnalysisReactions.h); loading and saving are here.
+
+#include <QMainWindow>
+
+class QLabel;
+class QMessageBox;
+class QProgressBar;
+class QPushButton;
+
+namespace kinema::ui {
+
+class AnalysisUpdater;
+class DeviationPanel;
+class Document;
+class FileInfoPanel;
+class FileLoader;
+class JointEditor;
+class Playback;
+class RecentFiles;
+class SceneView;
+class TimelineWidget;
+class ViewState;
+
+class MainWindow : public QMainWindow {
+    Q_OBJECT
+public:
+    explicit MainWindow(QWidget* parent = nullptr);
+    ~MainWindow() override;
+
+    /// Starts loading a BVH file in the background; the current document stays until it succeeds.
+    void openFile(const QString& path);
+    /// Starts baking a built-in demo ("normal").
+    void openDemo(const QString& name = QStringLiteral("normal"));
+    bool isLoading() const;
+    /// Loading, or computing the analysis of the open document.
+    bool isBusy() const;
+    /// Writes the effective motion (captured + edits) to `path` atomically; false (and a message
+    /// dialog) on failure.
+    bool saveEditedMotion(const QString& path);
+
+    Document& document() { return *m_document; }
+    /// What the views show: frame, playback, selection, range, norm set.
+    ViewState& viewState() { return *m_viewState; }
+    FileLoader& loader() { return *m_loader; }
+    AnalysisUpdater& analysisUpdater() { return *m_analysis; }
+    SceneView& sceneView() { return *m_view; }
+    TimelineWidget& timeline() { return *m_timeline; }
+    DeviationPanel& deviationPanel() { return *m_deviations; }
+    JointEditor& jointEditor() { return *m_editor; }
+    FileInfoPanel& fileInfo() { return *m_info; }
+    /// The last load or save error shown to the user (empty when none).
+    QString lastError() const { return m_lastError; }
+    /// The error dialog of the last failed load (null when none is shown).
+    QMessageBox* errorDialog() const { return m_errorDialog; }
+
+protected:
+    void closeEvent(QCloseEvent* event) override;
+    void dragEnterEvent(QDragEnterEvent* event) override;
+    void dropEvent(QDropEvent* event) override;
+
+private:
+    void createMenus();
+    void createDocks();
+    void onLoaded();
+    void onLoadFailed(const QString& message);
+    void onLoadEnded();
+    void pauseForLoad();
+    void resumeAfterFailedLoad();
+    void showAnalysis();
+    void updateTitle();
+    void showLoadProgress(bool on);
+
+    // In this order: the view state observes the document before any view does.
+    Document* m_document;
+    ViewState* m_viewState;
+    Playback* m_playback;
+    FileLoader* m_loader;
+    AnalysisUpdater* m_analysis;
+    SceneView* m_view;
+    TimelineWidget* m_timeline;
+    DeviationPanel* m_deviations;
+    JointEditor* m_editor;
+    FileInfoPanel* m_info;
+    RecentFiles* m_recent = nullptr;
+    QProgressBar* m_progress;
+    QPushButton* m_cancel;
+    QLabel* m_statusLabel;
+    QMessageBox* m_errorDialog = nullptr;
+    QString m_lastError;
+    QString m_loadingPath;
+    bool m_resumeAfterLoad = false;  ///< playback was on when the running load started
+};
+
+}  // namespace kinema::ui

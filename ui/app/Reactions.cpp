@@ -1,0 +1,186 @@
+#include "ui/app/Reactions.h"
+
+#include <QDir>
+#include <QFileDialog>
+#include <QFileInfo>
+#include <QMenu>
+#include <QMessageBox>
+#include <QRegularExpression>
+#include <QSettings>
+#include <QStyle>
+#include <QToolBar>
+#include <QUndoStack>
+
+#include "ui/panels/DeviationPanel.h"
+#include "ui/document/Document.h"
+#include "ui/app/MainWindow.h"
+#include "ui/app/RecentFiles.h"
+
+namespace kinema::ui {
+
+OpenFileReaction::OpenFileReaction(QAction* action, MainWindow& window) : Reaction(action), m_window(window) {
+    updateEnabledState();
+}
+
+void OpenFileReaction::onTriggered() {
+    QSettings settings;
+    const QString dir = settings.value(QStringLiteral("lastOpenDir"), QDir::homePath()).toString();
+    const QString path = QFileDialog::getOpenFileName(&m_window, tr("Open motion"), dir,
+                                                      tr("BVH motion (*.bvh);;All files (*)"));
+    if (path.isEmpty()) return;
+    settings.setValue(QStringLiteral("lastOpenDir"), QFileInfo(path).absolutePath());
+    if (confirmDiscardEdits(m_window)) m_window.openFile(path);
+}
+
+OpenDemoReaction::OpenDemoReaction(QAction* action, MainWindow& window) : Reaction(action), m_window(window) {
+    updateEnabledState();
+}
+
+void OpenDemoReaction::onTriggered() {
+    if (confirmDiscardEdits(m_window)) m_window.openDemo();
+}
+
+SaveEditedMotionReaction::SaveEditedMotionReaction(QAction* action, MainWindow& window)
+    : Reaction(action), m_window(window) {
+    updateOn(&window.document(), &Document::contentReset);
+    updateOn(&window.document(), &Document::modifiedChanged);
+    updateEnabledState();
+}
+
+void SaveEditedMotionReaction::updateEnabledState() {
+    action()->setEnabled(m_window.document().hasContent() && m_window.document().isModified());
+}
+
+void SaveEditedMotionReaction::onTriggered() { saveEditedMotionAs(m_window); }
+
+UndoRedoReaction::UndoRedoReaction(QAction* action, QUndoStack& stack, Kind kind)
+    : Reaction(action), m_stack(stack), m_kind(kind) {
+    if (kind == Kind::Undo) {
+        updateOn(&stack, &QUndoStack::canUndoChanged);
+        updateOn(&stack, &QUndoStack::undoTextChanged);
+    } else {
+        updateOn(&stack, &QUndoStack::canRedoChanged);
+        updateOn(&stack, &QUndoStack::redoTextChanged);
+    }
+    updateEnabledState();
+}
+
+void UndoRedoReaction::updateEnabledState() {
+    const bool undo = m_kind == Kind::Undo;
+    action()->setEnabled(undo ? m_stack.canUndo() : m_stack.canRedo());
+    const QString step = undo ? m_stack.undoText() : m_stack.redoText();
+    const QString verb = undo ? tr("&Undo") : tr("&Redo");
+    action()->setText(step.isEmpty() ? verb : QStringLiteral("%1 %2").arg(verb, step));
+}
+
+void UndoRedoReaction::onTriggered() { m_kind == Kind::Undo ? m_stack.undo() : m_stack.redo(); }
+
+CopyDeviationTableReaction::CopyDeviationTableReaction(QAction* action, DeviationPanel& panel, Document& document)
+    : Reaction(action), m_panel(panel), m_document(document) {
+    updateOn(&document, &Document::contentReset);
+    updateOn(&document, &Document::analysisChanged);
+    updateEnabledState();
+}
+
+void CopyDeviationTableReaction::updateEnabledState() { action()->setEnabled(m_document.analysis() != nullptr); }
+
+void CopyDeviationTableReaction::onTriggered() { m_panel.copyAsText(); }
+
+QuitReaction::QuitReaction(QAction* action, QWidget& window) : Reaction(action), m_window(window) {
+    updateEnabledState();
+}
+
+void QuitReaction::onTriggered() { m_window.close(); }
+
+AboutReaction::AboutReaction(QAction* action, QWidget* dialogParent) : Reaction(action), m_parent(dialogParent) {
+    updateEnabledState();
+}
+
+void AboutReaction::onTriggered() {
+    QMessageBox::about(m_parent, tr("About Kinema"),
+                       tr("<b>Kinema 0.1</b><p>Clinical joint angles from BVH motion capture, compared "
+                          "with range-of-motion norms; edited demo gaits for teaching.</p>"));
+}
+
+RecentFiles* populateFileMenu(QMenu& menu, QToolBar& tools, MainWindow& window) {
+    QAction* open = addReaction<OpenFileReaction>(&menu, QObject::tr("&Open…"), window);
+    open->setObjectName(QStringLiteral("openFile"));
+    open->setIcon(window.style()->standardIcon(QStyle::SP_DialogOpenButton));
+    open->setShortcut(QKeySequence::Open);
+    auto* recent = new RecentFiles(menu.addMenu(QObject::tr("Open &recent")), &window);
+    QObject::connect(recent, &RecentFiles::openRequested, &window, [&window](const QString& path) {
+        if (confirmDiscardEdits(window)) window.openFile(path);
+    });
+    addReaction<OpenDemoReaction>(&menu, QObject::tr("Open &demo gait"), window)->setObjectName(QStringLiteral("openDemo"));
+    QAction* save = addReaction<SaveEditedMotionReaction>(&menu, QObject::tr("&Save edited motion as…"), window);
+    save->setObjectName(QStringLiteral("saveEditedMotion"));
+    save->setIcon(window.style()->standardIcon(QStyle::SP_DialogSaveButton));
+    save->setShortcuts({QKeySequence::Save, QKeySequence::SaveAs});
+    menu.addSeparator();
+    QAction* quit = addReaction<QuitReaction>(&menu, QObject::tr("&Quit"), window);
+    quit->setShortcut(QKeySequence::Quit);
+    tools.addAction(open);
+    tools.addAction(save);
+    return recent;
+}
+
+void populateEditMenu(QMenu& menu, QToolBar& tools, MainWindow& window) {
+    QUndoStack& stack = *window.document().undoStack();
+    QAction* undo = addReaction<UndoRedoReaction>(&menu, QObject::tr("&Undo"), stack, UndoRedoReaction::Kind::Undo);
+    undo->setObjectName(QStringLiteral("undo"));
+    undo->setShortcut(QKeySequence::Undo);
+    undo->setIcon(QIcon(QStringLiteral(":/kinema/icons/undo.svg")));
+    QAction* redo = addReaction<UndoRedoReaction>(&menu, QObject::tr("&Redo"), stack, UndoRedoReaction::Kind::Redo);
+    redo->setObjectName(QStringLiteral("redo"));
+    redo->setShortcut(QKeySequence::Redo);
+    redo->setIcon(QIcon(QStringLiteral(":/kinema/icons/redo.svg")));
+    menu.addSeparator();
+    addReaction<CopyDeviationTableReaction>(&menu, QObject::tr("&Copy deviation table"), window.deviationPanel(),
+                                            window.document())
+        ->setObjectName(QStringLiteral("copyDeviationTable"));
+    tools.addAction(undo);
+    tools.addAction(redo);
+}
+
+QString suggestedEditedPath(const QString& capturedPath, const QString& displayName) {
+    if (capturedPath.isEmpty()) {
+        QString base = displayName;
+        base.replace(QRegularExpression(QStringLiteral("[^A-Za-z0-9_-]+")), QStringLiteral("-"));
+        return QDir::home().filePath(base.toLower() + QStringLiteral("-edited.bvh"));
+    }
+    const QFileInfo info(capturedPath);
+    return info.dir().filePath(info.completeBaseName() + QStringLiteral("-edited.bvh"));
+}
+
+bool saveEditedMotionAs(MainWindow& window) {
+    Document& doc = window.document();
+    if (!doc.hasContent()) return false;
+    const QString suggestion = doc.savedPath().isEmpty() ? suggestedEditedPath(doc.filePath(), doc.displayName())
+                                                         : doc.savedPath();
+    QString path = QFileDialog::getSaveFileName(&window, QObject::tr("Save edited motion as"), suggestion,
+                                                QObject::tr("BVH motion (*.bvh)"));
+    if (path.isEmpty()) return false;
+    if (!path.endsWith(QStringLiteral(".bvh"), Qt::CaseInsensitive)) path += QStringLiteral(".bvh");
+    if (!doc.filePath().isEmpty() && QFileInfo(path) == QFileInfo(doc.filePath())) {
+        const auto answer = QMessageBox::warning(
+            &window, QObject::tr("Replace the captured file?"),
+            QObject::tr("%1 is the captured file. Replacing it loses the measured data; the edits are "
+                        "normally saved to a new file.").arg(path),
+            QMessageBox::Save | QMessageBox::Cancel, QMessageBox::Cancel);
+        if (answer != QMessageBox::Save) return false;
+    }
+    return window.saveEditedMotion(path);
+}
+
+bool confirmDiscardEdits(MainWindow& window) {
+    if (!window.document().isModified()) return true;
+    const auto answer = QMessageBox::question(
+        &window, QObject::tr("Unsaved edits"),
+        QObject::tr("The edits of %1 are not saved. Save the edited motion first?").arg(window.document().displayName()),
+        QMessageBox::Save | QMessageBox::Discard | QMessageBox::Cancel, QMessageBox::Save);
+    if (answer == QMessageBox::Cancel) return false;
+    if (answer == QMessageBox::Save) return saveEditedMotionAs(window);
+    return true;
+}
+
+}  // namespace kinema::ui

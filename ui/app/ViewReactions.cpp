@@ -1,0 +1,181 @@
+#include "ui/app/ViewReactions.h"
+
+#include <QActionGroup>
+#include <QDir>
+#include <QFileDialog>
+#include <QMenu>
+#include <QMessageBox>
+#include <QToolBar>
+
+#include "ui/document/Document.h"
+#include "ui/scene/SceneView.h"
+#include "ui/document/ViewState.h"
+
+namespace kinema::ui {
+
+BodyModelReaction::BodyModelReaction(QAction* action, SceneView& view, BodyModel model)
+    : Reaction(action), m_view(view), m_model(model) {
+    action->setCheckable(true);
+    updateOn(&view, &SceneView::optionsChanged);
+    updateEnabledState();
+}
+
+void BodyModelReaction::updateEnabledState() {
+    action()->setEnabled(true);
+    action()->setChecked(m_view.bodyModel() == m_model);
+}
+
+void BodyModelReaction::onTriggered() { m_view.setBodyModel(m_model); }
+
+LoadBodyPartReaction::LoadBodyPartReaction(QAction* action, SceneView& view, ViewState& viewState)
+    : Reaction(action), m_view(view), m_viewState(viewState) {
+    updateOn(&viewState, &ViewState::selectionChanged);
+    updateEnabledState();
+}
+
+void LoadBodyPartReaction::updateEnabledState() { action()->setEnabled(m_viewState.selectedJoint() >= 0); }
+
+void LoadBodyPartReaction::onTriggered() {
+    const int joint = m_viewState.selectedJoint();
+    if (joint < 0) return;
+    const QString path = QFileDialog::getOpenFileName(&m_view, tr("Load body part"), QDir::homePath(),
+                                                      tr("Meshes (*.obj *.stl *.3ds);;All files (*)"));
+    if (path.isEmpty()) return;
+    try {
+        m_view.scene().loadMeshPart(joint, path.toStdString());
+        m_view.setBodyModel(BodyModel::Mesh);
+    } catch (const std::exception& e) {
+        QMessageBox::critical(&m_view, tr("Load body part"), QString::fromStdString(e.what()));
+    }
+}
+
+CameraPresetReaction::CameraPresetReaction(QAction* action, SceneView& view, Document& document, CameraPreset preset)
+    : Reaction(action), m_view(view), m_document(document), m_preset(preset) {
+    updateOn(&document, &Document::contentReset);
+    updateEnabledState();
+}
+
+void CameraPresetReaction::updateEnabledState() { action()->setEnabled(m_document.hasContent()); }
+
+void CameraPresetReaction::onTriggered() { m_view.setCameraPreset(m_preset); }
+
+ResetCameraReaction::ResetCameraReaction(QAction* action, SceneView& view, Document& document)
+    : Reaction(action), m_view(view), m_document(document) {
+    updateOn(&document, &Document::contentReset);
+    updateEnabledState();
+}
+
+void ResetCameraReaction::updateEnabledState() { action()->setEnabled(m_document.hasContent()); }
+
+void ResetCameraReaction::onTriggered() { m_view.resetCamera(); }
+
+SceneOptionReaction::SceneOptionReaction(QAction* action, SceneView& view, Document& document, Option option)
+    : Reaction(action), m_view(view), m_document(document), m_option(option) {
+    action->setCheckable(true);
+    updateOn(&document, &Document::contentReset);
+    updateOn(&view, &SceneView::optionsChanged);
+    updateEnabledState();
+}
+
+void SceneOptionReaction::updateEnabledState() {
+    switch (m_option) {
+    case Option::FollowRoot:
+        action()->setEnabled(m_document.hasContent());
+        action()->setChecked(m_view.followRoot());
+        break;
+    case Option::Shadow:
+        action()->setEnabled(true);
+        action()->setChecked(m_view.shadowVisible());
+        break;
+    case Option::Trails:
+        action()->setEnabled(m_document.hasContent());
+        action()->setChecked(m_view.trailsVisible());
+        break;
+    }
+}
+
+void SceneOptionReaction::onTriggered() {
+    const bool on = action()->isChecked();
+    switch (m_option) {
+    case Option::FollowRoot: m_view.setFollowRoot(on); break;
+    case Option::Shadow: m_view.setShadowVisible(on); break;
+    case Option::Trails: m_view.setTrailsVisible(on); break;
+    }
+}
+
+PlayPauseReaction::PlayPauseReaction(QAction* action, ViewState& viewState) : Reaction(action), m_viewState(viewState) {
+    updateOn(&viewState.document(), &Document::contentReset);
+    updateEnabledState();
+}
+
+void PlayPauseReaction::updateEnabledState() { action()->setEnabled(m_viewState.frameCount() >= 2); }
+
+void PlayPauseReaction::onTriggered() { m_viewState.togglePlaying(); }
+
+StepReaction::StepReaction(QAction* action, ViewState& viewState, int delta)
+    : Reaction(action), m_viewState(viewState), m_delta(delta) {
+    updateOn(&viewState.document(), &Document::contentReset);
+    updateOn(&viewState, &ViewState::frameChanged);
+    updateEnabledState();
+}
+
+void StepReaction::updateEnabledState() {
+    const int target = m_viewState.frame() + m_delta;
+    action()->setEnabled(target >= 0 && target < m_viewState.frameCount());
+}
+
+void StepReaction::onTriggered() { m_viewState.stepFrames(m_delta); }
+
+void populateViewMenu(QMenu& menu, QToolBar& tools, SceneView& view, ViewState& viewState) {
+    Document& doc = viewState.document();
+    auto* models = new QActionGroup(&menu);
+    const struct { BodyModel model; QString text, icon; } modelItems[] = {
+        {BodyModel::Lines, QObject::tr("&Lines (stick figure)"), QStringLiteral("lines")},
+        {BodyModel::Surfaces, QObject::tr("&Surfaces (capsules)"), QStringLiteral("surfaces")},
+        {BodyModel::Mesh, QObject::tr("&Mesh body"), QStringLiteral("mesh")}};
+    int key = 1;
+    for (const auto& item : modelItems) {
+        QAction* a = addReaction<BodyModelReaction>(&menu, item.text, view, item.model);
+        a->setIcon(QIcon(QStringLiteral(":/kinema/icons/%1.svg").arg(item.icon)));
+        a->setShortcut(QKeySequence(QStringLiteral("Ctrl+%1").arg(key++)));
+        models->addAction(a);
+        tools.addAction(a);
+    }
+    addReaction<LoadBodyPartReaction>(&menu, QObject::tr("Load body &part for the selected joint…"), view, viewState)
+        ->setObjectName(QStringLiteral("loadBodyPart"));
+    menu.addSeparator();
+    tools.addSeparator();
+    const struct { CameraPreset preset; QString text, icon; } cams[] = {
+        {CameraPreset::Front, QObject::tr("&Front view"), QStringLiteral("front")},
+        {CameraPreset::Side, QObject::tr("Si&de view"), QStringLiteral("side")},
+        {CameraPreset::Top, QObject::tr("&Top view"), QStringLiteral("top")}};
+    for (const auto& c : cams) {
+        QAction* a = addReaction<CameraPresetReaction>(&menu, c.text, view, doc, c.preset);
+        a->setIcon(QIcon(QStringLiteral(":/kinema/icons/%1.svg").arg(c.icon)));
+        tools.addAction(a);
+    }
+    using Option = SceneOptionReaction::Option;
+    QAction* follow = addReaction<SceneOptionReaction>(&menu, QObject::tr("F&ollow the pelvis"), view, doc, Option::FollowRoot);
+    follow->setObjectName(QStringLiteral("followRoot"));
+    follow->setIcon(QIcon(QStringLiteral(":/kinema/icons/follow.svg")));
+    tools.addAction(follow);
+    addReaction<ResetCameraReaction>(&menu, QObject::tr("&Reset camera"), view, doc)->setShortcut(QKeySequence(Qt::Key_R));
+    menu.addSeparator();
+    addReaction<SceneOptionReaction>(&menu, QObject::tr("Floor &shadow"), view, doc, Option::Shadow);
+    addReaction<SceneOptionReaction>(&menu, QObject::tr("&Trail of the selected joint"), view, doc, Option::Trails)
+        ->setObjectName(QStringLiteral("trails"));
+}
+
+void populatePlaybackMenu(QMenu& menu, ViewState& viewState) {
+    QAction* play = addReaction<PlayPauseReaction>(&menu, QObject::tr("&Play / pause"), viewState);
+    play->setObjectName(QStringLiteral("playbackPlayPause"));
+    play->setShortcut(QKeySequence(Qt::Key_Space));
+    QAction* forward = addReaction<StepReaction>(&menu, QObject::tr("Step &forward"), viewState, 1);
+    forward->setObjectName(QStringLiteral("playbackStepForward"));
+    forward->setShortcut(QKeySequence(Qt::Key_Period));
+    QAction* back = addReaction<StepReaction>(&menu, QObject::tr("Step &back"), viewState, -1);
+    back->setObjectName(QStringLiteral("playbackStepBack"));
+    back->setShortcut(QKeySequence(Qt::Key_Comma));
+}
+
+}  // namespace kinema::ui

@@ -1,0 +1,104 @@
+#include "ui/document/Document.h"
+
+#include "core/ClinicalEdit.h"
+#include "core/Error.h"
+#include "ui/document/MotionAnalysis.h"
+
+namespace kinema::ui {
+
+Document::Document(QObject* parent) : QObject(parent) {
+    connect(&m_undo, &QUndoStack::cleanChanged, this, [this](bool clean) { emit modifiedChanged(!clean); });
+}
+
+Document::~Document() = default;
+
+void Document::setContent(std::unique_ptr<DocumentContent> content) {
+    m_undo.clear();
+    m_edits.clear();
+    m_editRevision = 0;
+    m_analysisRevision = 0;  // a loaded content's analysis (if any) is of its captured motion
+    m_savedPath.clear();
+    m_content = std::move(content);
+    emit contentReset();
+    emit modifiedChanged(false);
+}
+
+int Document::frameCount() const {
+    return m_content ? static_cast<int>(m_content->effective->frameCount()) : 0;
+}
+
+double Document::frameTimeSeconds() const {
+    return m_content ? m_content->effective->frameTimeSeconds() : 1.0 / 30.0;
+}
+
+void Document::setAnalysis(std::shared_ptr<const MotionAnalysis> analysis, const QString& error,
+                           std::optional<std::uint64_t> ofEditRevision) {
+    if (!m_content) return;
+    m_analysisRevision = ofEditRevision.value_or(m_editRevision);
+    m_content->analysis = std::move(analysis);
+    m_content->analysisError = m_content->analysis ? QString() : error;
+    emit analysisChanged();
+}
+
+const AnalysisChoices& Document::analysisChoices() const {
+    static const AnalysisChoices kNone;
+    return m_content ? m_content->choices : kNone;
+}
+
+void Document::setAnalysisChoices(const AnalysisChoices& choices) {
+    if (!m_content || choices == m_content->choices) return;
+    m_content->choices = choices;
+    emit analysisChoicesChanged();
+}
+
+bool Document::analysisIsCurrent() const {
+    return m_content && m_content->analysis && m_analysisRevision == m_editRevision;
+}
+
+void Document::applyEdits(const core::EditRegion& region) {
+    if (!m_content || region.last < region.first || region.last >= static_cast<std::size_t>(frameCount()))
+        return;
+    const core::Motion& captured = m_content->bvh.motion;
+    for (int c : region.columns)
+        if (c < 0 || static_cast<std::size_t>(c) >= captured.channelCount()) return;
+    emit aboutToEdit();
+    m_edits.restore(region);
+    m_edits.apply(captured, *m_content->effective, region.columns, region.first, region.last);
+    m_content->poses->update(m_content->bvh.skeleton, *m_content->effective, region.first, region.last + 1);
+    ++m_editRevision;
+    emit framesChanged(static_cast<int>(region.first), static_cast<int>(region.last));
+}
+
+core::EditRegion Document::dofCurveEdit(core::DofId dof, int first,
+                                        const std::vector<double>& valuesDeg) const {
+    const auto a = analysis();
+    if (!a) throw Error("no clinical angles to edit: the motion has no analysis");
+    if (first < 0 || valuesDeg.empty() || first + static_cast<long long>(valuesDeg.size()) > frameCount())
+        throw Error("frames " + std::to_string(first) + ".." +
+                    std::to_string(first + static_cast<long long>(valuesDeg.size()) - 1) +
+                    " beyond the motion's " + std::to_string(frameCount()));
+    const auto f0 = static_cast<std::size_t>(first);
+    const std::size_t count = valuesDeg.size();
+    const core::ClinicalAngleSeries& series = a->angles();
+    if (analysisIsCurrent() && series.frameCount() == static_cast<std::size_t>(frameCount()))
+        return core::dofCurveEdit(skeleton(), a->calibration(), motion(), dof, f0, valuesDeg.data(), count,
+                                  series.frame(f0));
+    // Edits not analysed yet: the current angles from the poses, unwrapped as the analysis will.
+    std::vector<double> current(count * core::kAngleColumnCount);
+    for (std::size_t i = 0; i < count; ++i) {
+        const double* previous = i > 0 ? &current[(i - 1) * core::kAngleColumnCount]
+                                 : f0 > 0 && f0 - 1 < series.frameCount() ? series.frame(f0 - 1)
+                                                                          : nullptr;
+        core::computeClinicalAngles(a->calibration(), poses().rotations(f0 + i), previous,
+                                    &current[i * core::kAngleColumnCount]);
+    }
+    return core::dofCurveEdit(skeleton(), a->calibration(), motion(), dof, f0, valuesDeg.data(), count,
+                              current.data());
+}
+
+void Document::markSaved(const QString& savedPath) {
+    m_savedPath = savedPath;
+    m_undo.setClean();
+}
+
+}  // namespace kinema::ui

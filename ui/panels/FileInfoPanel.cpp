@@ -1,0 +1,47 @@
+#include "ui/panels/FileInfoPanel.h"
+
+#include "core/SkeletonMetrics.h"
+#include "ui/document/Document.h"
+
+namespace kinema::ui {
+
+FileInfoPanel::FileInfoPanel(QWidget* parent) : QTextBrowser(parent) {
+    setObjectName(QStringLiteral("fileInfo"));
+    setOpenLinks(false);
+}
+
+void FileInfoPanel::showDocument(const Document& doc) {
+    if (!doc.hasContent()) {
+        setHtml(QString());
+        return;
+    }
+    const core::Skeleton& s = doc.skeleton();
+    const core::HeightEstimate h = core::estimateHeight(s, doc.capturedMotion());
+    const double rate = core::nearestCommonFrameRate(doc.frameTimeSeconds());
+    QString html = QStringLiteral("<h3>%1</h3>").arg(doc.displayName().toHtmlEscaped());
+    auto row = [&html](const QString& k, const QString& v) {
+        html += QStringLiteral("<tr><td><b>%1</b></td><td>%2</td></tr>").arg(k, v.toHtmlEscaped());
+    };
+    html += QStringLiteral("<table cellspacing=3>");
+    row(tr("File"), doc.isDemo() ? tr("built-in demo (no file)") : doc.filePath());
+    row(tr("Joints"), tr("%1 (+%2 end sites)").arg(s.realJointCount()).arg(s.jointCount() - s.realJointCount()));
+    row(tr("Channels"), QString::number(s.channelCount()));
+    row(tr("Frames"), doc.declaredFrames() == static_cast<std::size_t>(doc.frameCount())
+                          ? QString::number(doc.frameCount())
+                          : tr("%1 (file declares %2)").arg(doc.frameCount()).arg(doc.declaredFrames()));
+    row(tr("Frame rate"), tr("%1 fps (frame time %2 s)").arg(rate, 0, 'g', 6).arg(doc.frameTimeSeconds(), 0, 'g', 8));
+    row(tr("Duration"), tr("%1 s").arg(doc.capturedMotion().durationSeconds(), 0, 'f', 2));
+    row(tr("Units"), QString::fromStdString(h.explanation));
+    row(tr("Edits"), doc.edits().empty() ? tr("none (captured data as read)")
+                                         : tr("%1 values on %2 frames").arg(doc.edits().size()).arg(doc.edits().editedFrameCount()));
+    if (!doc.savedPath().isEmpty()) row(tr("Saved as"), doc.savedPath());
+    html += QStringLiteral("</table>");
+    if (!doc.warnings().empty()) {
+        html += QStringLiteral("<p><b>%1</b></p><ul>").arg(tr("Reader warnings"));
+        for (const auto& w : doc.warnings()) html += QStringLiteral("<li>%1</li>").arg(QString::fromStdString(w).toHtmlEscaped());
+        html += QStringLiteral("</ul>");
+    }
+    setHtml(html);
+}
+
+}  // namespace kinema::ui

@@ -1,0 +1,507 @@
+#include "ui/scene/Scene.h"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+
+#include <vtkActor.h>
+#include <vtkCamera.h>
+#include <vtkCellArray.h>
+#include <vtkImageData.h>
+#include <vtkNew.h>
+#include <vtkPoints.h>
+#include <vtkPolyData.h>
+#include <vtkPolyDataMapper.h>
+#include <vtkProperty.h>
+#include <vtkRenderWindow.h>
+#include <vtkRenderer.h>
+#include <vtkSphereSource.h>
+#include <vtkTextActor.h>
+#include <vtkTextProperty.h>
+#include <vtkUnsignedCharArray.h>
+#include <vtkWindowToImageFilter.h>
+
+#include "core/Error.h"
+#include "core/SkeletonMetrics.h"
+#include "ui/scene/SceneAccess.h"
+#include "ui/scene/SceneBodies.h"
+
+namespace kinema::ui {
+
+using detail::BodyActors;
+using detail::Rgb;
+
+struct Scene::Impl {
+    vtkNew<vtkRenderer> renderer;
+    vtkSmartPointer<vtkRenderWindow> ownWindow;
+    vtkRenderWindow* window = nullptr;
+
+    core::Skeleton skeleton;
+    const core::PoseCache* poses = nullptr;
+    std::vector<detail::Bone> bones;
+    detail::FigureSizes sizes;
+    core::Bounds motionBounds;
+    /// Horizontal unit direction the figure walks in (root's first to last frame), or +Z when it stays put:
+    /// Front looks at the figure against it and Side looks across it (a true sagittal view of a walk).
+    glm::dvec3 walkDirection{0.0, 0.0, 1.0};
+    std::array<std::unique_ptr<BodyActors>, 3> bodies;
+    BodyModel model = BodyModel::Surfaces;
+
+    vtkNew<vtkActor> grid;
+    vtkNew<vtkActor> highlight;
+    vtkNew<vtkActor> trail;
+    vtkNew<vtkPolyData> trailPoly;
+    vtkNew<vtkTextActor> caption;
+
+    std::vector<RangeState> states;
+    std::vector<int> trailJoints;
+    int trailFrames = 0;
+    int frame = 0;
+    int selected = -1;
+    CameraPreset preset = CameraPreset::Side;
+    bool follow = false;
+    bool shadow = true;
+    glm::dvec3 followAnchor{0.0};
+
+    Impl();
+    BodyActors& body(BodyModel m);
+    void buildGrid();
+    void updateColours();
+    void updateFrameGeometry();
+    void updateTrail();
+    void placeCamera();
+    core::Bounds frameBounds(int f) const;
+};
+
+Scene::Impl::Impl() {
+    // A plain background: a gradient is one more full-window pass, 2.5-3 ms a frame on llvmpipe at
+    // 1280x800 (RenderBench), a third of the frame budget.
+    renderer->SetBackground(0.89, 0.90, 0.925);
+    vtkNew<vtkSphereSource> sphere;
+    sphere->SetThetaResolution(24);
+    sphere->SetPhiResolution(16);
+    vtkNew<vtkPolyDataMapper> hm;
+    hm->SetInputConnection(sphere->GetOutputPort());
+    highlight->SetMapper(hm);
+    highlight->GetProperty()->SetColor(0xF0 / 255.0, 0xE4 / 255.0, 0x42 / 255.0);
+    highlight->GetProperty()->SetOpacity(0.55);
+    highlight->PickableOff();
+    highlight->VisibilityOff();
+    vtkNew<vtkPolyDataMapper> tm;
+    tm->SetInputData(trailPoly);
+    trail->SetMapper(tm);
+    trail->GetProperty()->SetColor(0xCC / 255.0, 0x79 / 255.0, 0xA7 / 255.0);
+    trail->GetProperty()->SetLineWidth(3.0f);
+    trail->GetProperty()->LightingOff();
+    trail->VisibilityOff();
+    caption->GetTextProperty()->SetFontSize(15);
+    caption->GetTextProperty()->SetColor(0.08, 0.08, 0.1);
+    caption->GetTextProperty()->SetBackgroundColor(1.0, 1.0, 1.0);
+    caption->GetTextProperty()->SetBackgroundOpacity(0.75);
+    caption->GetTextProperty()->SetFontFamilyToCourier();
+    caption->GetTextProperty()->SetVerticalJustificationToTop();
+    caption->GetPositionCoordinate()->SetCoordinateSystemToNormalizedViewport();
+    caption->SetPosition(0.012, 0.985);
+    caption->VisibilityOff();
+    renderer->AddActor(grid);
+    renderer->AddActor(highlight);
+    renderer->AddActor(trail);
+    renderer->AddActor2D(caption);
+}
+
+BodyActors& Scene::Impl::body(BodyModel m) {
+    auto& slot = bodies[static_cast<std::size_t>(m)];
+    if (!slot) {
+        const glm::dvec3* p0 = poses->positions(0);
+        const glm::dquat* r0 = poses->rotations(0);
+        switch (m) {
+            case BodyModel::Lines:
+                slot = detail::makeLineBody(skeleton, bones, sizes);
+                break;
+            case BodyModel::Surfaces:
+                slot = detail::makeSurfaceBody(skeleton, bones, sizes);
+                break;
+            case BodyModel::Mesh:
+                slot = detail::makeMeshBody(skeleton, bones, sizes, p0, r0);
+                break;
+        }
+        slot->addTo(renderer);
+        slot->setVisible(false, false);
+    }
+    return *slot;
+}
+
+core::Bounds Scene::Impl::frameBounds(int f) const {
+    core::Bounds b{glm::dvec3(1e300), glm::dvec3(-1e300)};
+    const glm::dvec3* p = poses->positions(static_cast<std::size_t>(f));
+    for (int j = 0; j < poses->jointCount(); ++j) {
+        b.min = glm::min(b.min, p[j]);
+        b.max = glm::max(b.max, p[j]);
+    }
+    return b;
+}
+
+void Scene::Impl::buildGrid() {
+    const double h = sizes.height;
+    // A round spacing (1, 2 or 5 x 10^k file units) near a third of the height.
+    const double decade = std::pow(10.0, std::floor(std::log10(h / 3.0)));
+    double step = decade;
+    for (double m : {2.0, 5.0})
+        if (decade * m <= h / 3.0) step = decade * m;
+    const double x0 = std::floor((motionBounds.min.x - h) / step) * step;
+    const double x1 = std::ceil((motionBounds.max.x + h) / step) * step;
+    const double z0 = std::floor((motionBounds.min.z - h) / step) * step;
+    const double z1 = std::ceil((motionBounds.max.z + h) / step) * step;
+    vtkNew<vtkPoints> pts;
+    vtkNew<vtkCellArray> lines;
+    const double y = sizes.floorY;
+    auto line = [&](double ax, double az, double bx, double bz) {
+        const vtkIdType a = pts->InsertNextPoint(ax, y, az);
+        const vtkIdType b = pts->InsertNextPoint(bx, y, bz);
+        const vtkIdType ids[2] = {a, b};
+        lines->InsertNextCell(2, ids);
+    };
+    const int maxLines = 400;
+    int n = 0;
+    for (double x = x0; x <= x1 + 0.5 * step && n < maxLines; x += step, ++n) line(x, z0, x, z1);
+    n = 0;
+    for (double z = z0; z <= z1 + 0.5 * step && n < maxLines; z += step, ++n) line(x0, z, x1, z);
+    vtkNew<vtkPolyData> poly;
+    poly->SetPoints(pts);
+    poly->SetLines(lines);
+    vtkNew<vtkPolyDataMapper> mapper;
+    mapper->SetInputData(poly);
+    grid->SetMapper(mapper);
+    grid->GetProperty()->SetColor(0.55, 0.58, 0.62);
+    grid->GetProperty()->SetLineWidth(1.0f);
+    grid->GetProperty()->LightingOff();
+    grid->PickableOff();
+}
+
+void Scene::Impl::updateColours() {
+    if (!poses) return;
+    std::vector<Rgb> colours(static_cast<std::size_t>(skeleton.jointCount()));
+    for (std::size_t j = 0; j < colours.size(); ++j) {
+        const RangeState s = j < states.size() ? states[j] : RangeState::NotAnalysed;
+        const QColor c = rangeStateColor(s);
+        colours[j] = {static_cast<std::uint8_t>(c.red()), static_cast<std::uint8_t>(c.green()),
+                      static_cast<std::uint8_t>(c.blue())};
+    }
+    for (auto& b : bodies)
+        if (b) b->setColours(colours);
+}
+
+void Scene::Impl::updateTrail() {
+    if (trailJoints.empty() || !poses) {
+        trail->VisibilityOff();
+        return;
+    }
+    vtkNew<vtkPoints> pts;
+    vtkNew<vtkCellArray> cells;
+    const int first = std::max(0, frame - trailFrames);
+    for (int j : trailJoints) {
+        if (j < 0 || j >= poses->jointCount()) continue;
+        cells->InsertNextCell(frame - first + 1);
+        for (int f = first; f <= frame; ++f) {
+            const glm::dvec3& p = poses->position(static_cast<std::size_t>(f), j);
+            cells->InsertCellPoint(pts->InsertNextPoint(p.x, p.y, p.z));
+        }
+    }
+    trailPoly->SetPoints(pts);
+    trailPoly->SetLines(cells);
+    trail->VisibilityOn();
+}
+
+void Scene::Impl::updateFrameGeometry() {
+    if (!poses) return;
+    const auto f = static_cast<std::size_t>(frame);
+    body(model).update(poses->positions(f), poses->rotations(f));
+    if (selected >= 0 && selected < poses->jointCount()) {
+        const glm::dvec3& p = poses->position(f, selected);
+        highlight->SetPosition(p.x, p.y, p.z);
+        highlight->SetScale(2.0 * sizes.jointRadius);
+        highlight->VisibilityOn();
+    } else {
+        highlight->VisibilityOff();
+    }
+    updateTrail();
+    if (follow) {
+        const glm::dvec3 root = poses->position(f, 0);
+        glm::dvec3 d = root - followAnchor;
+        d.y = 0.0;
+        vtkCamera* cam = renderer->GetActiveCamera();
+        double fp[3], pos[3];
+        cam->GetFocalPoint(fp);
+        cam->GetPosition(pos);
+        cam->SetFocalPoint(fp[0] + d.x, fp[1], fp[2] + d.z);
+        cam->SetPosition(pos[0] + d.x, pos[1], pos[2] + d.z);
+        followAnchor = root;
+    }
+    renderer->ResetCameraClippingRange();
+}
+
+void Scene::Impl::placeCamera() {
+    if (!poses) return;
+    const core::Bounds b = follow ? frameBounds(frame) : motionBounds;
+    const glm::dvec3 centre = 0.5 * (b.min + b.max);
+    double radius = 0.5 * b.extent();
+    radius = std::max(radius, 0.55 * sizes.height);
+    const glm::dvec3 along = walkDirection;               // horizontal, unit
+    const glm::dvec3 across(along.z, 0.0, -along.x);      // horizontal, perpendicular
+    glm::dvec3 dir = along + glm::dvec3(0.0, 0.12, 0.0);  // in front of the figure, looking back at it
+    glm::dvec3 up(0.0, 1.0, 0.0);
+    if (preset == CameraPreset::Side) dir = across + glm::dvec3(0.0, 0.12, 0.0);
+    if (preset == CameraPreset::Top) {
+        dir = glm::dvec3(0.0, 1.0, 0.0);
+        up = glm::dvec3(0.0, 0.0, -1.0);
+    }
+    dir = glm::normalize(dir);
+    vtkCamera* cam = renderer->GetActiveCamera();
+    cam->SetViewAngle(30.0);
+    const double distance = radius / std::tan(glm::radians(15.0)) * 1.05;
+    const glm::dvec3 pos = centre + distance * dir;
+    cam->SetFocalPoint(centre.x, centre.y, centre.z);
+    cam->SetPosition(pos.x, pos.y, pos.z);
+    cam->SetViewUp(up.x, up.y, up.z);
+    followAnchor = poses->position(static_cast<std::size_t>(frame), 0);
+    renderer->ResetCameraClippingRange();
+}
+
+Scene::Scene() : m_impl(std::make_unique<Impl>()) {}
+Scene::~Scene() = default;
+
+void Scene::clear() {
+    for (auto& b : m_impl->bodies)
+        if (b) b->removeFrom(m_impl->renderer);
+    m_impl->bodies = {};
+    m_impl->poses = nullptr;
+    m_impl->grid->VisibilityOff();
+    m_impl->highlight->VisibilityOff();
+    m_impl->trail->VisibilityOff();
+    m_impl->caption->VisibilityOff();
+}
+
+void Scene::setSkeleton(const core::Skeleton& skeleton, const core::PoseCache& poses) {
+    clear();
+    Impl& d = *m_impl;
+    if (poses.frameCount() == 0 || poses.jointCount() == 0) return;
+    d.skeleton = skeleton;
+    d.poses = &poses;
+    d.frame = 0;
+    d.selected = -1;
+    d.states.clear();
+    d.trailJoints.clear();
+    // Bounds of the motion from up to 240 evenly spaced frames.
+    const std::size_t n = poses.frameCount();
+    const std::size_t stride = std::max<std::size_t>(1, n / 240);
+    d.motionBounds = d.frameBounds(0);
+    for (std::size_t f = 0; f < n; f += stride) {
+        const core::Bounds fb = d.frameBounds(static_cast<int>(f));
+        d.motionBounds.min = glm::min(d.motionBounds.min, fb.min);
+        d.motionBounds.max = glm::max(d.motionBounds.max, fb.max);
+    }
+    const core::Bounds b0 = d.frameBounds(0);
+    const glm::dvec3 e0 = b0.max - b0.min;
+    double height = std::max(e0.y, 0.6 * std::max(e0.x, e0.z));
+    if (height <= 0.0) height = 1.0;
+    d.sizes.height = height;
+    d.sizes.jointRadius = 0.022 * height;
+    d.sizes.boneRadius = 0.016 * height;
+    d.sizes.floorY = d.motionBounds.min.y;
+    d.bones = detail::drawableBones(skeleton, poses.positions(0), height);
+    // A motion that travels (walking) is followed; one that stays in place is framed whole.
+    const glm::dvec3 travel = d.motionBounds.max - d.motionBounds.min;
+    d.follow = std::max(travel.x, travel.z) > 1.5 * height;
+    {
+        const std::size_t last = poses.frameCount() ? poses.frameCount() - 1 : 0;
+        glm::dvec3 walk = poses.position(last, 0) - poses.position(0, 0);
+        walk.y = 0.0;
+        d.walkDirection = glm::length(walk) > 0.5 * height ? glm::normalize(walk) : glm::dvec3(0.0, 0.0, 1.0);
+    }
+    d.buildGrid();
+    d.grid->VisibilityOn();
+    d.body(d.model).setVisible(true, d.shadow);
+    d.updateColours();
+    d.updateFrameGeometry();
+    d.placeCamera();
+}
+
+void Scene::showFrame(int frame) {
+    Impl& d = *m_impl;
+    if (!d.poses) return;
+    d.frame = std::clamp(frame, 0, static_cast<int>(d.poses->frameCount()) - 1);
+    d.updateFrameGeometry();
+}
+
+int Scene::currentFrame() const {
+    return m_impl->frame;
+}
+
+void Scene::setBodyModel(BodyModel model) {
+    Impl& d = *m_impl;
+    d.model = model;
+    if (!d.poses) return;
+    for (std::size_t i = 0; i < d.bodies.size(); ++i)
+        if (d.bodies[i] && static_cast<BodyModel>(i) != model) d.bodies[i]->setVisible(false, false);
+    d.body(model).setVisible(true, d.shadow);
+    d.updateColours();
+    d.updateFrameGeometry();
+}
+
+BodyModel Scene::bodyModel() const {
+    return m_impl->model;
+}
+
+void Scene::setCameraPreset(CameraPreset preset) {
+    m_impl->preset = preset;
+    m_impl->placeCamera();
+}
+
+CameraPreset Scene::cameraPreset() const {
+    return m_impl->preset;
+}
+
+void Scene::setFollowRoot(bool follow) {
+    m_impl->follow = follow;
+    m_impl->placeCamera();
+}
+
+bool Scene::followRoot() const {
+    return m_impl->follow;
+}
+
+void Scene::resetCamera() {
+    m_impl->placeCamera();
+}
+
+void Scene::setSelectedJoint(int joint) {
+    m_impl->selected = joint;
+    m_impl->updateFrameGeometry();
+}
+
+int Scene::selectedJoint() const {
+    return m_impl->selected;
+}
+
+void Scene::setJointStates(const std::vector<RangeState>& states) {
+    if (states == m_impl->states) return;
+    m_impl->states = states;
+    m_impl->updateColours();
+}
+
+void Scene::setTrailJoints(const std::vector<int>& joints, double seconds, double frameTimeSeconds) {
+    m_impl->trailJoints = joints;
+    m_impl->trailFrames = std::max(1, static_cast<int>(seconds / std::max(frameTimeSeconds, 1e-6)));
+    m_impl->updateTrail();
+}
+
+void Scene::setCaption(const std::string& text) {
+    m_impl->caption->SetInput(text.c_str());
+    m_impl->caption->SetVisibility(!text.empty());
+}
+
+void Scene::setShadowVisible(bool visible) {
+    m_impl->shadow = visible;
+    if (m_impl->poses) m_impl->body(m_impl->model).setVisible(true, visible);
+}
+
+void Scene::setGridVisible(bool visible) {
+    m_impl->grid->SetVisibility(visible && m_impl->poses);
+}
+
+void Scene::loadMeshPart(int joint, const std::string& path) {
+    Impl& d = *m_impl;
+    if (!d.poses || joint < 0 || joint >= d.skeleton.jointCount()) throw Error("no joint selected");
+    d.body(BodyModel::Mesh).loadPart(joint, path);
+    d.body(BodyModel::Mesh).setVisible(d.model == BodyModel::Mesh, d.shadow);
+    d.updateFrameGeometry();
+}
+
+int Scene::pickJoint(int x, int y) const {
+    Impl& d = *m_impl;
+    if (!d.poses) return -1;
+    const int* size = d.renderer->GetSize();
+    const double vy = size[1] - 1 - y;
+    const glm::dvec3* p = d.poses->positions(static_cast<std::size_t>(d.frame));
+    int best = -1;
+    double bestDistance = 14.0;
+    for (int j = 0; j < d.poses->jointCount(); ++j) {
+        d.renderer->SetWorldPoint(p[j].x, p[j].y, p[j].z, 1.0);
+        d.renderer->WorldToDisplay();
+        double dp[3];
+        d.renderer->GetDisplayPoint(dp);
+        const double dist = std::hypot(dp[0] - x, dp[1] - vy);
+        if (dist < bestDistance) {
+            bestDistance = dist;
+            best = j;
+        }
+    }
+    return best;
+}
+
+QPointF Scene::projectJoint(int joint) const {
+    Impl& d = *m_impl;
+    if (!d.poses || joint < 0 || joint >= d.poses->jointCount()) return {};
+    const glm::dvec3& p = d.poses->position(static_cast<std::size_t>(d.frame), joint);
+    d.renderer->SetWorldPoint(p.x, p.y, p.z, 1.0);
+    d.renderer->WorldToDisplay();
+    double dp[3];
+    d.renderer->GetDisplayPoint(dp);
+    return QPointF(dp[0], d.renderer->GetSize()[1] - 1 - dp[1]);
+}
+
+QSize Scene::viewportSize() const {
+    const int* s = m_impl->renderer->GetSize();
+    return QSize(s[0], s[1]);
+}
+
+void Scene::render() {
+    if (m_impl->window) m_impl->window->Render();
+}
+
+void Scene::finish() {
+    if (m_impl->window) m_impl->window->WaitForCompletion();
+}
+
+QImage Scene::renderOffscreen(int width, int height) {
+    Impl& d = *m_impl;
+    if (!d.ownWindow) {
+        d.ownWindow = vtkSmartPointer<vtkRenderWindow>::New();
+        d.ownWindow->SetOffScreenRendering(1);
+        d.ownWindow->SetMultiSamples(0);
+        if (d.window) d.window->RemoveRenderer(d.renderer);
+        d.ownWindow->AddRenderer(d.renderer);
+        d.window = d.ownWindow;
+    }
+    d.ownWindow->SetSize(width, height);
+    d.renderer->ResetCameraClippingRange();
+    d.ownWindow->Render();
+    vtkNew<vtkWindowToImageFilter> grab;
+    grab->SetInput(d.ownWindow);
+    grab->SetInputBufferTypeToRGB();
+    grab->ReadFrontBufferOff();
+    grab->Update();
+    vtkImageData* img = grab->GetOutput();
+    int dims[3];
+    img->GetDimensions(dims);
+    QImage out(dims[0], dims[1], QImage::Format_RGB888);
+    const auto* src = static_cast<const unsigned char*>(img->GetScalarPointer());
+    for (int row = 0; row < dims[1]; ++row)
+        std::copy_n(src + static_cast<std::size_t>(row) * dims[0] * 3, dims[0] * 3,
+                    out.scanLine(dims[1] - 1 - row));
+    return out;
+}
+
+vtkRenderer* detail::SceneAccess::renderer(Scene& scene) {
+    return scene.m_impl->renderer;
+}
+
+void detail::SceneAccess::attach(Scene& scene, vtkRenderWindow* window) {
+    Scene::Impl& d = *scene.m_impl;
+    if (d.window) d.window->RemoveRenderer(d.renderer);
+    d.ownWindow = nullptr;
+    d.window = window;
+    if (window) window->AddRenderer(d.renderer);
+}
+
+}  // namespace kinema::ui

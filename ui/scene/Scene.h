@@ -1,0 +1,100 @@
+#pragma once
+// The 3D scene of a skeleton: body models (lines, surfaces, mesh), floor grid and shadow, selection,
+// trails, caption and camera. No VTK type appears here; SceneView shows a Scene in a widget, and
+// benchmarks and image tests render it offscreen.
+
+#include <memory>
+#include <string>
+#include <vector>
+
+#include <QImage>
+#include <QPointF>
+#include <QSize>
+
+#include "core/ForwardKinematics.h"
+#include "core/Skeleton.h"
+#include "ui/document/RangeStateStyle.h"
+
+namespace kinema::ui {
+
+/// The three body models of the source paper.
+enum class BodyModel { Lines, Surfaces, Mesh };
+/// Camera directions; all look at the figure, Y up (the figure faces +Z in BVH convention).
+enum class CameraPreset { Front, Side, Top };
+
+namespace detail {
+struct SceneAccess;
+}
+
+class Scene {
+public:
+    Scene();
+    ~Scene();
+    Scene(const Scene&) = delete;
+    Scene& operator=(const Scene&) = delete;
+
+    /// Builds the actors for `skeleton`; `poses` (owned by the caller, must outlive its use here)
+    /// gives world positions per frame, in file units. Frames the camera on the motion; a motion whose
+    /// root travels more than 1.5 heights turns "follow the root" on.
+    void setSkeleton(const core::Skeleton& skeleton, const core::PoseCache& poses);
+    /// Removes every actor (no document).
+    void clear();
+    /// Shows frame `frame` (clamped); cheap: updates geometry in place.
+    void showFrame(int frame);
+    int currentFrame() const;
+
+    void setBodyModel(BodyModel model);
+    BodyModel bodyModel() const;
+
+    /// Points the camera from `preset` and frames the figure (follow on) or the whole motion.
+    void setCameraPreset(CameraPreset preset);
+    CameraPreset cameraPreset() const;
+    /// Keeps the camera on the root joint as it moves (translation only).
+    void setFollowRoot(bool follow);
+    bool followRoot() const;
+    /// Frames again from the current preset.
+    void resetCamera();
+
+    /// Selected joint index, -1 for none (highlighted, shown in the caption).
+    void setSelectedJoint(int joint);
+    int selectedJoint() const;
+    /// Deviation state of every joint at the current frame (index = joint index); colours joints
+    /// and the bones that end in them. Missing entries count as NotAnalysed.
+    void setJointStates(const std::vector<RangeState>& states);
+    /// Joints whose paths are drawn over the last `seconds` (frame time from `frameTimeSeconds`).
+    void setTrailJoints(const std::vector<int>& joints, double seconds, double frameTimeSeconds);
+    /// Text in the upper-left corner (the selected joint's angles); empty hides it.
+    void setCaption(const std::string& text);
+    void setShadowVisible(bool visible);
+    void setGridVisible(bool visible);
+
+    /// Attaches a user's mesh (OBJ, STL, 3DS; coordinates in the joint's local frame, file units) to
+    /// the segment that starts at `joint`, replacing the generated part there. Throws kinema::Error
+    /// when the file cannot be read.
+    void loadMeshPart(int joint, const std::string& path);
+
+    /// The joint drawn nearest to display point (x, y) (pixels, origin top-left) within a few pixels
+    /// of its drawn size, or -1.
+    int pickJoint(int x, int y) const;
+
+    /// Where joint `joint` of the current frame is drawn: display pixels, origin top-left (for tests
+    /// and for checking that the camera frames the figure).
+    QPointF projectJoint(int joint) const;
+    /// The size of the render area, pixels.
+    QSize viewportSize() const;
+
+    /// Renders into the attached window.
+    void render();
+    /// Waits until the GPU finished the last render (benchmarks).
+    void finish();
+    /// Renders into an own offscreen window of width x height pixels, multisampling off, and returns
+    /// the image (for benchmarks and image tests). The first call switches the scene to offscreen.
+    QImage renderOffscreen(int width, int height);
+
+private:
+    friend struct detail::SceneAccess;
+    struct Impl;
+    std::unique_ptr<Impl> m_impl;
+};
+
+}  // namespace kinema::ui
