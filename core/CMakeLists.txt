@@ -5,6 +5,7 @@ add_library(kinema_core STATIC
   ClinicalAnalysis.h ClinicalAnalysis.cpp
   ClinicalAngles.h ClinicalAngles.cpp
   ClinicalEdit.h ClinicalEdit.cpp
+  ColumnRanges.h ColumnRanges.cpp
   Curve.h Curve.cpp
   CurveAnalysis.cpp
   CurveBake.h CurveBake.cpp

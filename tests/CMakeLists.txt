@@ -59,7 +59,7 @@ function(kinema_test_suite folder)
 endfunction()
 
 kinema_test_suite(core LIBS kinema_core FILES
-  ClinicalAnglesTest.cpp CurveAnalysisTest.cpp CurveBakeTest.cpp CurveEditTest.cpp CurveFitTest.cpp
+  ClinicalAnglesTest.cpp ColumnRangesTest.cpp CurveAnalysisTest.cpp CurveBakeTest.cpp CurveEditTest.cpp CurveFitTest.cpp
   CurveSetTest.cpp CurveTest.cpp CurveTestSupport.h DefaultSkeletonTest.cpp DeviationAnalysisTest.cpp
   EditLayerTest.cpp ForwardKinematicsTest.cpp JointRolesShapeTest.cpp JointRolesTest.cpp LayerRuleTest.cpp
   MotionAnalysisTest.cpp NormSetTest.cpp RotationTest.cpp RoundingTest.cpp ShoulderIsbTest.cpp)
@@ -78,7 +78,7 @@ if(KINEMA_BUILD_UI)
   find_package(Qt5 5.15 REQUIRED COMPONENTS Test)
   # kinema_cli: the program's table is checked against `kinema analyze` run in-process.
   kinema_test_suite(ui LIBS kinema_ui kinema_ui_scene_internals kinema_cli FILES
-    AnalysisUpdaterTest.cpp ClinicalPipelineTest.cpp DeviationTableModelTest.cpp DocumentTest.cpp
+    AnalysisUpdaterTest.cpp ChartViewTest.cpp ClinicalPipelineTest.cpp DeviationTableModelTest.cpp DocumentTest.cpp
     EditDuringAnalysisTest.cpp EditRangeTest.cpp FileLoaderTest.cpp GlMainWindowTest.cpp GlSceneCameraTest.cpp
     GlSceneFramingTest.cpp GlSceneImageTest.cpp GlSceneMeshPartTest.cpp GlScreenshotTest.cpp ReactionTest.cpp
     SanitizerSupport.cpp UiTestSupport.cpp UiTestSupport.h ViewStateTest.cpp)

@@ -2,6 +2,7 @@
 #   document  the model beside core: document, view state, playback, loading, analysis, undo commands
 #   scene     the 3D view; the only room with VTK (linked privately: no other room can include it)
 #   panels    the Qt views of the document: deviation table, joint editor, file info, timeline
+#   chart     the joint-angle chart and its Bézier editing
 #   app       the main window, menus as reactions, recent files, start-up: composes the rest
 # A room includes only the rooms listed before it that it links; tests/core/LayerRuleTest checks it.
 # Sources are listed, not globbed: a new file is added here, in its room.
@@ -55,8 +56,12 @@ kinema_ui_room(panels LIBS kinema_ui_document FILES
   JointEditor.h JointEditor.cpp
   TimelineWidget.h TimelineWidget.cpp)
 
-kinema_ui_room(app LIBS kinema_ui_scene kinema_ui_panels kinema_ui_document FILES
+kinema_ui_room(chart LIBS kinema_ui_document FILES
+  ChartView.h ChartView.cpp)
+
+kinema_ui_room(app LIBS kinema_ui_scene kinema_ui_panels kinema_ui_chart kinema_ui_document FILES
   AnalysisReactions.h AnalysisReactions.cpp
+  ChartReactions.h ChartReactions.cpp
   DesktopApp.h DesktopApp.cpp
   MainWindow.h MainWindow.cpp
   Reaction.h Reaction.cpp

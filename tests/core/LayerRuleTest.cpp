@@ -66,7 +66,7 @@ TEST(LayerRule, NoLayerIncludesALayerAboveIt) {
 }
 
 // The rooms of ui/ (docs/architecture.md): the document knows no view; the scene and the panels know the
-// document, not each other or the app; VTK only in the scene. ui/CMakeLists.txt links them the same way.
+// document, not each other or the app (nor does the chart); VTK only in the scene. ui/CMakeLists.txt links them the same way.
 TEST(LayerRule, UiRoomsIncludeOnlyTheRoomsBelowThem) {
     struct Rule {
         const char* room;
@@ -77,9 +77,10 @@ TEST(LayerRule, UiRoomsIncludeOnlyTheRoomsBelowThem) {
         a.insert(a.end(), b.begin(), b.end());
         return a;
     };
-    const std::vector<Rule> rules = {{"document", with({"ui/scene/", "ui/panels/", "ui/app/"}, vtk)},
-                                     {"scene", {"ui/panels/", "ui/app/"}},
-                                     {"panels", with({"ui/scene/", "ui/app/"}, vtk)},
+    const std::vector<Rule> rules = {{"document", with({"ui/scene/", "ui/panels/", "ui/chart/", "ui/app/"}, vtk)},
+                                     {"scene", {"ui/panels/", "ui/chart/", "ui/app/"}},
+                                     {"panels", with({"ui/scene/", "ui/chart/", "ui/app/"}, vtk)},
+                                     {"chart", with({"ui/scene/", "ui/panels/", "ui/app/"}, vtk)},
                                      {"app", vtk}};
     std::size_t rooms = 0;
     for (const auto& entry : std::filesystem::directory_iterator(kinema::test::sourceDir() / "ui"))

@@ -1,7 +1,10 @@
 // Writes the documentation screenshots (docs/images/ are copied from here) and checks that the
 // window grab contains the 3D view (not a blank or uniform image).
 
+#include <QApplication>
 #include <QDir>
+#include <QDockWidget>
+#include <QMouseEvent>
 #include <QHeaderView>
 #include <QLabel>
 #include <QTableView>
@@ -13,6 +16,8 @@
 #include "ui/app/AnalysisReactions.h"
 #include "ui/panels/DeviationPanel.h"
 #include "ui/app/MainWindow.h"
+#include "ui/chart/ChartView.h"
+#include "ui/document/Document.h"
 #include "ui/scene/SceneView.h"
 #include "ui/document/ViewState.h"
 
@@ -96,4 +101,52 @@ TEST(GlScreenshotTest, TheDeviationCaptionFitsAt1280x800) {
     EXPECT_GE(caption.height(), caption.heightForWidth(caption.width())) << "the caption is cut";
     EXPECT_GE(table.viewport()->height(), 3 * table.verticalHeader()->defaultSectionSize()) << "fewer than 3 rows show";
     shot(*w.deviationPanel().parentWidget(), "deviation-table-1280x800-choices");
+}
+
+// The chart: the demo's five lanes, a real walk's knee against the norm band, and a curve being edited
+// over its ghost, in the window at 1280x800 with the chart raised. Writes chart-*.png to look at.
+TEST(GlScreenshotTest, WritesTheChartImages) {
+    ui::MainWindow w;
+    w.resize(1280, 800);
+    w.show();
+    ASSERT_TRUE(QTest::qWaitForWindowExposed(&w));
+    w.openDemo();
+    ASSERT_TRUE(test::waitUntil([&] { return !w.isBusy() && w.document().analysisIsCurrent(); }));
+    w.viewState().setPlaying(false);
+    w.viewState().setFrame(100);
+    auto* dock = qobject_cast<QDockWidget*>(w.chartView().parentWidget());
+    ASSERT_TRUE(dock);
+    dock->raise();
+    w.resizeDocks({dock}, {430}, Qt::Vertical);
+    shot(w, "chart-window-1280x800");
+    dock->setFloating(true);
+    dock->resize(1200, 640);
+    shot(*dock, "chart-demo-five-lanes");
+    const auto files = test::realWalkingFiles();
+    w.openFile(QString::fromStdString(files.front().string()));
+    ASSERT_TRUE(test::waitUntil([&] { return !w.isBusy() && w.document().analysisIsCurrent(); }));
+    w.viewState().selectDof({core::ClinicalJoint::Knee, core::Side::Left, 0});
+    w.viewState().setFrame(w.viewState().frameCount() / 2);
+    w.chartView().frameAll();
+    shot(*dock, "chart-real-walk-knee");
+    // Edit the left knee over four seconds: its swing peaks lowered by dragging one key down.
+    const double dt = w.document().frameTimeSeconds();
+    w.chartView().setTimeView(w.viewState().frame() * dt - 2.0, w.viewState().frame() * dt + 2.0);
+    ASSERT_TRUE(w.chartView().startEditing()) << w.chartView().lastMessage().toStdString();
+    const core::Curve& curve = *w.chartView().editedCurve();
+    std::size_t peak = 1;
+    for (std::size_t i = 1; i + 1 < curve.size(); ++i)
+        if (curve.keys()[i].value > curve.keys()[peak].value) peak = i;
+    const core::Key k = curve.keys()[peak];
+    const QPointF from = w.chartView().toPixel(0, k.time, k.value);
+    const QPointF to = w.chartView().toPixel(0, k.time, k.value - 25.0);
+    auto mouse = [&](QEvent::Type type, QPointF at, Qt::MouseButton b, Qt::MouseButtons bs) {
+        QMouseEvent e(type, at, w.chartView().mapToGlobal(at.toPoint()), b, bs, Qt::NoModifier);
+        QApplication::sendEvent(&w.chartView(), &e);
+    };
+    mouse(QEvent::MouseButtonPress, from, Qt::LeftButton, Qt::LeftButton);
+    mouse(QEvent::MouseMove, to, Qt::NoButton, Qt::LeftButton);
+    mouse(QEvent::MouseButtonRelease, to, Qt::LeftButton, Qt::NoButton);
+    ASSERT_TRUE(test::waitUntil([&] { return !w.isBusy() && w.document().analysisIsCurrent(); }));
+    shot(*dock, "chart-edited-knee");
 }

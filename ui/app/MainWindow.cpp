@@ -27,7 +27,9 @@
 #include "ui/document/NormLibrary.h"
 #include "ui/document/Playback.h"
 #include "ui/app/Reactions.h"
+#include "ui/app/ChartReactions.h"
 #include "ui/app/RecentFiles.h"
+#include "ui/chart/ChartView.h"
 #include "ui/scene/SceneView.h"
 #include "ui/panels/TimelineWidget.h"
 #include "ui/app/ViewReactions.h"
@@ -48,6 +50,7 @@ MainWindow::MainWindow(QWidget* parent)
       m_timeline(new TimelineWidget(m_viewState, this)),
       m_deviations(new DeviationPanel(m_viewState, this)),
       m_editor(new JointEditor(m_document, m_viewState, this)),
+      m_chart(new ChartView(m_document, m_viewState, this)),
       m_info(new FileInfoPanel(this)),
       m_progress(new QProgressBar(this)),
       m_cancel(new QPushButton(tr("Cancel"), this)),
@@ -109,6 +112,7 @@ MainWindow::MainWindow(QWidget* parent)
             m_deviations->setAnalysis(nullptr, m_document->analysisError());
     });
     connect(m_document, &Document::modifiedChanged, this, [this] { updateTitle(); });
+    connect(m_chart, &ChartView::messageChanged, this, [this](const QString& m) { m_statusLabel->setText(m); });
 
     QSettings settings;
     resize(1560, 940);
@@ -132,9 +136,7 @@ void MainWindow::createDocks() {
     };
     auto* table = dock(m_deviations, tr("Deviations"), QStringLiteral("dockDeviations"), Qt::BottomDockWidgetArea);
     auto* editor = dock(m_editor, tr("Joint editor"), QStringLiteral("dockEditor"), Qt::RightDockWidgetArea);
-    auto* chart = new QLabel(tr("Joint-angle chart: coming with its own issue."), this);
-    chart->setAlignment(Qt::AlignCenter);
-    auto* chartDock = dock(chart, tr("Chart"), QStringLiteral("dockChart"), Qt::BottomDockWidgetArea);
+    auto* chartDock = dock(m_chart, tr("Chart"), QStringLiteral("dockChart"), Qt::BottomDockWidgetArea);
     auto* info = dock(m_info, tr("File info"), QStringLiteral("dockInfo"), Qt::RightDockWidgetArea);
     tabifyDockWidget(table, chartDock);
     table->raise();
@@ -153,6 +155,7 @@ void MainWindow::createMenus() {
     populateViewMenu(*view, *tools, *m_view, *m_viewState);
     view->addSeparator();
     for (QDockWidget* d : findChildren<QDockWidget*>()) view->addAction(d->toggleViewAction());
+    populateChartMenu(*menuBar()->addMenu(tr("&Chart")), *m_chart, *m_document, *m_viewState);
     populateAnalysisMenu(*menuBar()->addMenu(tr("&Analysis")), *m_viewState, this);
     populatePlaybackMenu(*menuBar()->addMenu(tr("&Playback")), *m_viewState);
     addReaction<AboutReaction>(menuBar()->addMenu(tr("&Help")), tr("&About Kinema"), this);

@@ -15,6 +15,7 @@ class QPushButton;
 namespace kinema::ui {
 
 class AnalysisUpdater;
+class ChartView;
 class DeviationPanel;
 class Document;
 class FileInfoPanel;
@@ -52,6 +53,7 @@ public:
     TimelineWidget& timeline() { return *m_timeline; }
     DeviationPanel& deviationPanel() { return *m_deviations; }
     JointEditor& jointEditor() { return *m_editor; }
+    ChartView& chartView() { return *m_chart; }
     FileInfoPanel& fileInfo() { return *m_info; }
     /// The last load or save error shown to the user (empty when none).
     QString lastError() const { return m_lastError; }
@@ -85,6 +87,7 @@ private:
     TimelineWidget* m_timeline;
     DeviationPanel* m_deviations;
     JointEditor* m_editor;
+    ChartView* m_chart;
     FileInfoPanel* m_info;
     RecentFiles* m_recent = nullptr;
     QProgressBar* m_progress;

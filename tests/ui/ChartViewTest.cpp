@@ -1,0 +1,256 @@
+// The joint-angle chart with real mouse events (QTest::mouseMove carries no buttons: QMouseEvents are
+// sent): lanes follow the selection, a click on a curve selects it and moves the frame, the wheel zooms,
+// and Bézier editing of a capture's curve: dragging a key changes the curve, the motion and the angle there,
+// in one undo step that undo takes back exactly; Esc cancels a drag and leaves no undo step; Ctrl-click adds
+// a key without changing the curve; box select + Delete.
+
+#include <cmath>
+
+#include <QApplication>
+#include <QMouseEvent>
+#include <QTest>
+#include <QUndoStack>
+#include <QWheelEvent>
+#include <gtest/gtest.h>
+
+#include "UiTestSupport.h"
+#include "ui/chart/ChartView.h"
+#include "ui/document/AnalysisUpdater.h"
+#include "ui/document/Document.h"
+#include "ui/document/MotionAnalysis.h"
+#include "ui/document/NormLibrary.h"
+#include "ui/document/ViewState.h"
+
+using namespace kinema;
+
+namespace {
+
+void send(QWidget& w, QEvent::Type type, QPointF at, Qt::MouseButton button, Qt::MouseButtons buttons,
+          Qt::KeyboardModifiers modifiers = Qt::NoModifier) {
+    QMouseEvent e(type, at, w.mapToGlobal(at.toPoint()), button, buttons, modifiers);
+    QApplication::sendEvent(&w, &e);
+}
+void press(QWidget& w, QPointF at, Qt::KeyboardModifiers m = Qt::NoModifier) {
+    send(w, QEvent::MouseButtonPress, at, Qt::LeftButton, Qt::LeftButton, m);
+}
+void moveHeld(QWidget& w, QPointF at, Qt::KeyboardModifiers m = Qt::NoModifier) {
+    send(w, QEvent::MouseMove, at, Qt::NoButton, Qt::LeftButton, m);
+}
+void release(QWidget& w, QPointF at, Qt::KeyboardModifiers m = Qt::NoModifier) {
+    send(w, QEvent::MouseButtonRelease, at, Qt::LeftButton, Qt::NoButton, m);
+}
+
+/// The normal demo with its analysis, a view state, the analysis kept current and the chart, shown.
+struct ChartFixture {
+    ui::Document doc;
+    ui::ViewState view{&doc};
+    ui::AnalysisUpdater updater{&doc};
+    ui::ChartView chart{&doc, &view};
+    ChartFixture() {
+        view.setNormSet(ui::defaultNormSet());
+        updater.setNormSet(ui::defaultNormSet());
+        doc.setContent(test::demoContent());
+        chart.resize(1200, 700);
+        chart.show();
+    }
+    bool analysisCurrent() {
+        return test::waitUntil([&] { return doc.analysisIsCurrent() && !updater.isBusy(); });
+    }
+    int laneOf(core::ClinicalJoint joint, int slot) const {
+        const auto lanes = chart.lanes();
+        for (std::size_t i = 0; i < lanes.size(); ++i)
+            if (lanes[i].joint == joint && lanes[i].slot == slot) return static_cast<int>(i);
+        return -1;
+    }
+    /// Starts editing the left knee's flexion over the whole clip.
+    void editLeftKnee() {
+        view.selectDof({core::ClinicalJoint::Knee, core::Side::Left, 0});
+        ASSERT_TRUE(chart.startEditing()) << chart.lastMessage().toStdString();
+        ASSERT_TRUE(chart.editedCurve());
+        ASSERT_GE(chart.editedCurve()->size(), 4u);
+    }
+    /// The key of the edited curve nearest to the middle of the clip, and where it is drawn.
+    std::pair<std::size_t, QPointF> middleKey() const {
+        const auto& keys = chart.editedCurve()->keys();
+        const double mid = 0.5 * (chart.viewStart() + chart.viewEnd());
+        std::size_t best = 1;
+        for (std::size_t i = 1; i + 1 < keys.size(); ++i)
+            if (std::abs(keys[i].time - mid) < std::abs(keys[best].time - mid)) best = i;
+        const int lane = laneOf(core::ClinicalJoint::Knee, 0);
+        return {best, chart.toPixel(lane, keys[best].time, keys[best].value)};
+    }
+};
+
+TEST(ChartViewTest, LanesAreThePapersFiveJointsOrTheSelectedJointsThreeDofs) {
+    ChartFixture f;
+    const auto five = f.chart.lanes();
+    ASSERT_EQ(five.size(), 5u);
+    EXPECT_EQ(five[0].joint, core::ClinicalJoint::Hip);
+    EXPECT_EQ(five[4].joint, core::ClinicalJoint::Elbow);
+    for (const auto& l : five) EXPECT_EQ(l.slot, 0);
+    f.view.selectDof({core::ClinicalJoint::Ankle, core::Side::Right, 1});
+    const auto three = f.chart.lanes();
+    ASSERT_EQ(three.size(), 3u);
+    for (int i = 0; i < 3; ++i) {
+        EXPECT_EQ(three[static_cast<std::size_t>(i)].joint, core::ClinicalJoint::Ankle);
+        EXPECT_EQ(three[static_cast<std::size_t>(i)].slot, i);
+    }
+}
+
+TEST(ChartViewTest, AClickOnACurveSelectsItsDofAndMovesTheFrame) {
+    ChartFixture f;
+    const auto analysis = f.doc.analysis();
+    ASSERT_TRUE(analysis);
+    const int lane = f.laneOf(core::ClinicalJoint::Knee, 0);
+    ASSERT_GE(lane, 0);
+    // A frame where the right knee is drawn far from the left one, so the click is unambiguous.
+    const double dt = f.doc.frameTimeSeconds();
+    int frame = -1;
+    for (int fr = 10; fr < f.doc.frameCount() - 10 && frame < 0; ++fr) {
+        const double l = analysis->angles().value(static_cast<std::size_t>(fr), {core::ClinicalJoint::Knee, core::Side::Left, 0});
+        const double r = analysis->angles().value(static_cast<std::size_t>(fr), {core::ClinicalJoint::Knee, core::Side::Right, 0});
+        if (std::abs(f.chart.toPixel(lane, 0, l).y() - f.chart.toPixel(lane, 0, r).y()) > 30.0) frame = fr;
+    }
+    ASSERT_GE(frame, 0);
+    const double value = analysis->angles().value(static_cast<std::size_t>(frame), {core::ClinicalJoint::Knee, core::Side::Right, 0});
+    const QPointF at = f.chart.toPixel(lane, frame * dt, value);
+    press(f.chart, at);
+    release(f.chart, at);
+    EXPECT_NEAR(f.view.frame(), frame, 1);
+    const auto dof = f.view.selection().dof();
+    ASSERT_TRUE(dof);
+    EXPECT_EQ(dof->joint, core::ClinicalJoint::Knee);
+    EXPECT_EQ(dof->side, core::Side::Right);
+    EXPECT_EQ(dof->slot, 0);
+    // The selected joint's three DOFs are the lanes now.
+    EXPECT_EQ(f.chart.lanes().size(), 3u);
+}
+
+TEST(ChartViewTest, TheWheelZoomsAroundThePointerAndHomeShowsAll) {
+    ChartFixture f;
+    const double clip = (f.doc.frameCount() - 1) * f.doc.frameTimeSeconds();
+    EXPECT_NEAR(f.chart.viewStart(), 0.0, 1e-12);
+    EXPECT_NEAR(f.chart.viewEnd(), clip, 1e-12);
+    const QRectF r = f.chart.plotRect(0);
+    const QPointF at(r.left() + 0.25 * r.width(), r.center().y());
+    const double t = f.chart.secondsAt(at.x());
+    QWheelEvent wheel(at, f.chart.mapToGlobal(at.toPoint()), QPoint(), QPoint(0, 240), Qt::NoButton, Qt::NoModifier,
+                      Qt::NoScrollPhase, false);
+    QApplication::sendEvent(&f.chart, &wheel);
+    EXPECT_LT(f.chart.viewEnd() - f.chart.viewStart(), 0.7 * clip);
+    EXPECT_NEAR(f.chart.secondsAt(at.x()), t, 1e-9);  // the time under the pointer stays there
+    QTest::keyClick(&f.chart, Qt::Key_Home);
+    EXPECT_NEAR(f.chart.viewStart(), 0.0, 1e-12);
+    EXPECT_NEAR(f.chart.viewEnd(), clip, 1e-12);
+}
+
+TEST(ChartViewTest, DraggingAKeyChangesTheCurveTheMotionAndTheAngleAndUndoRestoresThem) {
+    ChartFixture f;
+    ASSERT_TRUE(f.analysisCurrent());
+    f.editLeftKnee();
+    const core::Motion captured = f.doc.motion();
+    const auto [index, at] = f.middleKey();
+    const core::Key key = f.chart.editedCurve()->keys()[index];
+    const int lane = f.laneOf(core::ClinicalJoint::Knee, 0);
+    // Down by 15 degrees, in three moves of one drag.
+    const double y15 = f.chart.toPixel(lane, key.time, key.value - 15.0).y();
+    press(f.chart, at);
+    for (int step = 1; step <= 3; ++step) moveHeld(f.chart, QPointF(at.x(), at.y() + (y15 - at.y()) * step / 3.0));
+    EXPECT_EQ(f.doc.undoStack()->count(), 0);  // a live preview until the release
+    EXPECT_NE(f.doc.motion(), captured);       // that the body already shows
+    release(f.chart, QPointF(at.x(), y15));
+    EXPECT_EQ(f.doc.undoStack()->count(), 1);
+    const core::Key moved = f.chart.editedCurve()->keys()[index];
+    EXPECT_NEAR(moved.value, key.value - 15.0, 0.05);
+    EXPECT_NEAR(moved.time, key.time, 1e-9);
+    EXPECT_NE(f.doc.motion(), captured);
+    ASSERT_TRUE(f.analysisCurrent());
+    // The analysis reads the new angle at the key's frame.
+    const auto frame = static_cast<std::size_t>(std::lround(key.time / f.doc.frameTimeSeconds()));
+    const double angle = f.doc.analysis()->angles().value(frame, {core::ClinicalJoint::Knee, core::Side::Left, 0});
+    EXPECT_NEAR(angle, f.chart.editedCurve()->evaluate(frame * f.doc.frameTimeSeconds()), 1e-6);
+    EXPECT_NEAR(angle, key.value - 15.0, 1.0);
+    // Undo ends the editing (the keys no longer describe the motion) and restores the motion exactly.
+    f.doc.undoStack()->undo();
+    EXPECT_EQ(f.doc.motion(), captured);
+    EXPECT_FALSE(f.chart.isEditing());
+}
+
+TEST(ChartViewTest, EscCancelsADragAndLeavesNoUndoStep) {
+    ChartFixture f;
+    ASSERT_TRUE(f.analysisCurrent());
+    f.editLeftKnee();
+    const core::Motion captured = f.doc.motion();
+    const core::Curve curve = *f.chart.editedCurve();
+    const auto [index, at] = f.middleKey();
+    press(f.chart, at);
+    moveHeld(f.chart, QPointF(at.x() + 20.0, at.y() + 40.0));
+    EXPECT_NE(f.doc.motion(), captured);
+    QTest::keyClick(&f.chart, Qt::Key_Escape);
+    release(f.chart, QPointF(at.x() + 20.0, at.y() + 40.0));
+    EXPECT_EQ(f.doc.undoStack()->count(), 0);
+    EXPECT_EQ(f.doc.motion(), captured);
+    ASSERT_TRUE(f.chart.isEditing());
+    EXPECT_EQ(f.chart.editedCurve()->keys()[index].value, curve.keys()[index].value);
+}
+
+TEST(ChartViewTest, CtrlClickAddsAKeyWithoutChangingTheCurve) {
+    ChartFixture f;
+    ASSERT_TRUE(f.analysisCurrent());
+    f.editLeftKnee();
+    const core::Curve before = *f.chart.editedCurve();
+    // Between the two keys farthest apart, so that the click is on the curve and far from a key.
+    const auto& keys = before.keys();
+    std::size_t gap = 0;
+    for (std::size_t i = 0; i + 1 < keys.size(); ++i)
+        if (keys[i + 1].time - keys[i].time > keys[gap + 1].time - keys[gap].time) gap = i;
+    const double t = 0.5 * (keys[gap].time + keys[gap + 1].time);
+    const int lane = f.laneOf(core::ClinicalJoint::Knee, 0);
+    const QPointF at = f.chart.toPixel(lane, t, before.evaluate(t));
+    press(f.chart, at, Qt::ControlModifier);
+    release(f.chart, at, Qt::ControlModifier);
+    const core::Curve after = *f.chart.editedCurve();
+    EXPECT_EQ(after.size(), before.size() + 1);
+    const auto [lo, hi] = before.domain();
+    double worst = 0.0;
+    for (int i = 0; i <= 2000; ++i) {
+        const double x = lo + (hi - lo) * i / 2000.0;
+        worst = std::max(worst, std::abs(after.evaluate(x) - before.evaluate(x)));
+    }
+    EXPECT_LE(worst, 1e-9);
+    EXPECT_EQ(f.doc.undoStack()->count(), 0);  // the motion did not change
+}
+
+TEST(ChartViewTest, BoxSelectThenDeleteRemovesTheKeysInOneUndoStep) {
+    ChartFixture f;
+    ASSERT_TRUE(f.analysisCurrent());
+    f.editLeftKnee();
+    const core::Motion captured = f.doc.motion();
+    const core::Curve before = *f.chart.editedCurve();
+    const int lane = f.laneOf(core::ClinicalJoint::Knee, 0);
+    const QRectF plot = f.chart.plotRect(lane);
+    // A box over the times of keys 1 and 2 (not 0 and 3), the lane's whole height.
+    const auto& keys = before.keys();
+    const double x0 = f.chart.toPixel(lane, 0.5 * (keys[0].time + keys[1].time), 0).x();
+    const double x1 = f.chart.toPixel(lane, 0.5 * (keys[2].time + keys[3].time), 0).x();
+    press(f.chart, QPointF(x0, plot.top() + 1.0));
+    moveHeld(f.chart, QPointF(x1, plot.bottom() - 1.0));
+    release(f.chart, QPointF(x1, plot.bottom() - 1.0));
+    EXPECT_EQ(f.chart.selectedKeys(), (std::set<std::size_t>{1, 2}));
+    QTest::keyClick(&f.chart, Qt::Key_Delete);
+    EXPECT_EQ(f.chart.editedCurve()->size(), before.size() - 2);
+    EXPECT_EQ(f.doc.undoStack()->count(), 1);
+    EXPECT_NE(f.doc.motion(), captured);
+    f.doc.undoStack()->undo();
+    EXPECT_EQ(f.doc.motion(), captured);
+}
+
+TEST(ChartViewTest, EditingNeedsAChosenJointAndSaysSo) {
+    ChartFixture f;
+    ASSERT_TRUE(f.analysisCurrent());
+    EXPECT_FALSE(f.chart.startEditing());
+    EXPECT_TRUE(f.chart.lastMessage().contains(QStringLiteral("Choose a joint")));
+    EXPECT_FALSE(f.chart.isEditing());
+}
+
+}  // namespace

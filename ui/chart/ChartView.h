@@ -1,0 +1,163 @@
+#pragma once
+// The joint-angle chart, a view of the document and the view state: clinical angles in degrees over the
+// clip's time in seconds, one lane per curve (the paper's five joints' sagittal angle, or the selected
+// joint's three DOFs), left red and solid, right blue and dashed, over the chosen norm set's normal range
+// (shaded), with the parts outside it under a halo in the table's severity colours and each episode's
+// mark at its peak. A line shows the current frame with the angle where it crosses each curve. Long
+// captures are drawn exactly: the min and max of every pixel column (core::columnRanges).
+//
+// Mouse: click or drag to move the current frame; a click on a curve selects its joint-side and DOF;
+// wheel zooms time around the pointer, Ctrl+wheel zooms the angle of the lane under it, Shift+wheel and
+// middle-drag pan. Keys: Home frames all, F frames the view state's range, +/- zoom, Left/Right pan.
+//
+// Bézier editing (E): keys are fitted (core::fitCurve) to the selected DOF over the frames in view and
+// shown with their handles; click selects a key, Shift-click adds to the selection, a drag on empty space
+// box-selects, dragging moves the selected keys (Shift locks the axis, Ctrl moves a tenth as far), Esc
+// cancels a drag, Ctrl-click on the curve inserts a key without changing its shape, Delete removes the
+// selected keys, arrow keys nudge them. Every gesture is one undo step (SetDofCurveCommand on the
+// document's undo stack): the body, the table and the joint editor follow while it is made.
+
+#include <memory>
+#include <optional>
+#include <set>
+#include <vector>
+
+#include <QPointF>
+#include <QRectF>
+#include <QWidget>
+
+#include "core/ClinicalAngles.h"
+#include "core/Curve.h"
+
+namespace kinema::ui {
+
+class Document;
+class ViewState;
+
+class ChartView : public QWidget {
+    Q_OBJECT
+public:
+    /// One lane: a clinical joint's DOF (slot), both sides overlaid.
+    struct Lane {
+        core::ClinicalJoint joint = core::ClinicalJoint::Knee;
+        int slot = 0;
+        bool operator==(const Lane& o) const { return joint == o.joint && slot == o.slot; }
+    };
+
+    /// Observes `document` and `viewState` (not owned; they must outlive this).
+    ChartView(Document* document, ViewState* viewState, QWidget* parent = nullptr);
+    ~ChartView() override;
+
+    /// The lanes shown: the selected clinical joint's three DOFs, or else the five joints' sagittal angle.
+    std::vector<Lane> lanes() const;
+    /// The time span in view, seconds.
+    double viewStart() const { return m_viewStart; }
+    double viewEnd() const { return m_viewEnd; }
+    /// Shows [start, end] seconds (kept within the clip, at least two frames wide).
+    void setTimeView(double start, double end);
+    /// Home: the whole clip and every lane's whole angle range.
+    void frameAll();
+    /// F: the view state's range of frames (or the whole clip when there is none).
+    void frameSelection();
+    /// Multiplies the span in view by `factor` (< 1 zooms in) keeping time `aroundSeconds` in place.
+    void zoomTime(double factor, double aroundSeconds);
+
+    /// Larger text and lines, for a classroom projector (QSettings "chart/large").
+    bool isLarge() const { return m_large; }
+    void setLarge(bool large);
+
+    // Bézier editing.
+    /// E: fits keys to the selected DOF (the selected joint's sagittal angle when no DOF is chosen) over
+    /// the frames in view and starts editing them. False (with the reason in lastMessage()) when there
+    /// is no analysis, no clinical selection or the DOF is not available.
+    bool startEditing();
+    /// Ends editing (the edits stay, as undo steps).
+    void stopEditing();
+    bool isEditing() const { return m_edit != nullptr; }
+    /// The curve being edited and where it is: null when not editing.
+    const core::Curve* editedCurve() const;
+    std::optional<core::DofId> editedDof() const;
+    /// Indices of the selected keys of the edited curve.
+    const std::set<std::size_t>& selectedKeys() const { return m_selectedKeys; }
+    /// Deletes the selected keys (one undo step); a curve keeps at least two keys.
+    void deleteSelectedKeys();
+    /// The last sentence for the user (why editing could not start, what a modifier does).
+    QString lastMessage() const { return m_message; }
+
+    // Geometry, for the tests and the tooltips.
+    /// The plot rectangle of lane `index` (widget pixels); empty when there is no such lane.
+    QRectF plotRect(int index) const;
+    /// Where (seconds, degrees) is drawn in lane `index`.
+    QPointF toPixel(int index, double seconds, double degrees) const;
+    /// The time at a widget x.
+    double secondsAt(double x) const;
+    /// The angle at widget y in lane `index`.
+    double degreesAt(int index, double y) const;
+
+signals:
+    /// lastMessage() changed (for the status bar).
+    void messageChanged(const QString& message);
+    /// Editing started or stopped, or the selected keys changed.
+    void editingChanged();
+
+protected:
+    void paintEvent(QPaintEvent* event) override;
+    void mousePressEvent(QMouseEvent* event) override;
+    void mouseMoveEvent(QMouseEvent* event) override;
+    void mouseReleaseEvent(QMouseEvent* event) override;
+    void wheelEvent(QWheelEvent* event) override;
+    void keyPressEvent(QKeyEvent* event) override;
+    bool event(QEvent* event) override;
+
+private:
+    struct EditState;
+    enum class Drag { None, Scrub, Pan, MoveKeys, Box };
+
+    void onContentReset();
+    void onEditsOrAnalysis();
+    double clipSeconds() const;
+    double frameTime() const;
+    /// The angle range drawn in lane `index` (data, norm band, and the user's angle zoom).
+    std::pair<double, double> angleRange(int index) const;
+    int laneAt(QPointF p) const;
+    /// The DOF of the curve nearest to `p` within a few pixels (either side), if any.
+    std::optional<core::DofId> curveAt(QPointF p) const;
+    /// The edited curve's key nearest to `p` within a few pixels.
+    std::optional<std::size_t> keyAt(QPointF p) const;
+    int editedLane() const;
+    /// Samples the edited curve over its frames and pushes the edit (merging with the gesture's steps).
+    void applyCurve(const core::Curve& curve, const QString& text, int gestureId);
+    void moveSelectedKeys(double dtSeconds, double dDegrees, const QString& text, int gestureId);
+    void setMessage(const QString& message);
+    QString episodesText(const core::DofId& dof) const;
+    double scale() const;
+    /// Whether the lanes are too short for a title row above each (the titles go inside the plots).
+    bool compactTitles() const;
+
+    void paintLane(class QPainter& p, int index, const Lane& lane) const;
+    void paintEditedCurve(class QPainter& p) const;
+    void paintTimeAxis(class QPainter& p) const;
+    void paintLegend(class QPainter& p) const;
+
+    Document* m_document;
+    ViewState* m_viewState;
+    double m_viewStart = 0.0;
+    double m_viewEnd = 1.0;
+    /// Per lane (by joint and slot) the user's angle zoom: a range that replaces the automatic one.
+    std::vector<std::pair<Lane, std::pair<double, double>>> m_angleZoom;
+    bool m_large = false;
+
+    std::unique_ptr<EditState> m_edit;
+    std::set<std::size_t> m_selectedKeys;
+    QString m_message;
+
+    Drag m_drag = Drag::None;
+    QPointF m_pressPos;
+    QPointF m_lastPos;
+    int m_gestureId = 0;
+    int m_nextGesture = 1;
+    int m_undoIndexAtPress = 0;
+    bool m_applying = false;  ///< our own edit is being pushed (do not drop the keys)
+};
+
+}  // namespace kinema::ui
