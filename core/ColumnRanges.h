@@ -25,4 +25,11 @@ struct ColumnRange {
 std::vector<ColumnRange> columnRanges(const double* values, std::size_t stride, std::size_t count, double x0,
                                       double dx, double viewStart, double viewEnd, int columns);
 
+/// The same for several series interleaved in rows (series k of sample i is rows[i * stride + offsets[k]]),
+/// in one pass over the rows: a chart's curves read each frame of an angle series once, not once per curve
+/// (at 100 000 frames, ten passes over 24 MB cost 20 ms). One result per offset.
+std::vector<std::vector<ColumnRange>> columnRanges(const double* rows, std::size_t stride, std::size_t count,
+                                                   const std::vector<std::size_t>& offsets, double x0, double dx,
+                                                   double viewStart, double viewEnd, int columns);
+
 }  // namespace kinema::core

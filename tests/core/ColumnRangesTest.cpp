@@ -63,6 +63,28 @@ TEST(ColumnRanges, AZoomedViewCountsOnlyItsSamplesAndKeepsTheirOrder) {
     }
 }
 
+TEST(ColumnRanges, SeveralInterleavedSeriesInOnePassEqualEachAlone) {
+    // Rows of 5 values, three series at offsets 4, 0 and 2.
+    const std::size_t n = 5000, stride = 5;
+    std::vector<double> rows(n * stride);
+    for (std::size_t i = 0; i < rows.size(); ++i) rows[i] = std::sin(static_cast<double>(i) * 0.37) * 50.0;
+    rows[17 * stride + 2] = std::nan("");
+    const std::vector<std::size_t> offsets = {4, 0, 2};
+    const auto together = columnRanges(rows.data(), stride, n, offsets, 0.5, 0.01, 3.0, 41.0, 333);
+    ASSERT_EQ(together.size(), offsets.size());
+    for (std::size_t k = 0; k < offsets.size(); ++k) {
+        const auto alone = columnRanges(rows.data() + offsets[k], stride, n, 0.5, 0.01, 3.0, 41.0, 333);
+        ASSERT_EQ(together[k].size(), alone.size());
+        for (std::size_t c = 0; c < alone.size(); ++c) {
+            EXPECT_EQ(together[k][c].count, alone[c].count);
+            EXPECT_EQ(together[k][c].min, alone[c].min);
+            EXPECT_EQ(together[k][c].max, alone[c].max);
+            EXPECT_EQ(together[k][c].first, alone[c].first);
+            EXPECT_EQ(together[k][c].last, alone[c].last);
+        }
+    }
+}
+
 TEST(ColumnRanges, NanSamplesAndEmptyViewsAreSkipped) {
     const std::vector<double> v = {1.0, std::nan(""), 3.0, std::nan("")};
     const auto got = columnRanges(v.data(), 1, v.size(), 0.0, 1.0, 0.0, 4.0, 4);

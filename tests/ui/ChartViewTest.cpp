@@ -1,7 +1,7 @@
 // The joint-angle chart with real mouse events (QTest::mouseMove carries no buttons: QMouseEvents are
 // sent): lanes follow the selection, a click on a curve selects it and moves the frame, the wheel zooms,
 // and Bézier editing of a capture's curve: dragging a key changes the curve, the motion and the angle there,
-// in one undo step that undo takes back exactly; Esc cancels a drag and leaves no undo step; Ctrl-click adds
+// in one undo step that undo takes back exactly, and frames beyond the keys' segments keep their values; Esc cancels a drag and leaves no undo step; Ctrl-click adds
 // a key without changing the curve; box select + Delete.
 
 #include <cmath>
@@ -149,6 +149,11 @@ TEST(ChartViewTest, DraggingAKeyChangesTheCurveTheMotionAndTheAngleAndUndoRestor
     ASSERT_TRUE(f.analysisCurrent());
     f.editLeftKnee();
     const core::Motion captured = f.doc.motion();
+    const double dt = f.doc.frameTimeSeconds();
+    const core::Curve fitted = *f.chart.editedCurve();
+    std::vector<double> angleBefore;
+    for (std::size_t fr = 0; fr < captured.frameCount(); ++fr)
+        angleBefore.push_back(f.doc.analysis()->angles().value(fr, {core::ClinicalJoint::Knee, core::Side::Left, 0}));
     const auto [index, at] = f.middleKey();
     const core::Key key = f.chart.editedCurve()->keys()[index];
     const int lane = f.laneOf(core::ClinicalJoint::Knee, 0);
@@ -165,11 +170,23 @@ TEST(ChartViewTest, DraggingAKeyChangesTheCurveTheMotionAndTheAngleAndUndoRestor
     EXPECT_NEAR(moved.time, key.time, 1e-9);
     EXPECT_NE(f.doc.motion(), captured);
     ASSERT_TRUE(f.analysisCurrent());
-    // The analysis reads the new angle at the key's frame.
-    const auto frame = static_cast<std::size_t>(std::lround(key.time / f.doc.frameTimeSeconds()));
-    const double angle = f.doc.analysis()->angles().value(frame, {core::ClinicalJoint::Knee, core::Side::Left, 0});
-    EXPECT_NEAR(angle, f.chart.editedCurve()->evaluate(frame * f.doc.frameTimeSeconds()), 1e-6);
+    // The analysis reads the angle as it was plus what the keys changed, at the key's frame.
+    const auto frame = static_cast<std::size_t>(std::lround(key.time / dt));
+    const core::DofId knee{core::ClinicalJoint::Knee, core::Side::Left, 0};
+    const double angle = f.doc.analysis()->angles().value(frame, knee);
+    EXPECT_NEAR(angle, angleBefore[frame] + f.chart.editedCurve()->evaluate(frame * dt) - fitted.evaluate(frame * dt), 1e-6);
     EXPECT_NEAR(angle, key.value - 15.0, 1.0);
+    // Frames beyond the neighbouring keys' segments keep their channels bit for bit.
+    const auto& keys = fitted.keys();
+    const double from = keys[index >= 2 ? index - 2 : 0].time, to = keys[std::min(index + 2, keys.size() - 1)].time;
+    std::size_t untouched = 0;
+    for (std::size_t fr = 0; fr < captured.frameCount(); ++fr) {
+        if (fr * dt >= from - dt && fr * dt <= to + dt) continue;
+        for (std::size_t c = 0; c < captured.channelCount(); ++c)
+            ASSERT_EQ(f.doc.motion().frame(fr)[c], captured.frame(fr)[c]) << "frame " << fr << " channel " << c;
+        ++untouched;
+    }
+    EXPECT_GT(untouched, captured.frameCount() / 2);
     // Undo ends the editing (the keys no longer describe the motion) and restores the motion exactly.
     f.doc.undoStack()->undo();
     EXPECT_EQ(f.doc.motion(), captured);

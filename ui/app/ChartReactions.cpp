@@ -2,6 +2,8 @@
 
 #include <functional>
 
+#include <QClipboard>
+#include <QGuiApplication>
 #include <QMenu>
 #include <QUndoStack>
 
@@ -76,6 +78,8 @@ void populateChartMenu(QMenu& menu, ChartView& chart, Document& document, ViewSt
         [&chart] { return chart.isEditing(); });
     add(QObject::tr("&Delete selected keys"), Qt::Key_Delete, QObject::tr("Remove the selected keys of the edited curve"),
         [&chart] { chart.deleteSelectedKeys(); }, [&chart] { return chart.isEditing() && !chart.selectedKeys().empty(); });
+    add(QObject::tr("&Copy chart as image"), QKeySequence(), QObject::tr("Put the chart as it is shown on the clipboard"),
+        [&chart] { QGuiApplication::clipboard()->setImage(chart.grab().toImage()); }, open);
     menu.addSeparator();
     add(QObject::tr("&Large text and lines"), QKeySequence(), QObject::tr("For a classroom projector"),
         [&chart] { chart.setLarge(!chart.isLarge()); }, [] { return true; }, [&chart] { return chart.isLarge(); });

@@ -11,6 +11,7 @@
 #include <QToolBar>
 #include <QUndoStack>
 
+#include "io/DemoGaits.h"
 #include "ui/panels/DeviationPanel.h"
 #include "ui/document/Document.h"
 #include "ui/app/MainWindow.h"
@@ -32,12 +33,13 @@ void OpenFileReaction::onTriggered() {
     if (confirmDiscardEdits(m_window)) m_window.openFile(path);
 }
 
-OpenDemoReaction::OpenDemoReaction(QAction* action, MainWindow& window) : Reaction(action), m_window(window) {
+OpenDemoReaction::OpenDemoReaction(QAction* action, MainWindow& window, QString name)
+    : Reaction(action), m_window(window), m_name(std::move(name)) {
     updateEnabledState();
 }
 
 void OpenDemoReaction::onTriggered() {
-    if (confirmDiscardEdits(m_window)) m_window.openDemo();
+    if (confirmDiscardEdits(m_window)) m_window.openDemo(m_name);
 }
 
 SaveEditedMotionReaction::SaveEditedMotionReaction(QAction* action, MainWindow& window)
@@ -111,7 +113,21 @@ RecentFiles* populateFileMenu(QMenu& menu, QToolBar& tools, MainWindow& window) 
     QObject::connect(recent, &RecentFiles::openRequested, &window, [&window](const QString& path) {
         if (confirmDiscardEdits(window)) window.openFile(path);
     });
-    addReaction<OpenDemoReaction>(&menu, QObject::tr("Open &demo gait"), window)->setObjectName(QStringLiteral("openDemo"));
+    // The built-in demos by name, with what each shows (the first is the one the program opens on).
+    QMenu* demos = menu.addMenu(QObject::tr("&Demo gaits"));
+    demos->setObjectName(QStringLiteral("demoGaits"));
+    demos->setToolTipsVisible(true);
+    try {
+        for (const io::DemoGaitInfo& d : io::demoGaits()) {
+            QAction* a = addReaction<OpenDemoReaction>(demos, QString::fromStdString(d.title), window,
+                                                       QString::fromStdString(d.name));
+            a->setToolTip(QString::fromStdString(d.description));
+            a->setStatusTip(QString::fromStdString(d.description));
+            if (d.name == "normal") a->setObjectName(QStringLiteral("openDemo"));
+        }
+    } catch (const std::exception& e) {  // a broken resources folder: say so in the menu, open nothing
+        demos->addAction(QObject::tr("(demos unavailable: %1)").arg(QString::fromStdString(e.what())))->setEnabled(false);
+    }
     QAction* save = addReaction<SaveEditedMotionReaction>(&menu, QObject::tr("&Save edited motion as…"), window);
     save->setObjectName(QStringLiteral("saveEditedMotion"));
     save->setIcon(window.style()->standardIcon(QStyle::SP_DialogSaveButton));

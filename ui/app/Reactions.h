@@ -31,17 +31,19 @@ private:
     MainWindow& m_window;
 };
 
-/// File ▸ Open demo gait: the built-in normal walk (after asking about unsaved edits). Always enabled.
+/// File ▸ Demo gaits ▸ one of the built-in demos (normal walking, crouch, stiff knee, ...), after asking
+/// about unsaved edits. Always enabled.
 class OpenDemoReaction : public Reaction {
     Q_OBJECT
 public:
-    OpenDemoReaction(QAction* action, MainWindow& window);
+    OpenDemoReaction(QAction* action, MainWindow& window, QString name);
 
 protected:
     void onTriggered() override;
 
 private:
     MainWindow& m_window;
+    QString m_name;
 };
 
 /// File ▸ Save edited motion as: enabled while there are edits not yet saved.

@@ -60,6 +60,15 @@ QString degreesText(double v) { return QString::number(core::withoutNegativeZero
 
 }  // namespace
 
+/// The column ranges of the lanes' curves for one view (see denseColumns).
+struct ChartView::CurveCache {
+    const void* analysis = nullptr;
+    double viewStart = 0.0, viewEnd = 0.0;
+    int columns = 0;
+    std::vector<std::size_t> offsets;
+    std::vector<std::vector<core::ColumnRange>> ranges;
+};
+
 /// The curve being edited: a DOF over frames [first, last], its keys in seconds.
 struct ChartView::EditState {
     core::DofId dof;
@@ -68,13 +77,14 @@ struct ChartView::EditState {
     core::Curve curve;
     core::Curve atPress;                       ///< the curve when the drag began (Esc goes back to it)
     std::optional<core::EditRegion> before;    ///< the edit layer there before a live drag's first step
-    std::vector<double> lastValues;            ///< the values of the last preview
+    std::pair<int, int> dirty{0, -1};          ///< the frames a live drag has changed so far (empty: none)
     std::vector<double> ghost;                 ///< the DOF's angles at frames [first, last] when editing began
+    std::vector<double> fitted;                ///< the fitted curve at those frames (what the keys were fitted to)
     bool ghostIsCaptured = false;              ///< no edit had touched its joint then: the ghost is as captured
 };
 
 ChartView::ChartView(Document* document, ViewState* viewState, QWidget* parent)
-    : QWidget(parent), m_document(document), m_viewState(viewState) {
+    : QWidget(parent), m_document(document), m_viewState(viewState), m_curveCache(std::make_unique<CurveCache>()) {
     setObjectName(QStringLiteral("chartView"));
     setFocusPolicy(Qt::StrongFocus);
     setMouseTracking(true);
@@ -362,7 +372,10 @@ bool ChartView::startEditing() {
         edit->first = first;
         edit->last = last;
         edit->curve = fit.curve;
-        for (int f = first; f <= last; ++f) edit->ghost.push_back(analysis->angles().value(static_cast<std::size_t>(f), dof));
+        for (int f = first; f <= last; ++f) {
+            edit->ghost.push_back(analysis->angles().value(static_cast<std::size_t>(f), dof));
+            edit->fitted.push_back(fit.curve.evaluate(f * frameTime()));
+        }
         const int carrier = core::channelJoint(analysis->calibration(), dof.joint, dof.side);
         edit->ghostIsCaptured = true;
         if (carrier >= 0) {
@@ -405,20 +418,59 @@ std::optional<core::DofId> ChartView::editedDof() const {
     return m_edit ? std::optional<core::DofId>(m_edit->dof) : std::nullopt;
 }
 
-namespace {
-std::vector<double> sampleFrames(const core::Curve& curve, int first, int last, double frameTime) {
-    std::vector<double> v(static_cast<std::size_t>(last - first + 1));
-    for (int f = first; f <= last; ++f) v[static_cast<std::size_t>(f - first)] = curve.evaluate(f * frameTime);
+std::pair<int, int> ChartView::changedFrames(const core::Curve& from, const core::Curve& to) const {
+    const std::pair<int, int> all{m_edit->first, m_edit->last};
+    if (from.size() != to.size()) return all;
+    std::optional<std::size_t> lo, hi;
+    for (std::size_t i = 0; i < from.size(); ++i) {
+        const core::Key& a = from.keys()[i];
+        const core::Key& b = to.keys()[i];
+        if (a.time != b.time || a.value != b.value || from.keySlopes(i) != to.keySlopes(i) ||
+            a.interpolation != b.interpolation) {
+            if (!lo) lo = i;
+            hi = i;
+        }
+    }
+    if (!lo) return {0, -1};
+    // The segments on either side of the changed keys, in either curve.
+    const std::size_t k0 = *lo == 0 ? 0 : *lo - 1, k1 = std::min(from.size() - 1, *hi + 1);
+    const double t0 = std::min(from.keys()[k0].time, to.keys()[k0].time);
+    const double t1 = std::max(from.keys()[k1].time, to.keys()[k1].time);
+    const int f0 = *lo == 0 ? m_edit->first : static_cast<int>(std::floor(t0 / frameTime()));
+    const int f1 = *hi + 1 >= from.size() ? m_edit->last : static_cast<int>(std::ceil(t1 / frameTime()));
+    return {std::clamp(f0, m_edit->first, m_edit->last), std::clamp(f1, m_edit->first, m_edit->last)};
+}
+
+std::vector<double> ChartView::valuesFor(const core::Curve& curve, int a, int b) const {
+    // What the keys changed, added to the angles as they were: the captured detail stays, and a frame
+    // whose curve did not change keeps its angle.
+    std::vector<double> v;
+    v.reserve(static_cast<std::size_t>(b - a + 1));
+    for (int f = a; f <= b; ++f) {
+        const auto i = static_cast<std::size_t>(f - m_edit->first);
+        const double c = curve.evaluate(f * frameTime());
+        const double base = m_edit->ghost[i];
+        v.push_back(std::isnan(base) ? c : base + (c - m_edit->fitted[i]));
+    }
     return v;
 }
-}  // namespace
 
-void ChartView::applyCurve(const core::Curve& curve, const QString& text, int gestureId) {
+void ChartView::applyCurve(const core::Curve& curve, const QString& text, int gestureId,
+                           std::pair<int, int> alsoFrames) {
     if (!m_edit) return;
-    const std::vector<double> values = sampleFrames(curve, m_edit->first, m_edit->last, frameTime());
+    std::pair<int, int> span = changedFrames(m_edit->curve, curve);
+    if (alsoFrames.second >= alsoFrames.first)
+        span = span.second < span.first ? alsoFrames
+                                        : std::pair{std::min(span.first, alsoFrames.first), std::max(span.second, alsoFrames.second)};
+    if (span.second < span.first) {  // the same curve: nothing to edit
+        m_edit->curve = curve;
+        update();
+        return;
+    }
     m_applying = true;
     try {
-        m_document->undoStack()->push(new SetDofCurveCommand(m_document, m_edit->dof, m_edit->first, values, text, gestureId));
+        m_document->undoStack()->push(new SetDofCurveCommand(m_document, m_edit->dof, span.first,
+                                                             valuesFor(curve, span.first, span.second), text, gestureId));
         m_edit->curve = curve;
     } catch (const std::exception& e) {
         setMessage(tr("The curve could not be applied: %1").arg(QString::fromStdString(e.what())));
@@ -521,6 +573,7 @@ void ChartView::mousePressEvent(QMouseEvent* event) {
                 m_drag = Drag::MoveKeys;
                 m_edit->atPress = m_edit->curve;
                 m_edit->before.reset();
+                m_edit->dirty = {0, -1};
                 m_gestureId = m_nextGesture++;
             }
             update();
@@ -580,12 +633,21 @@ void ChartView::mouseMoveEvent(QMouseEvent* event) {
             try {
                 // A live preview in the edit layer (the body, the table and the editor follow); the release
                 // makes it one undo step, Esc takes it back.
-                const std::vector<double> values = sampleFrames(moved, m_edit->first, m_edit->last, frameTime());
-                const core::EditRegion region = m_document->dofCurveEdit(m_edit->dof, m_edit->first, values);
-                if (!m_edit->before) m_edit->before = m_document->editRegion(region.columns, region.first, region.last);
-                m_document->applyEdits(region);
+                // Only the frames the moved keys change (and those an earlier step of the drag changed) are
+                // solved and posed: a step stays cheap on a long clip.
+                const std::pair<int, int> changed = changedFrames(m_edit->atPress, moved);
+                auto& d = m_edit->dirty;
+                if (changed.second >= changed.first)
+                    d = d.second < d.first ? changed : std::pair{std::min(d.first, changed.first), std::max(d.second, changed.second)};
+                if (d.second >= d.first) {
+                    const core::EditRegion region =
+                        m_document->dofCurveEdit(m_edit->dof, d.first, valuesFor(moved, d.first, d.second));
+                    if (!m_edit->before)
+                        m_edit->before = m_document->editRegion(region.columns, static_cast<std::size_t>(m_edit->first),
+                                                                static_cast<std::size_t>(m_edit->last));
+                    m_document->applyEdits(region);
+                }
                 m_edit->curve = moved;
-                m_edit->lastValues = values;
             } catch (const std::exception& e) {
                 setMessage(tr("The curve could not be applied: %1").arg(QString::fromStdString(e.what())));
             }
@@ -605,7 +667,7 @@ void ChartView::mouseReleaseEvent(QMouseEvent* event) {
         m_edit->before.reset();
         const core::Curve moved = m_edit->curve;
         m_edit->curve = m_edit->atPress;
-        applyCurve(moved, tr("Move keys"), 0);
+        applyCurve(moved, tr("Move keys"), 0, m_edit->dirty);
     } else if (drag == Drag::Box && m_edit) {
         const int lane = editedLane();
         const QRectF box = QRectF(m_pressPos, event->localPos()).normalized();
@@ -780,6 +842,31 @@ void ChartView::paintLegend(QPainter& p) const {
     item(tr("%1 outside").arg(rangeStateMark(RangeState::Outside)), box(outside));
 }
 
+const std::vector<core::ColumnRange>& ChartView::denseColumns(const core::DofId& dof, int columns) const {
+    // Every curve of the lanes in one pass over the frames (core::columnRanges), kept until the analysis, the
+    // view, the width or the lanes change: a repaint for the moving cursor reads no frame.
+    const auto analysis = m_document->analysis();
+    const core::ClinicalAngleSeries& angles = analysis->angles();
+    std::vector<std::size_t> offsets;
+    for (const Lane& l : lanes())
+        for (core::Side side : {core::Side::Left, core::Side::Right})
+            offsets.push_back(static_cast<std::size_t>(core::DofId{l.joint, side, l.slot}.column()));
+    CurveCache& c = *m_curveCache;
+    if (c.analysis != analysis.get() || c.viewStart != m_viewStart || c.viewEnd != m_viewEnd || c.columns != columns ||
+        c.offsets != offsets) {
+        const double dt = frameTime();
+        c.ranges = core::columnRanges(angles.frame(0), core::kAngleColumnCount, angles.frameCount(), offsets, 0.0, dt,
+                                      m_viewStart, m_viewEnd + 0.5 * dt, columns);
+        c.analysis = analysis.get();
+        c.viewStart = m_viewStart;
+        c.viewEnd = m_viewEnd;
+        c.columns = columns;
+        c.offsets = offsets;
+    }
+    const auto it = std::find(c.offsets.begin(), c.offsets.end(), static_cast<std::size_t>(dof.column()));
+    return c.ranges[static_cast<std::size_t>(it - c.offsets.begin())];
+}
+
 void ChartView::paintLane(QPainter& p, int index, const Lane& lane) const {
     const auto analysis = m_document->analysis();
     const core::ClinicalAngleSeries& angles = analysis->angles();
@@ -871,76 +958,125 @@ void ChartView::paintLane(QPainter& p, int index, const Lane& lane) const {
         if (!angles.available(lane.joint, side) || n == 0) continue;
         const core::DofId dof{lane.joint, side, lane.slot};
         const double* values = angles.frame(0) + dof.column();
-        QPainterPath path;
+        // The curve as polylines (a NaN breaks it). Dense (more samples than pixel columns): each column's
+        // first, extreme and last samples, so no peak is skipped.
+        std::vector<QPolygonF> lines(1);
+        std::vector<std::pair<double, std::pair<double, double>>> spans;  // dense: x and [min, max] per column
         const double inView = (m_viewEnd - m_viewStart) / dt;
-        if (inView > columns) {
-            const std::vector<core::ColumnRange> cols =
-                core::columnRanges(values, core::kAngleColumnCount, n, 0.0, dt, m_viewStart, m_viewEnd + 0.5 * dt, columns);
-            bool open = false;
+        const bool dense = inView > columns;
+        if (dense) {
+            const std::vector<core::ColumnRange>& cols = denseColumns(dof, columns);
+            spans.reserve(cols.size());
             for (int c = 0; c < columns; ++c) {
                 const core::ColumnRange& cr = cols[static_cast<std::size_t>(c)];
                 if (cr.count == 0) {
-                    open = false;
+                    if (!lines.back().isEmpty()) lines.emplace_back();
                     continue;
                 }
                 const double x = r.left() + (c + 0.5) / dpr;
                 const bool rising = cr.last >= cr.first;
-                const double a = yOf(rising ? cr.min : cr.max), b = yOf(rising ? cr.max : cr.min);
-                if (!open) path.moveTo(x, yOf(cr.first));
-                else path.lineTo(x, yOf(cr.first));
-                path.lineTo(x, a);
-                path.lineTo(x, b);
-                path.lineTo(x, yOf(cr.last));
-                open = true;
+                QPolygonF& line = lines.back();
+                line << QPointF(x, yOf(cr.first)) << QPointF(x, yOf(rising ? cr.min : cr.max))
+                     << QPointF(x, yOf(rising ? cr.max : cr.min)) << QPointF(x, yOf(cr.last));
+                spans.push_back({x, {cr.min, cr.max}});
             }
         } else {
             const auto f0 = static_cast<std::size_t>(std::clamp(std::floor(m_viewStart / dt) - 1.0, 0.0, double(n - 1)));
             const auto f1 = static_cast<std::size_t>(std::clamp(std::ceil(m_viewEnd / dt) + 1.0, 0.0, double(n - 1)));
-            bool open = false;
             for (std::size_t f = f0; f <= f1; ++f) {
                 const double v = values[f * core::kAngleColumnCount];
                 if (std::isnan(v)) {
-                    open = false;
+                    if (!lines.back().isEmpty()) lines.emplace_back();
                     continue;
                 }
-                const QPointF q = toPixel(index, static_cast<double>(f) * dt, v);
-                if (!open) path.moveTo(q);
-                else path.lineTo(q);
-                open = true;
+                lines.back() << QPointF(r.left() + (static_cast<double>(f) * dt - m_viewStart) / (m_viewEnd - m_viewStart) * r.width(),
+                                        yOf(v));
             }
         }
-        // Outside the range: a halo in the severity colours under the curve, clipped to the zones.
+        // Outside the range: a halo in the severity colours under the curve. Dense: per column, the part of
+        // its [min, max] in each zone (filled rectangles: stroking a wide pen along thousands of vertical
+        // zig-zags cost seconds); sparse: the polyline stroked wide, clipped to each zone.
         if (!lim.empty()) {
             QColor border = rangeStateColor(RangeState::Borderline), outside = rangeStateColor(RangeState::Outside);
             border.setAlpha(150);
             outside.setAlpha(170);
-            auto halo = [&](double yA, double yB, const QColor& c) {
-                const QRectF zone = QRectF(QPointF(r.left(), yA), QPointF(r.right(), yB)).normalized().intersected(r);
+            const double halfWidth = 3.5 * scale();
+            auto halo = [&](double vA, double vB, const QColor& c) {  // the zone of values [vA, vB]
+                const double lo = std::min(vA, vB), hi = std::max(vA, vB);
+                if (dense) {
+                    // Runs of neighbouring columns that reach into the zone, each one polygon (its upper
+                    // edge left to right, its lower edge back), not aliased: pixel columns.
+                    p.save();
+                    p.setRenderHint(QPainter::Antialiasing, false);
+                    p.setPen(Qt::NoPen);
+                    p.setBrush(c);
+                    QPolygonF upper, lower;
+                    double lastX = -1e9;
+                    auto flush = [&] {
+                        if (upper.isEmpty()) return;
+                        upper.prepend(QPointF(upper.front().x() - halfWidth, upper.front().y()));
+                        upper.append(QPointF(upper.back().x() + halfWidth, upper.back().y()));
+                        lower.prepend(QPointF(lower.front().x() - halfWidth, lower.front().y()));
+                        lower.append(QPointF(lower.back().x() + halfWidth, lower.back().y()));
+                        std::reverse(lower.begin(), lower.end());
+                        p.drawPolygon(upper + lower);
+                        upper.clear();
+                        lower.clear();
+                    };
+                    for (const auto& [x, mm] : spans) {
+                        const double a = std::max(mm.first, lo), b = std::min(mm.second, hi);
+                        if (a > b || x - lastX > 1.5 / dpr) flush();
+                        if (a > b) continue;
+                        upper << QPointF(x, yOf(b) - halfWidth);
+                        lower << QPointF(x, yOf(a) + halfWidth);
+                        lastX = x;
+                    }
+                    flush();
+                    p.restore();
+                    return;
+                }
+                const QRectF zone = QRectF(QPointF(r.left(), yOf(hi)), QPointF(r.right(), yOf(lo))).normalized().intersected(r);
                 if (zone.isEmpty()) return;
                 p.save();
                 p.setClipRect(zone, Qt::IntersectClip);
-                p.setPen(QPen(c, 7.0 * scale(), Qt::SolidLine, Qt::RoundCap, Qt::RoundJoin));
-                p.drawPath(path);
+                p.setPen(QPen(c, 2.0 * halfWidth, Qt::SolidLine, Qt::RoundCap, Qt::RoundJoin));
+                for (const QPolygonF& line : lines) p.drawPolyline(line);
                 p.restore();
             };
+            const double far = 1e9;
             if (lim.maxDeg) {
-                halo(yOf(*lim.maxDeg), yOf(*lim.maxDeg + margin), border);
-                halo(yOf(*lim.maxDeg + margin), r.top() - 10.0, outside);
+                halo(*lim.maxDeg, *lim.maxDeg + margin, border);
+                halo(*lim.maxDeg + margin, far, outside);
             }
             if (lim.minDeg) {
-                halo(yOf(*lim.minDeg), yOf(*lim.minDeg - margin), border);
-                halo(yOf(*lim.minDeg - margin), r.bottom() + 10.0, outside);
+                halo(*lim.minDeg, *lim.minDeg - margin, border);
+                halo(*lim.minDeg - margin, -far, outside);
             }
         }
         const bool selected = m_viewState->selection().clinical && m_viewState->selection().clinical->joint == lane.joint &&
                               m_viewState->selection().clinical->side == side;
-        const bool ghost = m_edit && m_edit->dof == dof;
-        QColor colour = sideColour(side);
-        if (ghost) colour.setAlpha(110);  // the edited curve is drawn over it from its keys
-        p.setPen(QPen(colour, (selected ? 2.4 : 1.5) * scale(), side == core::Side::Left ? Qt::SolidLine : Qt::DashLine,
-                      Qt::FlatCap, Qt::RoundJoin));
+        const QColor colour = sideColour(side);
+        const Qt::PenStyle style = side == core::Side::Left ? Qt::SolidLine : Qt::DashLine;
         p.setBrush(Qt::NoBrush);
-        p.drawPath(path);
+        if (dense) {
+            // One device pixel wide, not aliased (the points are pixel columns' centres): Qt's fast
+            // cosmetic stroker; the selected side (and large mode) again one pixel lower for weight.
+            // Antialiased, the ten curves of a 100 000-frame capture took 40 ms a repaint, 10 ms so.
+            p.save();
+            p.setRenderHint(QPainter::Antialiasing, false);
+            QPen pen(colour, 0.0, style);
+            pen.setCosmetic(true);
+            p.setPen(pen);
+            const int passes = (selected ? 2 : 1) * static_cast<int>(std::ceil(scale()));
+            for (int pass = 0; pass < passes; ++pass) {
+                if (pass > 0) p.translate(0.0, 1.0 / dpr);
+                for (const QPolygonF& line : lines) p.drawPolyline(line);
+            }
+            p.restore();
+        } else {
+            p.setPen(QPen(colour, (selected ? 2.4 : 1.5) * scale(), style, Qt::FlatCap, Qt::RoundJoin));
+            for (const QPolygonF& line : lines) p.drawPolyline(line);
+        }
 
         // Each episode's text mark at its peak (drawn after the clip, so a peak at the edge keeps its mark).
         for (const core::DeviationRow& row : analysis->report().rows) {
@@ -995,30 +1131,53 @@ void ChartView::paintEditedCurve(QPainter& p) const {
     const core::Curve& curve = m_edit->curve;
     p.save();
     p.setClipRect(r.adjusted(-8, -8, 8, 8));
-    // The ghost: the curve as it was when editing began, and how far the edited one is from it.
-    QPainterPath ghost;
+    const auto [lo, hi] = angleRange(lane);
+    const auto px = [&, lo = lo, hi = hi](double t, double v) {
+        return QPointF(r.left() + (t - m_viewStart) / (m_viewEnd - m_viewStart) * r.width(),
+                       r.bottom() - (v - lo) / (hi - lo) * r.height());
+    };
+    // The ghost: the curve as it was when editing began (each pixel column's samples when they are more
+    // than the columns), and how far the edited one is from it.
+    const double dt = frameTime();
+    const double dpr = devicePixelRatioF();
+    const int columns = std::max(1, static_cast<int>(std::lround(r.width() * dpr)));
+    QPolygonF ghost;
+    const double t0 = m_edit->first * dt;
+    if ((m_viewEnd - m_viewStart) / dt > columns) {
+        const auto cols = core::columnRanges(m_edit->ghost.data(), 1, m_edit->ghost.size(), t0, dt, m_viewStart,
+                                             m_viewEnd + 0.5 * dt, columns);
+        for (int c = 0; c < columns; ++c) {
+            const core::ColumnRange& cr = cols[static_cast<std::size_t>(c)];
+            if (cr.count == 0) continue;
+            const double x = r.left() + (c + 0.5) / dpr;
+            const double y0 = px(0.0, cr.first).y(), y1 = px(0.0, cr.last).y();
+            const double yMin = px(0.0, cr.min).y(), yMax = px(0.0, cr.max).y();
+            const bool rising = cr.last >= cr.first;
+            ghost << QPointF(x, y0) << QPointF(x, rising ? yMin : yMax) << QPointF(x, rising ? yMax : yMin) << QPointF(x, y1);
+        }
+    } else {
+        for (std::size_t i = 0; i < m_edit->ghost.size(); ++i)
+            if (!std::isnan(m_edit->ghost[i])) ghost << px(t0 + static_cast<double>(i) * dt, m_edit->ghost[i]);
+    }
     double sumSquares = 0.0;
     std::size_t count = 0;
-    for (std::size_t i = 0; i < m_edit->ghost.size(); ++i) {
-        const double t = (m_edit->first + static_cast<int>(i)) * frameTime();
-        const double v = m_edit->ghost[i];
-        if (std::isnan(v)) continue;
-        const QPointF q = toPixel(lane, t, v);
-        if (count == 0) ghost.moveTo(q);
-        else ghost.lineTo(q);
-        const double d = curve.evaluate(t) - v;
+    for (std::size_t i = 0; i < m_edit->fitted.size(); ++i) {
+        if (std::isnan(m_edit->ghost[i])) continue;
+        const double d = curve.evaluate(t0 + static_cast<double>(i) * dt) - m_edit->fitted[i];
         sumSquares += d * d;
         ++count;
     }
     QColor ghostColour = palette().color(QPalette::Text);
-    ghostColour.setAlpha(110);
-    p.setPen(QPen(ghostColour, 1.3 * scale(), Qt::DotLine));
+    ghostColour.setAlpha(140);
+    QPen ghostPen(ghostColour, 0.0, Qt::DotLine);
+    ghostPen.setCosmetic(true);  // Qt's fast stroker: a dotted wide pen along 10 000 points cost 0.7 s
+    p.setPen(ghostPen);
     p.setBrush(Qt::NoBrush);
-    p.drawPath(ghost);
+    p.drawPolyline(ghost);
     const double rms = count ? std::sqrt(sumSquares / static_cast<double>(count)) : 0.0;
     const QFontMetricsF fm(p.font());
-    const QString rmsText = (m_edit->ghostIsCaptured ? tr("dotted: as captured, RMS difference %1")
-                                                     : tr("dotted: before this editing, RMS difference %1"))
+    const QString rmsText = (m_edit->ghostIsCaptured ? tr("dotted: as captured; RMS change %1")
+                                                     : tr("dotted: before this editing; RMS change %1"))
                                 .arg(degreesText(rms));
     p.setPen(palette().color(QPalette::Text));
     p.drawText(QPointF(r.right() - fm.horizontalAdvance(rmsText) - 4.0, r.top() + fm.ascent() + 2.0), rmsText);
@@ -1027,29 +1186,34 @@ void ChartView::paintEditedCurve(QPainter& p) const {
     for (std::size_t i = 0; i < curve.segmentCount(); ++i) {
         const core::BezierSegment s = curve.segment(i);
         QPointF c[4];
-        for (int k = 0; k < 4; ++k) c[k] = toPixel(lane, s.x[static_cast<std::size_t>(k)], s.y[static_cast<std::size_t>(k)]);
+        for (int k = 0; k < 4; ++k) c[k] = px(s.x[static_cast<std::size_t>(k)], s.y[static_cast<std::size_t>(k)]);
         if (i == 0) path.moveTo(c[0]);
         if (s.interpolation == core::Interpolation::Cubic) path.cubicTo(c[1], c[2], c[3]);
         else if (s.interpolation == core::Interpolation::Linear) path.lineTo(c[3]);
         else path.lineTo(QPointF(c[3].x(), c[0].y())), path.lineTo(c[3]);
     }
     const QColor colour = sideColour(m_edit->dof.side);
-    p.setPen(QPen(colour, 2.6 * scale(), m_edit->dof.side == core::Side::Left ? Qt::SolidLine : Qt::DashLine));
+    // The keys' curve, thin over the angles it makes (they differ by the fit's residual, at most its
+    // tolerance). A cosmetic pen: Qt's fast stroker flattens the cubics itself; a 1.2 px pen sent the
+    // path of 600 keys through the general stroker and took 200 ms a repaint.
+    QPen keysPen(colour.darker(160), 0.0, Qt::SolidLine);
+    keysPen.setCosmetic(true);
+    p.setPen(keysPen);
     p.setBrush(Qt::NoBrush);
     p.drawPath(path);
     // Keys (diamonds; selected filled) and the handles of the selected ones.
     const auto& keys = curve.keys();
     const double size = 5.0 * scale();
     for (std::size_t i = 0; i < keys.size(); ++i) {
-        const QPointF k = toPixel(lane, keys[i].time, keys[i].value);
+        const QPointF k = px(keys[i].time, keys[i].value);
         const bool sel = m_selectedKeys.count(i) > 0;
         if (sel) {
             const auto [inSlope, outSlope] = curve.keySlopes(i);
             const double len = 0.25 * (i + 1 < keys.size() ? keys[i + 1].time - keys[i].time : keys[i].time - keys[i - 1].time);
             const double lenIn = i > 0 ? (keys[i].time - keys[i - 1].time) / 3.0 : len;
             const double lenOut = i + 1 < keys.size() ? (keys[i + 1].time - keys[i].time) / 3.0 : len;
-            const QPointF hin = toPixel(lane, keys[i].time - lenIn, keys[i].value - inSlope * lenIn);
-            const QPointF hout = toPixel(lane, keys[i].time + lenOut, keys[i].value + outSlope * lenOut);
+            const QPointF hin = px(keys[i].time - lenIn, keys[i].value - inSlope * lenIn);
+            const QPointF hout = px(keys[i].time + lenOut, keys[i].value + outSlope * lenOut);
             p.setPen(QPen(palette().color(QPalette::Text), 1.0));
             p.drawLine(hin, k);
             p.drawLine(k, hout);

@@ -27,6 +27,7 @@
 #include <QWidget>
 
 #include "core/ClinicalAngles.h"
+#include "core/ColumnRanges.h"
 #include "core/Curve.h"
 
 namespace kinema::ui {
@@ -111,6 +112,7 @@ protected:
 
 private:
     struct EditState;
+    struct CurveCache;
     enum class Drag { None, Scrub, Pan, MoveKeys, Box };
 
     void onContentReset();
@@ -125,8 +127,14 @@ private:
     /// The edited curve's key nearest to `p` within a few pixels.
     std::optional<std::size_t> keyAt(QPointF p) const;
     int editedLane() const;
-    /// Samples the edited curve over its frames and pushes the edit (merging with the gesture's steps).
-    void applyCurve(const core::Curve& curve, const QString& text, int gestureId);
+    /// Pushes the edit from the edited curve to `curve` (one undo command over the frames it changes, and
+    /// `alsoFrames`), merging with the gesture's steps.
+    void applyCurve(const core::Curve& curve, const QString& text, int gestureId, std::pair<int, int> alsoFrames = {0, -1});
+    /// The frames whose values differ between two versions of the edited curve (empty when none).
+    std::pair<int, int> changedFrames(const core::Curve& from, const core::Curve& to) const;
+    /// The DOF's angles at frames [a, b] for the edited curve `curve`: the angles when editing began plus
+    /// what the keys changed (curve minus the fitted curve).
+    std::vector<double> valuesFor(const core::Curve& curve, int a, int b) const;
     void moveSelectedKeys(double dtSeconds, double dDegrees, const QString& text, int gestureId);
     void setMessage(const QString& message);
     QString episodesText(const core::DofId& dof) const;
@@ -135,6 +143,8 @@ private:
     bool compactTitles() const;
 
     void paintLane(class QPainter& p, int index, const Lane& lane) const;
+    /// Each pixel column's samples of `dof` in the view (for the lanes' curves, computed together, cached).
+    const std::vector<core::ColumnRange>& denseColumns(const core::DofId& dof, int columns) const;
     void paintEditedCurve(class QPainter& p) const;
     void paintTimeAxis(class QPainter& p) const;
     void paintLegend(class QPainter& p) const;
@@ -147,6 +157,7 @@ private:
     std::vector<std::pair<Lane, std::pair<double, double>>> m_angleZoom;
     bool m_large = false;
 
+    std::unique_ptr<CurveCache> m_curveCache;
     std::unique_ptr<EditState> m_edit;
     std::set<std::size_t> m_selectedKeys;
     QString m_message;
