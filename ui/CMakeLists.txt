@@ -37,6 +37,7 @@ kinema_ui_room(document LIBS kinema_io Qt5::Widgets Qt5::Concurrent FILES
   RangeStateStyle.h RangeStateStyle.cpp
   SetChannelValuesCommand.h SetChannelValuesCommand.cpp
   SetDofCurveCommand.h SetDofCurveCommand.cpp
+  SetGaitSetCommand.h SetGaitSetCommand.cpp
   UndoCommandIds.h
   ViewState.h ViewState.cpp)
 

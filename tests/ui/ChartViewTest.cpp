@@ -14,6 +14,9 @@
 #include <gtest/gtest.h>
 
 #include "UiTestSupport.h"
+#include "io/Bvh.h"
+#include "io/CurveSetFile.h"
+#include "support/TestData.h"
 #include "ui/chart/ChartView.h"
 #include "ui/document/AnalysisUpdater.h"
 #include "ui/document/Document.h"
@@ -40,16 +43,19 @@ void release(QWidget& w, QPointF at, Qt::KeyboardModifiers m = Qt::NoModifier) {
     send(w, QEvent::MouseButtonRelease, at, Qt::LeftButton, Qt::NoButton, m);
 }
 
-/// The normal demo with its analysis, a view state, the analysis kept current and the chart, shown.
+/// The normal demo with its analysis, a view state, the analysis kept current and the chart, shown. As a
+/// capture (`asCapture`) its curve set is left out: the motion is then edited as a BVH file's would be.
 struct ChartFixture {
     ui::Document doc;
     ui::ViewState view{&doc};
     ui::AnalysisUpdater updater{&doc};
     ui::ChartView chart{&doc, &view};
-    ChartFixture() {
+    explicit ChartFixture(bool asCapture = true) {
         view.setNormSet(ui::defaultNormSet());
         updater.setNormSet(ui::defaultNormSet());
-        doc.setContent(test::demoContent());
+        auto content = test::demoContent();
+        if (asCapture) content->gaitSet.reset();
+        doc.setContent(std::move(content));
         chart.resize(1200, 700);
         chart.show();
     }
@@ -268,6 +274,117 @@ TEST(ChartViewTest, EditingNeedsAChosenJointAndSaysSo) {
     EXPECT_FALSE(f.chart.startEditing());
     EXPECT_TRUE(f.chart.lastMessage().contains(QStringLiteral("Choose a joint")));
     EXPECT_FALSE(f.chart.isEditing());
+}
+
+}  // namespace
+
+namespace {
+
+// The demo gaits are made from curve sets: on them the chart edits the set's curve (over the gait cycle, its
+// keys shown in every cycle), the whole gait is baked again, and undo restores the set with the motion.
+TEST(ChartViewTest, OnADemoTheSetsCurveIsEditedInEveryCycleAndUndoRestoresTheSetAndTheMotion) {
+    ChartFixture f(false);
+    ASSERT_TRUE(f.analysisCurrent());
+    ASSERT_TRUE(f.doc.gaitSet());
+    const core::Motion made = f.doc.motion();
+    const auto setBefore = f.doc.gaitSet();
+    f.view.selectDof({core::ClinicalJoint::Knee, core::Side::Left, 0});
+    ASSERT_TRUE(f.chart.startEditing()) << f.chart.lastMessage().toStdString();
+    ASSERT_EQ(f.chart.editedCurve()->timeBase(), core::TimeBase::GaitCyclePercent);
+    // The swing peak, in the second cycle on screen.
+    const core::Curve before = *f.chart.editedCurve();
+    std::size_t peak = 0;
+    for (std::size_t i = 0; i < before.size(); ++i)
+        if (before.keys()[i].value > before.keys()[peak].value) peak = i;
+    const core::Key key = before.keys()[peak];
+    const double cycle = f.doc.gaitCycleSeconds();
+    const double t = (1.0 + key.time / 100.0) * cycle;
+    const int lane = f.laneOf(core::ClinicalJoint::Knee, 0);
+    const QPointF at = f.chart.toPixel(lane, t, key.value);
+    const QPointF to = f.chart.toPixel(lane, t, key.value - 20.0);
+    press(f.chart, at);
+    moveHeld(f.chart, QPointF(at.x(), 0.5 * (at.y() + to.y())));
+    moveHeld(f.chart, to);
+    release(f.chart, to);
+    ASSERT_EQ(f.doc.undoStack()->count(), 1);
+    const core::CurveEntry* edited = f.doc.gaitSet()->find("knee", "left", "flexion");
+    ASSERT_TRUE(edited);
+    EXPECT_TRUE(edited->edited);
+    EXPECT_NEAR(edited->curve.keys()[peak].value, key.value - 20.0, 0.1);
+    ASSERT_TRUE(f.analysisCurrent());
+    // Every cycle's swing peak is lower, on both sides (the set's knee curve drives both).
+    const double dt = f.doc.frameTimeSeconds();
+    const auto cycleFrames = static_cast<std::size_t>(std::lround(cycle / dt));
+    const auto peakFrame = static_cast<std::size_t>(std::lround(key.time / 100.0 * cycle / dt));
+    const auto& angles = f.doc.analysis()->angles();
+    for (std::size_t c = 0; c < 4; ++c) {
+        const std::size_t fl = peakFrame + c * cycleFrames, fr = fl + cycleFrames / 2;
+        if (fl < angles.frameCount()) {
+            EXPECT_NEAR(angles.value(fl, {core::ClinicalJoint::Knee, core::Side::Left, 0}), key.value - 20.0, 1.5) << "cycle " << c;
+        }
+        if (fr < angles.frameCount()) {
+            EXPECT_NEAR(angles.value(fr, {core::ClinicalJoint::Knee, core::Side::Right, 0}), key.value - 20.0, 1.5) << "cycle " << c;
+        }
+    }
+    // Undo: the set and the motion as made; the editing goes on with the set's keys.
+    f.doc.undoStack()->undo();
+    EXPECT_EQ(f.doc.motion(), made);
+    EXPECT_EQ(f.doc.gaitSet(), setBefore);
+    ASSERT_TRUE(f.chart.isEditing());
+    EXPECT_EQ(f.chart.editedCurve()->keys()[peak].value, key.value);
+    f.doc.undoStack()->redo();
+    EXPECT_NEAR(f.chart.editedCurve()->keys()[peak].value, key.value - 20.0, 0.1);
+}
+
+}  // namespace
+
+namespace {
+
+// The teaching round trip: edit a demo's knee in the chart, save the curve set and the edited motion,
+// open both again: the same angles.
+TEST(ChartViewTest, AnEditedDemoSavedAsCurveSetAndAsBvhOpensAgainWithTheSameAngles) {
+    ChartFixture f(false);
+    ASSERT_TRUE(f.analysisCurrent());
+    f.view.selectDof({core::ClinicalJoint::Knee, core::Side::Left, 0});
+    ASSERT_TRUE(f.chart.startEditing());
+    const core::Curve before = *f.chart.editedCurve();
+    std::size_t peak = 0;
+    for (std::size_t i = 0; i < before.size(); ++i)
+        if (before.keys()[i].value > before.keys()[peak].value) peak = i;
+    f.chart.setFocus();
+    // Select the peak by a click in the first cycle, then lower it with the arrow keys: 10 x 1 degree.
+    const int lane = f.laneOf(core::ClinicalJoint::Knee, 0);
+    const double t = before.keys()[peak].time / 100.0 * f.doc.gaitCycleSeconds();
+    const QPointF at = f.chart.toPixel(lane, t, before.keys()[peak].value);
+    press(f.chart, at);
+    release(f.chart, at);
+    ASSERT_EQ(f.chart.selectedKeys(), std::set<std::size_t>{peak});
+    for (int i = 0; i < 10; ++i) QTest::keyClick(&f.chart, Qt::Key_Down);
+    EXPECT_EQ(f.doc.undoStack()->count(), 10);
+    EXPECT_NEAR(f.chart.editedCurve()->keys()[peak].value, before.keys()[peak].value - 10.0, 1e-9);
+    ASSERT_TRUE(f.analysisCurrent());
+
+    const auto dir = test::scratchDir("ui-chart-roundtrip");
+    const auto cset = dir / "stiffer.cset";
+    const auto bvh = dir / "stiffer.bvh";
+    io::writeCurveSet(cset, *f.doc.gaitSet());
+    io::writeBvhFile(bvh, f.doc.skeleton(), f.doc.motion());
+    for (const auto& file : {cset, bvh}) {
+        std::unique_ptr<ui::DocumentContent> reopened = test::loadedContent(QString::fromStdString(file.string()));
+        ASSERT_TRUE(reopened);
+        EXPECT_EQ(reopened->gaitSet != nullptr, file == cset);
+        const ui::AnalysisResult analysis = ui::MotionAnalysis::create(reopened->bvh.skeleton, *reopened->effective,
+                                                                       *reopened->poses, ui::defaultNormSet());
+        ASSERT_TRUE(analysis.analysis) << analysis.error;
+        const auto& a = analysis.analysis->angles();
+        const auto& b = f.doc.analysis()->angles();
+        ASSERT_EQ(a.frameCount(), b.frameCount());
+        for (std::size_t fr = 0; fr < a.frameCount(); ++fr)
+            for (core::Side side : {core::Side::Left, core::Side::Right})
+                ASSERT_NEAR(a.value(fr, {core::ClinicalJoint::Knee, side, 0}), b.value(fr, {core::ClinicalJoint::Knee, side, 0}),
+                            1e-4)
+                    << file << " frame " << fr;
+    }
 }
 
 }  // namespace

@@ -45,6 +45,9 @@ TEST(EditDuringAnalysisTest, AnEditDuringTheFirstAnalysisOfALoadedFileWaitsAndIs
     const auto waitedMs =
         std::chrono::duration_cast<std::chrono::milliseconds>(std::chrono::steady_clock::now() - start).count();
     ::testing::Test::RecordProperty("edit_waited_ms", static_cast<int>(waitedMs));
+    // The edit waited for the job that reads the document's poses (without the wait the job was still
+    // working here and read the poses the edit rewrote).
+    EXPECT_FALSE(updater.isJobWorking()) << "the edit did not wait for the analysis reading the document";
     EXPECT_DOUBLE_EQ(doc.motion().value(frame, static_cast<std::size_t>(column)), captured + 25.0);
 
     updater.waitForIdle();

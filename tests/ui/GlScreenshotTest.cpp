@@ -1,6 +1,8 @@
 // Writes the documentation screenshots (docs/images/ are copied from here) and checks that the
 // window grab contains the 3D view (not a blank or uniform image).
 
+#include <tuple>
+
 #include <QApplication>
 #include <QDir>
 #include <QDockWidget>
@@ -122,6 +124,29 @@ TEST(GlScreenshotTest, WritesTheChartImages) {
     dock->setFloating(true);
     dock->resize(1200, 640);
     shot(*dock, "chart-demo-five-lanes");
+    // The demo's own curve set: the knee's swing peak lowered by 25 degrees in every cycle (the teacher's
+    // stiff knee), its keys shown in each cycle over the curve as it was.
+    w.viewState().selectDof({core::ClinicalJoint::Knee, core::Side::Left, 0});
+    ASSERT_TRUE(w.chartView().startEditing()) << w.chartView().lastMessage().toStdString();
+    {
+        const core::Curve& set = *w.chartView().editedCurve();
+        std::size_t top = 0;
+        for (std::size_t i = 0; i < set.size(); ++i)
+            if (set.keys()[i].value > set.keys()[top].value) top = i;
+        const double t = (1.0 + set.keys()[top].time / 100.0) * w.document().gaitCycleSeconds();
+        const QPointF from = w.chartView().toPixel(0, t, set.keys()[top].value);
+        const QPointF to = w.chartView().toPixel(0, t, set.keys()[top].value - 25.0);
+        for (auto [type, at, b, bs] : {std::tuple{QEvent::MouseButtonPress, from, Qt::LeftButton, Qt::MouseButtons(Qt::LeftButton)},
+                                       std::tuple{QEvent::MouseMove, to, Qt::NoButton, Qt::MouseButtons(Qt::LeftButton)},
+                                       std::tuple{QEvent::MouseButtonRelease, to, Qt::LeftButton, Qt::MouseButtons(Qt::NoButton)}}) {
+            QMouseEvent e(type, at, w.chartView().mapToGlobal(at.toPoint()), b, bs, Qt::NoModifier);
+            QApplication::sendEvent(&w.chartView(), &e);
+        }
+    }
+    ASSERT_TRUE(test::waitUntil([&] { return !w.isBusy() && w.document().analysisIsCurrent(); }));
+    shot(*dock, "chart-demo-set-edit");
+    w.chartView().stopEditing();
+    w.viewState().clearSelection();
     const auto files = test::realWalkingFiles();
     w.openFile(QString::fromStdString(files.front().string()));
     ASSERT_TRUE(test::waitUntil([&] { return !w.isBusy() && w.document().analysisIsCurrent(); }));

@@ -7,10 +7,12 @@
 #include <QMessageBox>
 #include <QRegularExpression>
 #include <QSettings>
+#include <QStatusBar>
 #include <QStyle>
 #include <QToolBar>
 #include <QUndoStack>
 
+#include "io/CurveSetFile.h"
 #include "io/DemoGaits.h"
 #include "ui/panels/DeviationPanel.h"
 #include "ui/document/Document.h"
@@ -27,7 +29,7 @@ void OpenFileReaction::onTriggered() {
     QSettings settings;
     const QString dir = settings.value(QStringLiteral("lastOpenDir"), QDir::homePath()).toString();
     const QString path = QFileDialog::getOpenFileName(&m_window, tr("Open motion"), dir,
-                                                      tr("BVH motion (*.bvh);;All files (*)"));
+                                                      tr("Motion or gait curve set (*.bvh *.cset);;BVH motion (*.bvh);;Gait curve set (*.cset);;All files (*)"));
     if (path.isEmpty()) return;
     settings.setValue(QStringLiteral("lastOpenDir"), QFileInfo(path).absolutePath());
     if (confirmDiscardEdits(m_window)) m_window.openFile(path);
@@ -54,6 +56,36 @@ void SaveEditedMotionReaction::updateEnabledState() {
 }
 
 void SaveEditedMotionReaction::onTriggered() { saveEditedMotionAs(m_window); }
+
+SaveGaitSetReaction::SaveGaitSetReaction(QAction* action, MainWindow& window) : Reaction(action), m_window(window) {
+    updateOn(&window.document(), &Document::contentReset);
+    updateEnabledState();
+}
+
+void SaveGaitSetReaction::updateEnabledState() { action()->setEnabled(m_window.document().gaitSet() != nullptr); }
+
+void SaveGaitSetReaction::onTriggered() {
+    Document& doc = m_window.document();
+    const auto set = doc.gaitSet();
+    if (!set) return;
+    QString suggestion = doc.gaitSetPath();
+    if (suggestion.isEmpty()) {
+        QString base = doc.displayName();
+        base.remove(QStringLiteral("Demo: "));
+        base = base.toLower().replace(QRegularExpression(QStringLiteral("[^a-z0-9]+")), QStringLiteral("-"));
+        suggestion = QDir::home().filePath(base + QStringLiteral("-edited.cset"));
+    }
+    QString path = QFileDialog::getSaveFileName(&m_window, tr("Save gait curve set as"), suggestion,
+                                                tr("Gait curve set (*.cset)"));
+    if (path.isEmpty()) return;
+    if (!path.endsWith(QStringLiteral(".cset"), Qt::CaseInsensitive)) path += QStringLiteral(".cset");
+    try {
+        io::writeCurveSet(path.toStdString(), *set);
+        m_window.statusBar()->showMessage(tr("Curve set saved to %1.").arg(path), 8000);
+    } catch (const std::exception& e) {
+        QMessageBox::warning(&m_window, tr("Could not save the curve set"), QString::fromStdString(e.what()));
+    }
+}
 
 UndoRedoReaction::UndoRedoReaction(QAction* action, QUndoStack& stack, Kind kind)
     : Reaction(action), m_stack(stack), m_kind(kind) {
@@ -132,6 +164,8 @@ RecentFiles* populateFileMenu(QMenu& menu, QToolBar& tools, MainWindow& window) 
     save->setObjectName(QStringLiteral("saveEditedMotion"));
     save->setIcon(window.style()->standardIcon(QStyle::SP_DialogSaveButton));
     save->setShortcuts({QKeySequence::Save, QKeySequence::SaveAs});
+    addReaction<SaveGaitSetReaction>(&menu, QObject::tr("Save gait &curve set as…"), window)
+        ->setObjectName(QStringLiteral("saveGaitSet"));
     menu.addSeparator();
     QAction* quit = addReaction<QuitReaction>(&menu, QObject::tr("&Quit"), window);
     quit->setShortcut(QKeySequence::Quit);

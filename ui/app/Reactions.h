@@ -60,6 +60,21 @@ private:
     MainWindow& m_window;
 };
 
+/// File ▸ Save gait curve set as: writes the gait's curve set as edited (a demo, a .cset file) to a .cset
+/// file (atomic), to open again or bake with `kinema bake`. Enabled while the motion is made from a set.
+class SaveGaitSetReaction : public Reaction {
+    Q_OBJECT
+public:
+    SaveGaitSetReaction(QAction* action, MainWindow& window);
+    void updateEnabledState() override;
+
+protected:
+    void onTriggered() override;
+
+private:
+    MainWindow& m_window;
+};
+
 /// Edit ▸ Undo (or Redo): enabled when the stack can; the text names the step ("Undo Edit LeftLeg ...").
 class UndoRedoReaction : public Reaction {
     Q_OBJECT

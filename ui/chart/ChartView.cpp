@@ -23,6 +23,7 @@
 #include "ui/document/MotionAnalysis.h"
 #include "ui/document/RangeStateStyle.h"
 #include "ui/document/SetDofCurveCommand.h"
+#include "ui/document/SetGaitSetCommand.h"
 #include "ui/document/ViewState.h"
 
 namespace kinema::ui {
@@ -81,6 +82,16 @@ struct ChartView::EditState {
     std::vector<double> ghost;                 ///< the DOF's angles at frames [first, last] when editing began
     std::vector<double> fitted;                ///< the fitted curve at those frames (what the keys were fitted to)
     bool ghostIsCaptured = false;              ///< no edit had touched its joint then: the ghost is as captured
+    // A gait made from a curve set (a demo, a .cset): the set's curve is edited, over the gait cycle in %,
+    // and the whole gait is baked again; its keys show in every cycle.
+    bool setMode = false;
+    std::string setJoint, setSide, setDof;     ///< the set's entry (side "both": it drives both sides)
+    double phasePercent = 0.0;                 ///< where the edited side reads the curve (right of "both": 50)
+    double cycleSeconds = 1.0;
+    core::Curve startCurve;                    ///< the set's curve when editing began (the ghost)
+    std::shared_ptr<const core::CurveSet> setBefore;  ///< the set before a live drag's first step
+    /// The ghost's lowest and highest angle (the lane's angle range includes it).
+    std::pair<double, double> ghostRange{std::numeric_limits<double>::infinity(), -std::numeric_limits<double>::infinity()};
 };
 
 ChartView::ChartView(Document* document, ViewState* viewState, QWidget* parent)
@@ -96,10 +107,10 @@ ChartView::ChartView(Document* document, ViewState* viewState, QWidget* parent)
     connect(document, &Document::analysisChanged, this, &ChartView::onEditsOrAnalysis);
     connect(document, &Document::framesChanged, this, [this] { update(); });
     connect(document->undoStack(), &QUndoStack::indexChanged, this, [this] {
-        if (!m_applying && m_edit && m_drag != Drag::MoveKeys) {
-            stopEditing();
-            setMessage(tr("Curve editing ended: an undo or redo changed the motion. Press E to edit again."));
-        }
+        if (m_applying || !m_edit || m_drag == Drag::MoveKeys) return;
+        if (m_edit->setMode) return reloadFromSet();  // the set follows undo: its keys are still the motion's
+        stopEditing();
+        setMessage(tr("Curve editing ended: an undo or redo changed the motion. Press E to edit again."));
     });
     connect(viewState, &ViewState::frameChanged, this, [this] { update(); });
     connect(viewState, &ViewState::selectionChanged, this, [this] { update(); });
@@ -245,8 +256,11 @@ std::pair<double, double> ChartView::angleRange(int index) const {
                     lo = std::min(lo, *limit), hi = std::max(hi, *limit);
         }
     }
-    if (m_edit && m_edit->dof.joint == lane.joint && m_edit->dof.slot == lane.slot)
+    if (m_edit && m_edit->dof.joint == lane.joint && m_edit->dof.slot == lane.slot) {
+        // The keys, and the ghost behind them (the curve as it was when editing began).
         for (const core::Key& k : m_edit->curve.keys()) lo = std::min(lo, k.value), hi = std::max(hi, k.value);
+        lo = std::min(lo, m_edit->ghostRange.first), hi = std::max(hi, m_edit->ghostRange.second);
+    }
     if (!std::isfinite(lo) || !std::isfinite(hi)) return {-10.0, 10.0};
     const double pad = std::max(2.0, 0.08 * (hi - lo));
     return {lo - pad, hi + pad};
@@ -321,12 +335,105 @@ std::optional<std::size_t> ChartView::keyAt(QPointF p) const {
     std::optional<std::size_t> best;
     double bestDistance = kPickPixels * scale() + 2.0;
     const auto& keys = m_edit->curve.keys();
-    for (std::size_t i = 0; i < keys.size(); ++i) {
-        const QPointF k = toPixel(lane, keys[i].time, keys[i].value);
-        const double d = std::hypot(k.x() - p.x(), k.y() - p.y());
-        if (d <= bestDistance) bestDistance = d, best = i;
-    }
+    for (std::size_t i = 0; i < keys.size(); ++i)
+        for (double t : keyDisplayTimes(keys[i].time)) {
+            const QPointF k = toPixel(lane, t, keys[i].value);
+            const double d = std::hypot(k.x() - p.x(), k.y() - p.y());
+            if (d <= bestDistance) bestDistance = d, best = i;
+        }
     return best;
+}
+
+std::vector<double> ChartView::keyDisplayTimes(double keyTime) const {
+    if (!m_edit->setMode) return {keyTime};
+    // Every cycle in view: cycle k shows percent p at (k * 100 + p + phase) / 100 cycles.
+    std::vector<double> out;
+    const double c = m_edit->cycleSeconds;
+    const int k0 = static_cast<int>(std::floor(m_viewStart / c)) - 1, k1 = static_cast<int>(std::ceil(m_viewEnd / c)) + 1;
+    for (int k = k0; k <= k1; ++k) {
+        const double t = (k * core::kCyclePercent + keyTime + m_edit->phasePercent) / core::kCyclePercent * c;
+        if (t >= m_viewStart - 1e-9 && t <= m_viewEnd + 1e-9 && t >= 0.0 && t <= clipSeconds() + 1e-9) out.push_back(t);
+    }
+    return out;
+}
+
+double ChartView::keyTimeDelta(double dtSeconds) const {
+    return m_edit && m_edit->setMode ? dtSeconds / m_edit->cycleSeconds * core::kCyclePercent : dtSeconds;
+}
+
+std::shared_ptr<const core::CurveSet> ChartView::setWithCurve(const core::Curve& curve) const {
+    auto set = std::make_shared<core::CurveSet>(*m_document->gaitSet());
+    const core::CurveEntry* old = set->find(m_edit->setJoint, m_edit->setSide, m_edit->setDof);
+    core::CurveEntry entry = old ? *old : core::CurveEntry{};
+    entry.joint = m_edit->setJoint;
+    entry.side = m_edit->setSide;
+    entry.dof = m_edit->setDof;
+    entry.curve = curve;
+    entry.edited = true;
+    set->set(std::move(entry));
+    return set;
+}
+
+void ChartView::reloadFromSet() {
+    const auto set = m_document->gaitSet();
+    const core::CurveEntry* e = set ? set->find(m_edit->setJoint, m_edit->setSide, m_edit->setDof) : nullptr;
+    if (!e || e->side != m_edit->setSide) {
+        stopEditing();
+        setMessage(tr("Curve editing ended: the curve is no longer in the gait's curve set."));
+        return;
+    }
+    if (e->curve.size() != m_edit->curve.size()) m_selectedKeys.clear();
+    m_edit->curve = e->curve;
+    emit editingChanged();
+    update();
+}
+
+void ChartView::previewCurve(const core::Curve& moved) {
+    // A live preview in the edit layer (the body, the table and the editor follow); the release makes it one
+    // undo step, Esc takes it back.
+    try {
+        if (m_edit->setMode) {
+            const auto set = setWithCurve(moved);
+            const core::EditRegion region = m_document->gaitSetEdit(*set);
+            if (!m_edit->before) {
+                m_edit->before = m_document->editRegion(region.columns, region.first, region.last);
+                m_edit->setBefore = m_document->gaitSet();
+            }
+            m_document->applyEdits(region);
+            m_applying = true;
+            m_document->setGaitSet(set);
+            m_applying = false;
+        } else {
+            // Only the frames the moved keys change (and those an earlier step of the drag changed) are
+            // solved and posed: a step stays cheap on a long clip.
+            const std::pair<int, int> changed = changedFrames(m_edit->atPress, moved);
+            auto& d = m_edit->dirty;
+            if (changed.second >= changed.first)
+                d = d.second < d.first ? changed : std::pair{std::min(d.first, changed.first), std::max(d.second, changed.second)};
+            if (d.second >= d.first) {
+                const core::EditRegion region = m_document->dofCurveEdit(m_edit->dof, d.first, valuesFor(moved, d.first, d.second));
+                if (!m_edit->before)
+                    m_edit->before = m_document->editRegion(region.columns, static_cast<std::size_t>(m_edit->first),
+                                                            static_cast<std::size_t>(m_edit->last));
+                m_document->applyEdits(region);
+            }
+        }
+        m_edit->curve = moved;
+    } catch (const std::exception& e) {
+        setMessage(tr("The curve could not be applied: %1").arg(QString::fromStdString(e.what())));
+    }
+}
+
+void ChartView::takeBackPreview() {
+    if (!m_edit || !m_edit->before) return;
+    m_document->applyEdits(*m_edit->before);
+    m_edit->before.reset();
+    if (m_edit->setMode && m_edit->setBefore) {
+        m_applying = true;
+        m_document->setGaitSet(m_edit->setBefore);
+        m_applying = false;
+        m_edit->setBefore.reset();
+    }
 }
 
 // ---- editing ----
@@ -347,6 +454,7 @@ bool ChartView::startEditing() {
         setMessage(tr("The %1 has no clinical angles in this motion.").arg(QString::fromStdString(core::clinicalName(dof.joint, dof.side))));
         return false;
     }
+    if (const auto set = m_document->gaitSet()) return startEditingSet(*set, dof);
     const int frames = m_document->frameCount();
     int first = std::clamp(static_cast<int>(std::ceil(m_viewStart / frameTime() - 1e-9)), 0, frames - 1);
     int last = std::clamp(static_cast<int>(std::floor(m_viewEnd / frameTime() + 1e-9)), 0, frames - 1);
@@ -384,6 +492,8 @@ bool ChartView::startEditing() {
                 if (span.column >= j.firstChannel && span.column < j.firstChannel + static_cast<int>(j.channels.size()))
                     edit->ghostIsCaptured = false;
         }
+        for (double v : edit->ghost)
+            if (!std::isnan(v)) edit->ghostRange = {std::min(edit->ghostRange.first, v), std::max(edit->ghostRange.second, v)};
         m_edit = std::move(edit);
         m_selectedKeys.clear();
         m_viewState->selectDof(dof);
@@ -403,8 +513,64 @@ bool ChartView::startEditing() {
     return true;
 }
 
+bool ChartView::startEditingSet(const core::CurveSet& set, const core::DofId& dof) {
+    const std::string joint(core::toString(dof.joint)), side(core::toString(dof.side)), dofName(core::dofName(dof.joint, dof.slot));
+    auto edit = std::make_unique<EditState>();
+    edit->setMode = true;
+    edit->dof = dof;
+    edit->first = 0;
+    edit->last = m_document->frameCount() - 1;
+    edit->setJoint = joint;
+    edit->setDof = dofName;
+    edit->cycleSeconds = m_document->gaitCycleSeconds();
+    QString origin;
+    if (const core::CurveEntry* e = set.find(joint, side, dofName)) {
+        edit->setSide = e->side;
+        edit->curve = e->curve;
+        edit->phasePercent = (e->side == "both" && dof.side == core::Side::Right) ? 0.5 * core::kCyclePercent : 0.0;
+        origin = e->side == "both" ? tr("the set's curve for both sides (the right half a cycle later)") : tr("the set's curve");
+    } else {
+        // Not in the set: keys fitted to the first cycle of the angles, added to the set by the first edit.
+        const auto analysis = m_document->analysis();
+        std::vector<double> times, values;
+        const double dt = frameTime();
+        for (int f = 0; f < m_document->frameCount() && f * dt < edit->cycleSeconds; ++f) {
+            const double v = analysis->angles().value(static_cast<std::size_t>(f), dof);
+            if (std::isnan(v)) continue;
+            times.push_back(f * dt / edit->cycleSeconds * core::kCyclePercent);
+            values.push_back(v);
+        }
+        try {
+            edit->curve = core::fitCurve(times, values, core::TimeBase::GaitCyclePercent).curve;
+        } catch (const std::exception& e) {
+            setMessage(tr("Could not fit keys to this curve: %1").arg(QString::fromStdString(e.what())));
+            return false;
+        }
+        edit->setSide = side;
+        origin = tr("keys fitted to its first cycle (the set does not drive it yet)");
+    }
+    edit->startCurve = edit->curve;
+    edit->ghostIsCaptured = true;
+    for (int i = 0; i <= 200; ++i) {
+        const double v = edit->curve.evaluate(i * core::kCyclePercent / 200.0);
+        edit->ghostRange = {std::min(edit->ghostRange.first, v), std::max(edit->ghostRange.second, v)};
+    }
+    m_edit = std::move(edit);
+    m_selectedKeys.clear();
+    m_viewState->selectDof(dof);
+    emit editingChanged();
+    setMessage(tr("Editing the %1 %2 of the gait's curve set: %3, %4 keys over the cycle, shown in every cycle. "
+                  "Drag keys; Shift locks the axis, Ctrl moves finely, Ctrl-click adds a key, Delete removes, "
+                  "Esc cancels a drag.")
+                   .arg(QString::fromStdString(core::clinicalName(dof.joint, dof.side)),
+                        QString::fromStdString(core::dofLabel(dof.joint, dof.slot)), origin)
+                   .arg(m_edit->curve.size()));
+    update();
+    return true;
+}
+
 void ChartView::stopEditing() {
-    if (m_edit && m_drag == Drag::MoveKeys && m_edit->before) m_document->applyEdits(*m_edit->before);
+    if (m_edit && m_drag == Drag::MoveKeys) takeBackPreview();
     m_edit.reset();
     m_selectedKeys.clear();
     if (m_drag == Drag::MoveKeys || m_drag == Drag::Box) m_drag = Drag::None;
@@ -458,6 +624,18 @@ std::vector<double> ChartView::valuesFor(const core::Curve& curve, int a, int b)
 void ChartView::applyCurve(const core::Curve& curve, const QString& text, int gestureId,
                            std::pair<int, int> alsoFrames) {
     if (!m_edit) return;
+    if (m_edit->setMode) {
+        m_applying = true;
+        try {
+            m_document->undoStack()->push(new SetGaitSetCommand(m_document, setWithCurve(curve), text, gestureId));
+            m_edit->curve = curve;
+        } catch (const std::exception& e) {
+            setMessage(tr("The curve could not be applied: %1").arg(QString::fromStdString(e.what())));
+        }
+        m_applying = false;
+        update();
+        return;
+    }
     std::pair<int, int> span = changedFrames(m_edit->curve, curve);
     if (alsoFrames.second >= alsoFrames.first)
         span = span.second < span.first ? alsoFrames
@@ -580,12 +758,18 @@ void ChartView::mousePressEvent(QMouseEvent* event) {
             return;
         }
         if ((event->modifiers() & Qt::ControlModifier) && laneAt(event->localPos()) == editedLane()) {
-            const double t = secondsAt(event->localPos().x());
+            const double seconds = secondsAt(event->localPos().x());
+            const double t = m_edit->setMode ? std::fmod(seconds / m_edit->cycleSeconds * core::kCyclePercent -
+                                                             m_edit->phasePercent + 2.0 * core::kCyclePercent,
+                                                         core::kCyclePercent)
+                                             : seconds;
             const auto [lo, hi] = m_edit->curve.domain();
             if (t > lo && t < hi) {
                 try {
                     const core::KeyInsertion ins = core::insertKey(m_edit->curve, t);
-                    m_edit->curve = ins.curve;  // the same shape: the motion does not change
+                    // The same shape: the motion does not change (a curve set keeps the key: an undo step).
+                    if (m_edit->setMode) applyCurve(ins.curve, tr("Add key"), 0);
+                    else m_edit->curve = ins.curve;
                     m_selectedKeys = {ins.index};
                     setMessage(tr("Key added at %1 s.").arg(t, 0, 'f', 3));
                 } catch (const std::exception& e) {
@@ -629,28 +813,7 @@ void ChartView::mouseMoveEvent(QMouseEvent* event) {
                 if (std::abs(p.x() - m_pressPos.x()) > std::abs(p.y() - m_pressPos.y())) dv = 0.0;
                 else dt = 0.0;
             }
-            const core::Curve moved = movedKeys(m_edit->atPress, m_selectedKeys, dt, dv);
-            try {
-                // A live preview in the edit layer (the body, the table and the editor follow); the release
-                // makes it one undo step, Esc takes it back.
-                // Only the frames the moved keys change (and those an earlier step of the drag changed) are
-                // solved and posed: a step stays cheap on a long clip.
-                const std::pair<int, int> changed = changedFrames(m_edit->atPress, moved);
-                auto& d = m_edit->dirty;
-                if (changed.second >= changed.first)
-                    d = d.second < d.first ? changed : std::pair{std::min(d.first, changed.first), std::max(d.second, changed.second)};
-                if (d.second >= d.first) {
-                    const core::EditRegion region =
-                        m_document->dofCurveEdit(m_edit->dof, d.first, valuesFor(moved, d.first, d.second));
-                    if (!m_edit->before)
-                        m_edit->before = m_document->editRegion(region.columns, static_cast<std::size_t>(m_edit->first),
-                                                                static_cast<std::size_t>(m_edit->last));
-                    m_document->applyEdits(region);
-                }
-                m_edit->curve = moved;
-            } catch (const std::exception& e) {
-                setMessage(tr("The curve could not be applied: %1").arg(QString::fromStdString(e.what())));
-            }
+            previewCurve(movedKeys(m_edit->atPress, m_selectedKeys, keyTimeDelta(dt), dv));
             update();
             break;
         }
@@ -663,8 +826,7 @@ void ChartView::mouseReleaseEvent(QMouseEvent* event) {
     m_drag = Drag::None;
     if (drag == Drag::MoveKeys && m_edit && m_edit->before) {
         // Back to the state before the drag, then the whole drag as one undo command.
-        m_document->applyEdits(*m_edit->before);
-        m_edit->before.reset();
+        takeBackPreview();
         const core::Curve moved = m_edit->curve;
         m_edit->curve = m_edit->atPress;
         applyCurve(moved, tr("Move keys"), 0, m_edit->dirty);
@@ -674,7 +836,8 @@ void ChartView::mouseReleaseEvent(QMouseEvent* event) {
         const auto& keys = m_edit->curve.keys();
         const std::size_t before = m_selectedKeys.size();
         for (std::size_t i = 0; lane >= 0 && i < keys.size(); ++i)
-            if (box.contains(toPixel(lane, keys[i].time, keys[i].value))) m_selectedKeys.insert(i);
+            for (double t : keyDisplayTimes(keys[i].time))
+                if (box.contains(toPixel(lane, t, keys[i].value))) m_selectedKeys.insert(i);
         if (m_selectedKeys.size() != before) emit editingChanged();
         update();
     }
@@ -720,8 +883,7 @@ void ChartView::keyPressEvent(QKeyEvent* event) {
             return;
         case Qt::Key_Escape:
             if (m_drag == Drag::MoveKeys && m_edit) {
-                if (m_edit->before) m_document->applyEdits(*m_edit->before);
-                m_edit->before.reset();
+                takeBackPreview();
                 m_edit->curve = m_edit->atPress;
                 m_drag = Drag::None;
                 setMessage(tr("Drag cancelled."));
@@ -738,7 +900,7 @@ void ChartView::keyPressEvent(QKeyEvent* event) {
         case Qt::Key_Left:
         case Qt::Key_Right: {
             const double sign = event->key() == Qt::Key_Left ? -1.0 : 1.0;
-            if (keys) moveSelectedKeys(sign * frameTime(), 0.0, tr("Nudge keys"), 0);
+            if (keys) moveSelectedKeys(sign * (m_edit->setMode ? 1.0 : frameTime()), 0.0, tr("Nudge keys"), 0);
             else setTimeView(m_viewStart + sign * 0.1 * span, m_viewEnd + sign * 0.1 * span);
             return;
         }
@@ -1129,6 +1291,7 @@ void ChartView::paintEditedCurve(QPainter& p) const {
     if (lane < 0) return;
     const QRectF r = plotRect(lane);
     const core::Curve& curve = m_edit->curve;
+    const bool setMode = m_edit->setMode;
     p.save();
     p.setClipRect(r.adjusted(-8, -8, 8, 8));
     const auto [lo, hi] = angleRange(lane);
@@ -1136,96 +1299,136 @@ void ChartView::paintEditedCurve(QPainter& p) const {
         return QPointF(r.left() + (t - m_viewStart) / (m_viewEnd - m_viewStart) * r.width(),
                        r.bottom() - (v - lo) / (hi - lo) * r.height());
     };
-    // The ghost: the curve as it was when editing began (each pixel column's samples when they are more
-    // than the columns), and how far the edited one is from it.
+    // Key time (s of the clip, or % of the cycle) in cycle k to seconds; a curve set's keys show in every
+    // cycle in view.
+    const double cs = m_edit->cycleSeconds;
+    const auto seconds = [&](double keyTime, int k) {
+        return setMode ? (k * core::kCyclePercent + keyTime + m_edit->phasePercent) / core::kCyclePercent * cs : keyTime;
+    };
+    std::vector<int> cycles{0};
+    if (setMode) {
+        cycles.clear();
+        for (int k = static_cast<int>(std::floor(m_viewStart / cs)) - 1; k <= static_cast<int>(std::ceil(m_viewEnd / cs)); ++k)
+            cycles.push_back(k);
+    }
+    // A curve's Bézier segments, each drawn exactly: a Bézier maps to a Bézier under the view's affine map.
+    const auto pathOf = [&](const core::Curve& c) {
+        QPainterPath path;
+        for (int k : cycles) {
+            for (std::size_t i = 0; i < c.segmentCount(); ++i) {
+                const core::BezierSegment sg = c.segment(i);
+                QPointF q[4];
+                for (int j = 0; j < 4; ++j) q[j] = px(seconds(sg.x[static_cast<std::size_t>(j)], k), sg.y[static_cast<std::size_t>(j)]);
+                if (i == 0) path.moveTo(q[0]);
+                if (sg.interpolation == core::Interpolation::Cubic) path.cubicTo(q[1], q[2], q[3]);
+                else if (sg.interpolation == core::Interpolation::Linear) path.lineTo(q[3]);
+                else path.lineTo(QPointF(q[3].x(), q[0].y())), path.lineTo(q[3]);
+            }
+        }
+        return path;
+    };
+
+    // The ghost: the curve as it was when editing began, and the RMS of the change.
     const double dt = frameTime();
     const double dpr = devicePixelRatioF();
     const int columns = std::max(1, static_cast<int>(std::lround(r.width() * dpr)));
-    QPolygonF ghost;
-    const double t0 = m_edit->first * dt;
-    if ((m_viewEnd - m_viewStart) / dt > columns) {
-        const auto cols = core::columnRanges(m_edit->ghost.data(), 1, m_edit->ghost.size(), t0, dt, m_viewStart,
-                                             m_viewEnd + 0.5 * dt, columns);
-        for (int c = 0; c < columns; ++c) {
-            const core::ColumnRange& cr = cols[static_cast<std::size_t>(c)];
-            if (cr.count == 0) continue;
-            const double x = r.left() + (c + 0.5) / dpr;
-            const double y0 = px(0.0, cr.first).y(), y1 = px(0.0, cr.last).y();
-            const double yMin = px(0.0, cr.min).y(), yMax = px(0.0, cr.max).y();
-            const bool rising = cr.last >= cr.first;
-            ghost << QPointF(x, y0) << QPointF(x, rising ? yMin : yMax) << QPointF(x, rising ? yMax : yMin) << QPointF(x, y1);
-        }
-    } else {
-        for (std::size_t i = 0; i < m_edit->ghost.size(); ++i)
-            if (!std::isnan(m_edit->ghost[i])) ghost << px(t0 + static_cast<double>(i) * dt, m_edit->ghost[i]);
-    }
-    double sumSquares = 0.0;
-    std::size_t count = 0;
-    for (std::size_t i = 0; i < m_edit->fitted.size(); ++i) {
-        if (std::isnan(m_edit->ghost[i])) continue;
-        const double d = curve.evaluate(t0 + static_cast<double>(i) * dt) - m_edit->fitted[i];
-        sumSquares += d * d;
-        ++count;
-    }
     QColor ghostColour = palette().color(QPalette::Text);
     ghostColour.setAlpha(140);
     QPen ghostPen(ghostColour, 0.0, Qt::DotLine);
     ghostPen.setCosmetic(true);  // Qt's fast stroker: a dotted wide pen along 10 000 points cost 0.7 s
     p.setPen(ghostPen);
     p.setBrush(Qt::NoBrush);
-    p.drawPolyline(ghost);
+    double sumSquares = 0.0;
+    std::size_t count = 0;
+    if (setMode) {
+        p.drawPath(pathOf(m_edit->startCurve));
+        for (int i = 0; i < 1000; ++i) {
+            const double x = i * core::kCyclePercent / 1000.0;
+            const double d = curve.evaluate(x) - m_edit->startCurve.evaluate(x);
+            sumSquares += d * d;
+            ++count;
+        }
+    } else {
+        QPolygonF ghost;
+        const double t0 = m_edit->first * dt;
+        if ((m_viewEnd - m_viewStart) / dt > columns) {
+            const auto cols = core::columnRanges(m_edit->ghost.data(), 1, m_edit->ghost.size(), t0, dt, m_viewStart,
+                                                 m_viewEnd + 0.5 * dt, columns);
+            for (int c = 0; c < columns; ++c) {
+                const core::ColumnRange& cr = cols[static_cast<std::size_t>(c)];
+                if (cr.count == 0) continue;
+                const double x = r.left() + (c + 0.5) / dpr;
+                const bool rising = cr.last >= cr.first;
+                ghost << QPointF(x, px(0.0, cr.first).y()) << QPointF(x, px(0.0, rising ? cr.min : cr.max).y())
+                      << QPointF(x, px(0.0, rising ? cr.max : cr.min).y()) << QPointF(x, px(0.0, cr.last).y());
+            }
+        } else {
+            for (std::size_t i = 0; i < m_edit->ghost.size(); ++i)
+                if (!std::isnan(m_edit->ghost[i])) ghost << px(t0 + static_cast<double>(i) * dt, m_edit->ghost[i]);
+        }
+        p.drawPolyline(ghost);
+        for (std::size_t i = 0; i < m_edit->fitted.size(); ++i) {
+            if (std::isnan(m_edit->ghost[i])) continue;
+            const double d = curve.evaluate(t0 + static_cast<double>(i) * dt) - m_edit->fitted[i];
+            sumSquares += d * d;
+            ++count;
+        }
+    }
     const double rms = count ? std::sqrt(sumSquares / static_cast<double>(count)) : 0.0;
     const QFontMetricsF fm(p.font());
-    const QString rmsText = (m_edit->ghostIsCaptured ? tr("dotted: as captured; RMS change %1")
-                                                     : tr("dotted: before this editing; RMS change %1"))
-                                .arg(degreesText(rms));
+    const QString rmsText = setMode ? tr("dotted: the set's curve when editing began; RMS change %1").arg(degreesText(rms))
+                            : m_edit->ghostIsCaptured ? tr("dotted: as captured; RMS change %1").arg(degreesText(rms))
+                                                      : tr("dotted: before this editing; RMS change %1").arg(degreesText(rms));
+    const QRectF rmsBox(r.right() - fm.horizontalAdvance(rmsText) - 8.0, r.top() + 1.0, fm.horizontalAdvance(rmsText) + 7.0,
+                        fm.height());
+    QColor ground = palette().color(QPalette::Base);
+    ground.setAlpha(210);
+    p.fillRect(rmsBox, ground);
     p.setPen(palette().color(QPalette::Text));
-    p.drawText(QPointF(r.right() - fm.horizontalAdvance(rmsText) - 4.0, r.top() + fm.ascent() + 2.0), rmsText);
-    // Each segment drawn exactly: a Bézier maps to a Bézier under the view's affine transform.
-    QPainterPath path;
-    for (std::size_t i = 0; i < curve.segmentCount(); ++i) {
-        const core::BezierSegment s = curve.segment(i);
-        QPointF c[4];
-        for (int k = 0; k < 4; ++k) c[k] = px(s.x[static_cast<std::size_t>(k)], s.y[static_cast<std::size_t>(k)]);
-        if (i == 0) path.moveTo(c[0]);
-        if (s.interpolation == core::Interpolation::Cubic) path.cubicTo(c[1], c[2], c[3]);
-        else if (s.interpolation == core::Interpolation::Linear) path.lineTo(c[3]);
-        else path.lineTo(QPointF(c[3].x(), c[0].y())), path.lineTo(c[3]);
-    }
-    const QColor colour = sideColour(m_edit->dof.side);
-    // The keys' curve, thin over the angles it makes (they differ by the fit's residual, at most its
+    p.drawText(QPointF(rmsBox.left() + 4.0, r.top() + fm.ascent() + 1.0), rmsText);
+
+    // The keys' curve, thin over the angles it makes (a capture's differ by the fit's residual, at most its
     // tolerance). A cosmetic pen: Qt's fast stroker flattens the cubics itself; a 1.2 px pen sent the
     // path of 600 keys through the general stroker and took 200 ms a repaint.
+    const QColor colour = sideColour(m_edit->dof.side);
     QPen keysPen(colour.darker(160), 0.0, Qt::SolidLine);
     keysPen.setCosmetic(true);
     p.setPen(keysPen);
     p.setBrush(Qt::NoBrush);
-    p.drawPath(path);
+    p.drawPath(pathOf(curve));
     // Keys (diamonds; selected filled) and the handles of the selected ones.
     const auto& keys = curve.keys();
+    const std::size_t n = keys.size();
     const double size = 5.0 * scale();
-    for (std::size_t i = 0; i < keys.size(); ++i) {
-        const QPointF k = px(keys[i].time, keys[i].value);
+    const double span = setMode ? core::kCyclePercent : 0.0;  // a periodic curve's neighbours wrap
+    for (std::size_t i = 0; i < n; ++i) {
         const bool sel = m_selectedKeys.count(i) > 0;
-        if (sel) {
-            const auto [inSlope, outSlope] = curve.keySlopes(i);
-            const double len = 0.25 * (i + 1 < keys.size() ? keys[i + 1].time - keys[i].time : keys[i].time - keys[i - 1].time);
-            const double lenIn = i > 0 ? (keys[i].time - keys[i - 1].time) / 3.0 : len;
-            const double lenOut = i + 1 < keys.size() ? (keys[i + 1].time - keys[i].time) / 3.0 : len;
-            const QPointF hin = px(keys[i].time - lenIn, keys[i].value - inSlope * lenIn);
-            const QPointF hout = px(keys[i].time + lenOut, keys[i].value + outSlope * lenOut);
-            p.setPen(QPen(palette().color(QPalette::Text), 1.0));
-            p.drawLine(hin, k);
-            p.drawLine(k, hout);
-            p.setBrush(palette().base());
-            p.drawEllipse(hin, 3.0 * scale(), 3.0 * scale());
-            p.drawEllipse(hout, 3.0 * scale(), 3.0 * scale());
+        const double prevGap = i > 0 ? keys[i].time - keys[i - 1].time
+                                     : (setMode && n > 1 ? keys[0].time + span - keys[n - 1].time : 0.0);
+        const double nextGap = i + 1 < n ? keys[i + 1].time - keys[i].time
+                                         : (setMode && n > 1 ? keys[0].time + span - keys[i].time : 0.0);
+        for (int k : cycles) {
+            const double t = seconds(keys[i].time, k);
+            if (t < m_viewStart - 1.0 || t > m_viewEnd + 1.0) continue;
+            const QPointF at = px(t, keys[i].value);
+            if (sel) {
+                const auto [inSlope, outSlope] = curve.keySlopes(i);
+                const double lenIn = (prevGap > 0 ? prevGap : nextGap) / 3.0, lenOut = (nextGap > 0 ? nextGap : prevGap) / 3.0;
+                const QPointF hin = px(seconds(keys[i].time - lenIn, k), keys[i].value - inSlope * lenIn);
+                const QPointF hout = px(seconds(keys[i].time + lenOut, k), keys[i].value + outSlope * lenOut);
+                p.setPen(QPen(palette().color(QPalette::Text), 1.0));
+                p.drawLine(hin, at);
+                p.drawLine(at, hout);
+                p.setBrush(palette().base());
+                p.drawEllipse(hin, 3.0 * scale(), 3.0 * scale());
+                p.drawEllipse(hout, 3.0 * scale(), 3.0 * scale());
+            }
+            QPolygonF diamond({QPointF(at.x(), at.y() - size), QPointF(at.x() + size, at.y()), QPointF(at.x(), at.y() + size),
+                               QPointF(at.x() - size, at.y())});
+            p.setPen(QPen(colour.darker(150), 1.2));
+            p.setBrush(sel ? palette().color(QPalette::Highlight) : palette().color(QPalette::Base));
+            p.drawPolygon(diamond);
         }
-        QPolygonF diamond({QPointF(k.x(), k.y() - size), QPointF(k.x() + size, k.y()), QPointF(k.x(), k.y() + size),
-                           QPointF(k.x() - size, k.y())});
-        p.setPen(QPen(colour.darker(150), 1.2));
-        p.setBrush(sel ? palette().color(QPalette::Highlight) : palette().color(QPalette::Base));
-        p.drawPolygon(diamond);
     }
     p.restore();
 }

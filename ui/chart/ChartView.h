@@ -29,6 +29,7 @@
 #include "core/ClinicalAngles.h"
 #include "core/ColumnRanges.h"
 #include "core/Curve.h"
+#include "core/CurveSet.h"
 
 namespace kinema::ui {
 
@@ -135,6 +136,20 @@ private:
     /// The DOF's angles at frames [a, b] for the edited curve `curve`: the angles when editing began plus
     /// what the keys changed (curve minus the fitted curve).
     std::vector<double> valuesFor(const core::Curve& curve, int a, int b) const;
+    /// Editing a gait's curve set: the set's curve of `dof` (or keys fitted to its first cycle).
+    bool startEditingSet(const core::CurveSet& set, const core::DofId& dof);
+    /// Where a key time of the edited curve shows: itself (a capture, seconds), or the seconds in every cycle
+    /// in view (a curve set, % of the cycle).
+    std::vector<double> keyDisplayTimes(double keyTime) const;
+    /// A drag of `dtSeconds` in the edited curve's time units.
+    double keyTimeDelta(double dtSeconds) const;
+    /// The gait's curve set with the edited entry's curve replaced by `curve` (marked edited).
+    std::shared_ptr<const core::CurveSet> setWithCurve(const core::Curve& curve) const;
+    /// After an undo or redo: the set's curve again (the set follows the undo stack).
+    void reloadFromSet();
+    /// Shows `moved` live in the edit layer (and the set) until the drag ends; takeBackPreview() undoes it.
+    void previewCurve(const core::Curve& moved);
+    void takeBackPreview();
     void moveSelectedKeys(double dtSeconds, double dDegrees, const QString& text, int gestureId);
     void setMessage(const QString& message);
     QString episodesText(const core::DofId& dof) const;

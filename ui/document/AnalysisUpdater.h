@@ -36,6 +36,8 @@ public:
     /// True from the start of a job until its result is installed (the table shows "Analysing" while
     /// the document has no analysis yet). QFutureWatcher::isRunning() turns false before that.
     bool isBusy() const { return m_jobRunning || m_startQueued; }
+    /// True while a job's work runs on its thread (its result may still wait for the event loop after).
+    bool isJobWorking() const { return m_watcher.isRunning(); }
     /// Blocks until no job runs and none is pending (tests).
     void waitForIdle();
 

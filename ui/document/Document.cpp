@@ -2,6 +2,7 @@
 
 #include "core/ClinicalEdit.h"
 #include "core/Error.h"
+#include "io/DemoGaits.h"
 #include "ui/document/MotionAnalysis.h"
 
 namespace kinema::ui {
@@ -21,6 +22,41 @@ void Document::setContent(std::unique_ptr<DocumentContent> content) {
     m_content = std::move(content);
     emit contentReset();
     emit modifiedChanged(false);
+}
+
+void Document::setGaitSet(std::shared_ptr<const core::CurveSet> set) {
+    if (!m_content) return;
+    m_content->gaitSet = std::move(set);
+    emit gaitSetChanged();
+}
+
+double Document::gaitCycleSeconds() const {
+    const auto set = gaitSet();
+    return set ? io::cycleSecondsOf(*set).value_or(io::kDefaultCycleSeconds) : io::kDefaultCycleSeconds;
+}
+
+core::EditRegion Document::gaitSetEdit(const core::CurveSet& set) const {
+    if (!m_content || !m_content->gaitSet) throw Error("this motion is not made from a curve set");
+    const io::BvhDocument baked = io::bakeGaitOnDefaultSkeleton(set, m_content->gaitCycles, m_content->gaitFrameRate);
+    const core::Motion& made = m_content->bvh.motion;
+    if (baked.motion.frameCount() != made.frameCount() || baked.motion.channelCount() != made.channelCount())
+        throw Error("the edited curve set does not bake to the same frames and channels");
+    const std::size_t frames = made.frameCount(), channels = made.channelCount();
+    std::vector<core::ChannelSpan> spans;
+    for (std::size_t c = 0; c < channels; ++c) {
+        bool differs = false;
+        for (std::size_t f = 0; f < frames && !differs; ++f) differs = baked.motion.frame(f)[c] != made.frame(f)[c];
+        if (!differs) continue;
+        core::ChannelSpan span{static_cast<int>(c), 0, std::vector<double>(frames)};
+        for (std::size_t f = 0; f < frames; ++f) span.values[f] = baked.motion.frame(f)[c];
+        spans.push_back(std::move(span));
+    }
+    core::EditRegion region;
+    for (std::size_t c = 0; c < channels; ++c) region.columns.push_back(static_cast<int>(c));
+    region.first = 0;
+    region.last = frames - 1;
+    region.spans = std::move(spans);
+    return region;
 }
 
 int Document::frameCount() const {

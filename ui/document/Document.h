@@ -13,6 +13,7 @@
 #include <QUndoStack>
 
 #include "core/ClinicalAngles.h"
+#include "core/CurveSet.h"
 #include "core/EditLayer.h"
 #include "core/ForwardKinematics.h"
 #include "io/Bvh.h"
@@ -35,6 +36,12 @@ struct DocumentContent {
     std::shared_ptr<const MotionAnalysis> analysis;
     QString analysisError;          ///< why there is no analysis ("No clinical angles: ..."); empty otherwise
     AnalysisChoices choices;        ///< the user's analysis choices for this motion (none when loaded)
+    /// A gait made from a curve set (a demo, a .cset file): the set as read; the motion is it baked onto
+    /// Kinema's skeleton for `gaitCycles` cycles at `gaitFrameRate`. Null for a captured motion.
+    std::shared_ptr<const core::CurveSet> gaitSet;
+    int gaitCycles = 0;
+    double gaitFrameRate = 0.0;
+    QString gaitSetPath;            ///< the .cset file the set was read from (empty for a demo)
     QString path;                   ///< the file read; empty for the built-in demo
     QString displayName;            ///< file name or "Demo: Normal walking"
     bool isDemo = false;
@@ -110,6 +117,20 @@ public:
     /// solved.
     core::EditRegion dofCurveEdit(core::DofId dof, int first, const std::vector<double>& valuesDeg) const;
 
+    /// The curve set the motion is baked from, as edited (null for a captured motion). Undo restores it
+    /// with the motion (SetGaitSetCommand).
+    std::shared_ptr<const core::CurveSet> gaitSet() const { return m_content ? m_content->gaitSet : nullptr; }
+    /// Installs `set` as the gait's curve set and emits gaitSetChanged() (the motion is the command's).
+    void setGaitSet(std::shared_ptr<const core::CurveSet> set);
+    /// Seconds per gait cycle of the gait made from the curve set (its own, or io's default).
+    double gaitCycleSeconds() const;
+    /// The .cset file the gait's set was read from (empty for a demo or a captured motion).
+    QString gaitSetPath() const { return m_content ? m_content->gaitSetPath : QString(); }
+    /// The region that makes the effective motion `set` baked as the gait was (same cycles and frame
+    /// rate): every channel over every frame, spans where it differs from the motion as made. Throws
+    /// kinema::Error without a gait set or when the set cannot be baked.
+    core::EditRegion gaitSetEdit(const core::CurveSet& set) const;
+
     QUndoStack* undoStack() { return &m_undo; }
     /// True when there are edits not yet saved.
     bool isModified() const { return !m_undo.isClean(); }
@@ -125,6 +146,8 @@ signals:
     void framesChanged(int first, int last);
     void analysisChanged();
     void analysisChoicesChanged();
+    /// The gait's curve set changed (an edit of its curves, its undo).
+    void gaitSetChanged();
     /// Emitted (directly) before an edit writes into the effective motion and its poses: a background
     /// job reading them must be done before this returns.
     void aboutToEdit();

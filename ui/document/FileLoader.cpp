@@ -5,12 +5,16 @@
 
 #include "core/Error.h"
 #include "core/HugePages.h"
+#include "io/CurveSetFile.h"
 #include "io/DemoGaits.h"
 
 namespace kinema::ui {
 namespace {
 
 constexpr double kReadShare = 0.7;  // fraction of the progress bar for reading, the rest for poses
+// A gait made from a curve set (a demo, a .cset file) is baked for this many cycles at this frame rate.
+constexpr int kGaitCycles = 4;
+constexpr double kGaitFrameRate = 60.0;
 
 std::unique_ptr<DocumentContent> finishContent(io::BvhDocument bvh, const std::atomic<bool>& cancelFlag,
                                                const std::function<void(double)>& progress) {
@@ -46,13 +50,32 @@ LoadOutcome FileLoader::loadNow(const QString& source, const std::atomic<bool>& 
     try {
         if (source.startsWith(QStringLiteral("demo:"))) {
             const std::string name = source.mid(5).toStdString();
-            io::BvhDocument bvh = io::bakeDemoGait(name, 4, 60.0);
+            auto set = std::make_shared<const core::CurveSet>(io::loadDemoCurveSet(name));
+            io::BvhDocument bvh = io::bakeGaitOnDefaultSkeleton(*set, kGaitCycles, kGaitFrameRate);
             outcome.content = finishContent(std::move(bvh), cancelFlag, progress);
             outcome.content->isDemo = true;
+            outcome.content->gaitSet = std::move(set);
+            outcome.content->gaitCycles = kGaitCycles;
+            outcome.content->gaitFrameRate = kGaitFrameRate;
             QString title = QString::fromStdString(name);
             for (const auto& info : io::demoGaits())
                 if (info.name == name) title = QString::fromStdString(info.title);
             outcome.content->displayName = QStringLiteral("Demo: %1").arg(title);
+        } else if (source.endsWith(QStringLiteral(".cset"), Qt::CaseInsensitive)) {
+            // A gait curve set: baked like a demo, its curves editable in the chart.
+            std::vector<std::string> warnings;
+            auto set = std::make_shared<const core::CurveSet>(io::readCurveSet(source.toStdString(), &warnings));
+            if (set->timeBase() != core::TimeBase::GaitCyclePercent)
+                throw Error(source.toStdString() + ": the program opens gait-cycle curve sets; bake a clip set "
+                                                   "with `kinema bake`");
+            io::BvhDocument bvh = io::bakeGaitOnDefaultSkeleton(*set, kGaitCycles, kGaitFrameRate);
+            bvh.warnings.insert(bvh.warnings.end(), warnings.begin(), warnings.end());
+            outcome.content = finishContent(std::move(bvh), cancelFlag, progress);
+            outcome.content->gaitSet = std::move(set);
+            outcome.content->gaitCycles = kGaitCycles;
+            outcome.content->gaitFrameRate = kGaitFrameRate;
+            outcome.content->gaitSetPath = source;
+            outcome.content->displayName = QFileInfo(source).fileName();
         } else {
             io::BvhReadOptions options;
             options.progress = [&](double f) {

@@ -11,6 +11,7 @@ enum UndoCommandId : int {
     kUndoNoMerge = -1,          ///< Qt's default id: never merges
     kUndoSetChannelValues = 1,  ///< SetChannelValuesCommand: the joint editor's value at one frame
     kUndoSetDofCurve = 2,       ///< SetDofCurveCommand: a curve of one DOF over a span of frames (the chart)
+    kUndoSetGaitSet = 3,        ///< SetGaitSetCommand: the gait's curve set edited (the chart on a demo)
 };
 
 }  // namespace kinema::ui
