@@ -75,6 +75,7 @@ LoadOutcome FileLoader::loadNow(const QString& source, const std::atomic<bool>& 
             outcome.content->gaitCycles = kGaitCycles;
             outcome.content->gaitFrameRate = kGaitFrameRate;
             outcome.content->gaitSetPath = source;
+            outcome.content->path = source;
             outcome.content->displayName = QFileInfo(source).fileName();
         } else {
             io::BvhReadOptions options;
