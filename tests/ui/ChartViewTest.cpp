@@ -388,3 +388,38 @@ TEST(ChartViewTest, AnEditedDemoSavedAsCurveSetAndAsBvhOpensAgainWithTheSameAngl
 }
 
 }  // namespace
+
+namespace {
+
+TEST(ChartViewTest, HandleTypesAndTypedKeyValuesAreOneUndoStepEach) {
+    ChartFixture f;
+    ASSERT_TRUE(f.analysisCurrent());
+    f.editLeftKnee();
+    const core::Motion captured = f.doc.motion();
+    // The key with the steepest slope (a turning point's key is flat already: making it Flat changes
+    // nothing, and no undo step is made for it).
+    const core::Curve& curve = *f.chart.editedCurve();
+    std::size_t index = 1;
+    for (std::size_t i = 1; i + 1 < curve.size(); ++i)
+        if (std::abs(curve.keySlopes(i).second) > std::abs(curve.keySlopes(index).second)) index = i;
+    ASSERT_GT(std::abs(curve.keySlopes(index).second), 1.0);
+    const int lane = f.laneOf(core::ClinicalJoint::Knee, 0);
+    const QPointF at = f.chart.toPixel(lane, curve.keys()[index].time, curve.keys()[index].value);
+    press(f.chart, at);
+    release(f.chart, at);
+    ASSERT_EQ(f.chart.selectedKeys(), std::set<std::size_t>{index});
+    const core::Key key = f.chart.editedCurve()->keys()[index];
+    f.chart.setSelectedHandleType(core::HandleType::Flat);
+    EXPECT_EQ(f.chart.editedCurve()->keys()[index].handleType, core::HandleType::Flat);
+    EXPECT_EQ(f.chart.editedCurve()->keySlopes(index), (std::pair<double, double>{0.0, 0.0}));
+    EXPECT_EQ(f.doc.undoStack()->count(), 1);
+    ASSERT_TRUE(f.chart.setSelectedKey(key.time, key.value + 7.5));
+    EXPECT_NEAR(f.chart.editedCurve()->keys()[index].value, key.value + 7.5, 1e-12);
+    EXPECT_EQ(f.doc.undoStack()->count(), 2);
+    EXPECT_NE(f.doc.motion(), captured);
+    f.doc.undoStack()->undo();
+    f.doc.undoStack()->undo();
+    EXPECT_EQ(f.doc.motion(), captured);
+}
+
+}  // namespace

@@ -4,6 +4,7 @@
 
 #include <QClipboard>
 #include <QGuiApplication>
+#include <QInputDialog>
 #include <QMenu>
 #include <QUndoStack>
 
@@ -80,6 +81,35 @@ void populateChartMenu(QMenu& menu, ChartView& chart, Document& document, ViewSt
         [&chart] { chart.deleteSelectedKeys(); }, [&chart] { return chart.isEditing() && !chart.selectedKeys().empty(); });
     add(QObject::tr("&Copy chart as image"), QKeySequence(), QObject::tr("Put the chart as it is shown on the clipboard"),
         [&chart] { QGuiApplication::clipboard()->setImage(chart.grab().toImage()); }, open);
+    const auto oneKey = [&chart] { return chart.isEditing() && chart.selectedKeys().size() == 1; };
+    add(QObject::tr("&Key time and value…"), Qt::Key_N, QObject::tr("Type the selected key's time and angle"),
+        [&chart, &menu] {
+            const core::Curve* curve = chart.editedCurve();
+            if (!curve || chart.selectedKeys().size() != 1) return;
+            const core::Key key = curve->keys()[*chart.selectedKeys().begin()];
+            const bool cycle = chart.editsGaitCycle();
+            bool ok = false;
+            const double t = QInputDialog::getDouble(menu.parentWidget(), QObject::tr("Key time"),
+                                                     cycle ? QObject::tr("Time (% of the gait cycle):") : QObject::tr("Time (s):"),
+                                                     key.time, cycle ? 0.0 : -1e9, cycle ? 99.999 : 1e9, 3, &ok);
+            if (!ok) return;
+            const double v = QInputDialog::getDouble(menu.parentWidget(), QObject::tr("Key value"), QObject::tr("Angle (°):"),
+                                                     key.value, -360.0, 360.0, 2, &ok);
+            if (ok) chart.setSelectedKey(t, v);
+        },
+        oneKey);
+    QMenu* types = menu.addMenu(QObject::tr("Key &handle type"));
+    for (auto [type, text] : {std::pair{core::HandleType::AutoClamped, QObject::tr("Auto-clamped (no overshoot)")},
+                              std::pair{core::HandleType::Auto, QObject::tr("Auto")},
+                              std::pair{core::HandleType::Aligned, QObject::tr("Aligned")},
+                              std::pair{core::HandleType::Free, QObject::tr("Free (broken tangent)")},
+                              std::pair{core::HandleType::Vector, QObject::tr("Vector (towards the neighbours)")},
+                              std::pair{core::HandleType::Flat, QObject::tr("Flat")}}) {
+        auto* a = new QAction(text, types);
+        types->addAction(a);
+        new ChartReaction(a, chart, document, viewState, [&chart, type = type] { chart.setSelectedHandleType(type); },
+                          [&chart] { return chart.isEditing() && !chart.selectedKeys().empty(); });
+    }
     menu.addSeparator();
     add(QObject::tr("&Large text and lines"), QKeySequence(), QObject::tr("For a classroom projector"),
         [&chart] { chart.setLarge(!chart.isLarge()); }, [] { return true; }, [&chart] { return chart.isLarge(); });

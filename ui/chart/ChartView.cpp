@@ -692,6 +692,23 @@ void ChartView::deleteSelectedKeys() {
     applyCurve(curve, tr("Delete keys"), 0);
 }
 
+bool ChartView::editsGaitCycle() const { return m_edit && m_edit->setMode; }
+
+void ChartView::setSelectedHandleType(core::HandleType type) {
+    if (!m_edit || m_selectedKeys.empty()) return;
+    core::Curve curve = m_edit->curve;
+    for (std::size_t i : m_selectedKeys)
+        if (i < curve.size()) curve = core::setHandleType(curve, i, type);
+    applyCurve(curve, tr("Handle type %1").arg(QString::fromLatin1(core::toString(type))), 0);
+}
+
+bool ChartView::setSelectedKey(double time, double valueDeg) {
+    if (!m_edit || m_selectedKeys.size() != 1 || !std::isfinite(time) || !std::isfinite(valueDeg)) return false;
+    const std::size_t i = *m_selectedKeys.begin();
+    applyCurve(core::moveKey(m_edit->curve, i, time, valueDeg), tr("Key value"), 0);
+    return true;
+}
+
 QString ChartView::episodesText(const core::DofId& dof) const {
     const auto analysis = m_document->analysis();
     if (!analysis) return {};

@@ -83,6 +83,14 @@ public:
     const std::set<std::size_t>& selectedKeys() const { return m_selectedKeys; }
     /// Deletes the selected keys (one undo step); a curve keeps at least two keys.
     void deleteSelectedKeys();
+    /// Gives the selected keys `type` (V in Blender: auto-clamped, auto, aligned, free, vector, flat), one
+    /// undo step.
+    void setSelectedHandleType(core::HandleType type);
+    /// Moves the one selected key to `time` (the curve's units: seconds of a capture, % of a gait cycle) and
+    /// `valueDeg`, clamped between its neighbours; one undo step. False when not exactly one key is selected.
+    bool setSelectedKey(double time, double valueDeg);
+    /// True when the edited curve's times are % of the gait cycle (a curve set), false for seconds.
+    bool editsGaitCycle() const;
     /// The last sentence for the user (why editing could not start, what a modifier does).
     QString lastMessage() const { return m_message; }
 
