@@ -22,6 +22,7 @@
 #include "ui/document/Document.h"
 #include "ui/document/MotionAnalysis.h"
 #include "ui/document/NormLibrary.h"
+#include "ui/document/SetDofCurveCommand.h"
 #include "ui/document/ViewState.h"
 
 using namespace kinema;
@@ -420,6 +421,42 @@ TEST(ChartViewTest, HandleTypesAndTypedKeyValuesAreOneUndoStepEach) {
     f.doc.undoStack()->undo();
     f.doc.undoStack()->undo();
     EXPECT_EQ(f.doc.motion(), captured);
+}
+
+}  // namespace
+
+namespace {
+
+// The chart draws its lanes once into a layer and redraws them when what they show changes: another norm
+// set (a new analysis, perhaps where the old one was in memory), an edit, its undo.
+TEST(ChartViewTest, TheDrawnLanesFollowTheNormSetAndTheEdits) {
+    ChartFixture f;
+    ASSERT_TRUE(f.analysisCurrent());
+    auto grab = [&] {
+        QImage image(f.chart.size(), QImage::Format_ARGB32_Premultiplied);
+        f.chart.render(&image);
+        return image;
+    };
+    const QImage aaos = grab();
+    EXPECT_EQ(grab(), aaos);  // nothing changed: the same picture
+    const auto zhao = ui::findNormSet(QStringLiteral("zhao2012"));
+    ASSERT_TRUE(zhao);
+    f.view.setNormSet(zhao);
+    f.updater.setNormSet(zhao);
+    ASSERT_TRUE(f.analysisCurrent());
+    const QImage other = grab();
+    EXPECT_NE(other, aaos);
+    f.editLeftKnee();
+    f.chart.stopEditing();
+    f.view.clearSelection();
+    const QImage beforeEdit = grab();
+    f.doc.undoStack()->push(new ui::SetDofCurveCommand(&f.doc, {core::ClinicalJoint::Knee, core::Side::Left, 0}, 50,
+                                                       std::vector<double>(30, 5.0), QStringLiteral("flat knee")));
+    ASSERT_TRUE(f.analysisCurrent());
+    EXPECT_NE(grab(), beforeEdit);
+    f.doc.undoStack()->undo();
+    ASSERT_TRUE(f.analysisCurrent());
+    EXPECT_EQ(grab(), beforeEdit);
 }
 
 }  // namespace

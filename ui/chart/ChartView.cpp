@@ -63,7 +63,7 @@ QString degreesText(double v) { return QString::number(core::withoutNegativeZero
 
 /// The column ranges of the lanes' curves for one view (see denseColumns).
 struct ChartView::CurveCache {
-    const void* analysis = nullptr;
+    std::uint64_t analysis = ~std::uint64_t{0};  ///< the analysis generation (see m_analysisGeneration)
     double viewStart = 0.0, viewEnd = 0.0;
     int columns = 0;
     std::vector<std::size_t> offsets;
@@ -121,6 +121,7 @@ ChartView::ChartView(Document* document, ViewState* viewState, QWidget* parent)
 ChartView::~ChartView() = default;
 
 void ChartView::onContentReset() {
+    ++m_analysisGeneration;
     stopEditing();
     m_angleZoom.clear();
     m_viewStart = 0.0;
@@ -128,7 +129,12 @@ void ChartView::onContentReset() {
     update();
 }
 
-void ChartView::onEditsOrAnalysis() { update(); }
+void ChartView::onEditsOrAnalysis() {
+    // A new analysis may live where the one it replaced did (AnalysisUpdater reuses its memory): the caches
+    // are keyed on this count, not on the analysis' address.
+    ++m_analysisGeneration;
+    update();
+}
 
 double ChartView::frameTime() const { return m_document->frameTimeSeconds(); }
 
@@ -972,11 +978,31 @@ void ChartView::paintEvent(QPaintEvent*) {
         p.drawText(rect().adjusted(12, 12, -12, -12), Qt::AlignCenter | Qt::TextWordWrap, why);
         return;
     }
-    paintLegend(p);
+    // What changes only with the analysis, the edits, the view, the size or the selection (the legend,
+    // the lanes with their bands, curves and marks, the time axis) is drawn once into a layer; a repaint for
+    // the moving frame (playback: 60 a second) draws the layer, the cursor line and the edited curve.
     const std::vector<Lane> ls = lanes();
-    for (std::size_t i = 0; i < ls.size(); ++i) paintLane(p, static_cast<int>(i), ls[i]);
+    const Selection& sel = m_viewState->selection();
+    LayerKey key{m_analysisGeneration, m_document->editRevision(), m_viewStart, m_viewEnd, size(), devicePixelRatioF(),
+                 m_large, sel.clinical ? static_cast<int>(sel.clinical->joint) * 2 + static_cast<int>(sel.clinical->side) : -1,
+                 sel.dofSlot, m_edit ? m_edit->ghostRange : std::pair<double, double>{}, m_edit ? m_edit->curve.size() : 0};
+    if (!(key == m_layerKey) || m_layer.isNull()) {
+        if (m_layer.isNull() || m_layer.size() != size() * devicePixelRatioF()) {
+            m_layer = QPixmap(size() * devicePixelRatioF());
+            m_layer.setDevicePixelRatio(devicePixelRatioF());
+        }
+        m_layer.fill(palette().color(QPalette::Base));
+        QPainter lp(&m_layer);
+        lp.setFont(f);
+        lp.setRenderHint(QPainter::Antialiasing, true);
+        paintLegend(lp);
+        for (std::size_t i = 0; i < ls.size(); ++i) paintLane(lp, static_cast<int>(i), ls[i]);
+        paintTimeAxis(lp);
+        m_layerKey = key;
+    }
+    p.drawPixmap(0, 0, m_layer);
+    for (std::size_t i = 0; i < ls.size(); ++i) paintCursor(p, static_cast<int>(i), ls[i]);
     paintEditedCurve(p);
-    paintTimeAxis(p);
     if (m_drag == Drag::Box) {
         p.setPen(QPen(palette().color(QPalette::Highlight), 1.0, Qt::DashLine));
         p.setBrush(QColor(palette().color(QPalette::Highlight).red(), palette().color(QPalette::Highlight).green(),
@@ -1031,12 +1057,12 @@ const std::vector<core::ColumnRange>& ChartView::denseColumns(const core::DofId&
         for (core::Side side : {core::Side::Left, core::Side::Right})
             offsets.push_back(static_cast<std::size_t>(core::DofId{l.joint, side, l.slot}.column()));
     CurveCache& c = *m_curveCache;
-    if (c.analysis != analysis.get() || c.viewStart != m_viewStart || c.viewEnd != m_viewEnd || c.columns != columns ||
+    if (c.analysis != m_analysisGeneration || c.viewStart != m_viewStart || c.viewEnd != m_viewEnd || c.columns != columns ||
         c.offsets != offsets) {
         const double dt = frameTime();
         c.ranges = core::columnRanges(angles.frame(0), core::kAngleColumnCount, angles.frameCount(), offsets, 0.0, dt,
                                       m_viewStart, m_viewEnd + 0.5 * dt, columns);
-        c.analysis = analysis.get();
+        c.analysis = m_analysisGeneration;
         c.viewStart = m_viewStart;
         c.viewEnd = m_viewEnd;
         c.columns = columns;
@@ -1279,7 +1305,17 @@ void ChartView::paintLane(QPainter& p, int index, const Lane& lane) const {
     }
     if (inside) drawTitle();
 
+}
+
+void ChartView::paintCursor(QPainter& p, int index, const Lane& lane) const {
     // The current frame: a line and the angle where it crosses each curve.
+    const core::ClinicalAngleSeries& angles = m_document->analysis()->angles();
+    const QRectF r = plotRect(index);
+    const auto [lo, hi] = angleRange(index);
+    const QFontMetricsF fm(p.font());
+    auto yOf = [&, lo = lo, hi = hi](double v) { return r.bottom() - (v - lo) / (hi - lo) * r.height(); };
+    const double dt = frameTime();
+    const std::size_t n = angles.frameCount();
     const int frame = m_viewState->frame();
     const double t = frame * dt;
     if (t >= m_viewStart && t <= m_viewEnd && static_cast<std::size_t>(frame) < n) {

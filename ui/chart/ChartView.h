@@ -17,12 +17,15 @@
 // selected keys, arrow keys nudge them. Every gesture is one undo step (SetDofCurveCommand on the
 // document's undo stack): the body, the table and the joint editor follow while it is made.
 
+#include <cstdint>
 #include <memory>
 #include <optional>
 #include <set>
 #include <vector>
 
+#include <QPixmap>
 #include <QPointF>
+#include <QSize>
 #include <QRectF>
 #include <QWidget>
 
@@ -166,6 +169,8 @@ private:
     bool compactTitles() const;
 
     void paintLane(class QPainter& p, int index, const Lane& lane) const;
+    /// The current frame's line in lane `index` and the angles where it crosses the curves.
+    void paintCursor(class QPainter& p, int index, const Lane& lane) const;
     /// Each pixel column's samples of `dof` in the view (for the lanes' curves, computed together, cached).
     const std::vector<core::ColumnRange>& denseColumns(const core::DofId& dof, int columns) const;
     void paintEditedCurve(class QPainter& p) const;
@@ -181,6 +186,27 @@ private:
     bool m_large = false;
 
     std::unique_ptr<CurveCache> m_curveCache;
+    /// What the drawn layer shows: it is drawn again when any of this changes.
+    struct LayerKey {
+        std::uint64_t analysis = ~std::uint64_t{0};
+        std::uint64_t editRevision = 0;
+        double viewStart = 0.0, viewEnd = 0.0;
+        QSize size;
+        double dpr = 1.0;
+        bool large = false;
+        int selectedSide = -1, selectedSlot = -1;
+        std::pair<double, double> ghostRange{};
+        std::size_t keys = 0;
+        bool operator==(const LayerKey& o) const {
+            return analysis == o.analysis && editRevision == o.editRevision && viewStart == o.viewStart &&
+                   viewEnd == o.viewEnd && size == o.size && dpr == o.dpr && large == o.large &&
+                   selectedSide == o.selectedSide && selectedSlot == o.selectedSlot && ghostRange == o.ghostRange &&
+                   keys == o.keys;
+        }
+    };
+    mutable LayerKey m_layerKey;
+    std::uint64_t m_analysisGeneration = 0;  ///< counts the analyses (and contents) shown
+    mutable QPixmap m_layer;
     std::unique_ptr<EditState> m_edit;
     std::set<std::size_t> m_selectedKeys;
     QString m_message;
