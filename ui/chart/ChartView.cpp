@@ -983,12 +983,14 @@ void ChartView::paintEvent(QPaintEvent*) {
     // the moving frame (playback: 60 a second) draws the layer, the cursor line and the edited curve.
     const std::vector<Lane> ls = lanes();
     const Selection& sel = m_viewState->selection();
-    LayerKey key{m_analysisGeneration, m_document->editRevision(), m_viewStart, m_viewEnd, size(), devicePixelRatioF(),
+    // Not keyed on the edits: every edit brings a new analysis, and a drag's steps would draw it twice.
+    LayerKey key{m_analysisGeneration, 0, m_viewStart, m_viewEnd, size(), devicePixelRatioF(),
                  m_large, sel.clinical ? static_cast<int>(sel.clinical->joint) * 2 + static_cast<int>(sel.clinical->side) : -1,
                  sel.dofSlot, m_edit ? m_edit->ghostRange : std::pair<double, double>{}, m_edit ? m_edit->curve.size() : 0};
     if (!(key == m_layerKey) || m_layer.isNull()) {
         if (m_layer.isNull() || m_layer.size() != size() * devicePixelRatioF()) {
-            m_layer = QPixmap(size() * devicePixelRatioF());
+            // The format of a raster backing store: drawn over it without a conversion.
+            m_layer = QImage(size() * devicePixelRatioF(), QImage::Format_ARGB32_Premultiplied);
             m_layer.setDevicePixelRatio(devicePixelRatioF());
         }
         m_layer.fill(palette().color(QPalette::Base));
@@ -1000,7 +1002,7 @@ void ChartView::paintEvent(QPaintEvent*) {
         paintTimeAxis(lp);
         m_layerKey = key;
     }
-    p.drawPixmap(0, 0, m_layer);
+    p.drawImage(0, 0, m_layer);
     for (std::size_t i = 0; i < ls.size(); ++i) paintCursor(p, static_cast<int>(i), ls[i]);
     paintEditedCurve(p);
     if (m_drag == Drag::Box) {

@@ -23,7 +23,7 @@
 #include <set>
 #include <vector>
 
-#include <QPixmap>
+#include <QImage>
 #include <QPointF>
 #include <QSize>
 #include <QRectF>
@@ -206,7 +206,7 @@ private:
     };
     mutable LayerKey m_layerKey;
     std::uint64_t m_analysisGeneration = 0;  ///< counts the analyses (and contents) shown
-    mutable QPixmap m_layer;
+    mutable QImage m_layer;
     std::unique_ptr<EditState> m_edit;
     std::set<std::size_t> m_selectedKeys;
     QString m_message;
