@@ -984,7 +984,7 @@ void ChartView::paintEvent(QPaintEvent*) {
     const std::vector<Lane> ls = lanes();
     const Selection& sel = m_viewState->selection();
     // Not keyed on the edits: every edit brings a new analysis, and a drag's steps would draw it twice.
-    LayerKey key{m_analysisGeneration, 0, m_viewStart, m_viewEnd, size(), devicePixelRatioF(),
+    LayerKey key{m_analysisGeneration, m_viewStart, m_viewEnd, size(), devicePixelRatioF(),
                  m_large, sel.clinical ? static_cast<int>(sel.clinical->joint) * 2 + static_cast<int>(sel.clinical->side) : -1,
                  sel.dofSlot, m_edit ? m_edit->ghostRange : std::pair<double, double>{}, m_edit ? m_edit->curve.size() : 0};
     if (!(key == m_layerKey) || m_layer.isNull()) {

@@ -189,7 +189,6 @@ private:
     /// What the drawn layer shows: it is drawn again when any of this changes.
     struct LayerKey {
         std::uint64_t analysis = ~std::uint64_t{0};
-        std::uint64_t editRevision = 0;
         double viewStart = 0.0, viewEnd = 0.0;
         QSize size;
         double dpr = 1.0;
@@ -198,7 +197,7 @@ private:
         std::pair<double, double> ghostRange{};
         std::size_t keys = 0;
         bool operator==(const LayerKey& o) const {
-            return analysis == o.analysis && editRevision == o.editRevision && viewStart == o.viewStart &&
+            return analysis == o.analysis && viewStart == o.viewStart &&
                    viewEnd == o.viewEnd && size == o.size && dpr == o.dpr && large == o.large &&
                    selectedSide == o.selectedSide && selectedSlot == o.selectedSlot && ghostRange == o.ghostRange &&
                    keys == o.keys;
