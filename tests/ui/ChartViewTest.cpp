@@ -460,3 +460,42 @@ TEST(ChartViewTest, TheDrawnLanesFollowTheNormSetAndTheEdits) {
 }
 
 }  // namespace
+
+namespace {
+
+// The limping demo has a hip flexion curve per side: copying the left onto the right, half a cycle later,
+// makes both hips move alike (the limp is gone), in one undo step that brings it back.
+TEST(ChartViewTest, CopyLeftToRightMakesTheRightHipTheLeftsHalfACycleLater) {
+    ui::Document doc;
+    ui::ViewState view(&doc);
+    ui::AnalysisUpdater updater(&doc);
+    view.setNormSet(ui::defaultNormSet());
+    updater.setNormSet(ui::defaultNormSet());
+    doc.setContent(test::loadedContent(QStringLiteral("demo:limp-right-hip")));
+    ui::ChartView chart(&doc, &view);
+    ASSERT_TRUE(test::waitUntil([&] { return doc.analysisIsCurrent() && !updater.isBusy(); }));
+    const core::Motion made = doc.motion();
+    view.selectDof({core::ClinicalJoint::Hip, core::Side::Right, 0});
+    ASSERT_TRUE(chart.startEditing()) << chart.lastMessage().toStdString();
+    ASSERT_TRUE(chart.canCopyLeftToRight());
+    ASSERT_TRUE(chart.copyLeftToRight());
+    EXPECT_EQ(doc.undoStack()->count(), 1);
+    ASSERT_TRUE(test::waitUntil([&] { return doc.analysisIsCurrent() && !updater.isBusy(); }));
+    const auto& a = doc.analysis()->angles();
+    const auto half = static_cast<std::size_t>(std::lround(0.5 * doc.gaitCycleSeconds() / doc.frameTimeSeconds()));
+    double worst = 0.0;
+    for (std::size_t f = 0; f + half < a.frameCount(); ++f)
+        worst = std::max(worst, std::abs(a.value(f + half, {core::ClinicalJoint::Hip, core::Side::Right, 0}) -
+                                         a.value(f, {core::ClinicalJoint::Hip, core::Side::Left, 0})));
+    EXPECT_LT(worst, 0.01);
+    doc.undoStack()->undo();
+    EXPECT_EQ(doc.motion(), made);
+    // A curve both sides share cannot be copied.
+    view.selectDof({core::ClinicalJoint::Knee, core::Side::Right, 0});
+    chart.stopEditing();
+    ASSERT_TRUE(chart.startEditing());
+    EXPECT_FALSE(chart.copyLeftToRight());
+    EXPECT_TRUE(chart.lastMessage().contains(QStringLiteral("share")));
+}
+
+}  // namespace

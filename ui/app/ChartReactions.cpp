@@ -98,6 +98,9 @@ void populateChartMenu(QMenu& menu, ChartView& chart, Document& document, ViewSt
             if (ok) chart.setSelectedKey(t, v);
         },
         oneKey);
+    add(QObject::tr("Copy left to &right (half a cycle later)"), QKeySequence(),
+        QObject::tr("The right side's curve becomes the left's, shifted by 50 % of the gait cycle"),
+        [&chart] { chart.copyLeftToRight(); }, [&chart] { return chart.canCopyLeftToRight(); });
     QMenu* types = menu.addMenu(QObject::tr("Key &handle type"));
     for (auto [type, text] : {std::pair{core::HandleType::AutoClamped, QObject::tr("Auto-clamped (no overshoot)")},
                               std::pair{core::HandleType::Auto, QObject::tr("Auto")},

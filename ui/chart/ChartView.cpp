@@ -700,6 +700,42 @@ void ChartView::deleteSelectedKeys() {
 
 bool ChartView::editsGaitCycle() const { return m_edit && m_edit->setMode; }
 
+bool ChartView::canCopyLeftToRight() const {
+    if (!m_edit || !m_edit->setMode || !m_document->gaitSet()) return false;
+    const core::CurveEntry* left = m_document->gaitSet()->find(m_edit->setJoint, "left", m_edit->setDof);
+    return left && left->side == "left";
+}
+
+bool ChartView::copyLeftToRight() {
+    if (!canCopyLeftToRight()) {
+        setMessage(m_edit && m_edit->setSide == "both"
+                       ? tr("Both sides already share this curve (the right half a cycle later).")
+                       : tr("Copy left to right needs a gait curve set with a curve of its own for each side."));
+        return false;
+    }
+    const auto set = m_document->gaitSet();
+    core::CurveEntry right = *set->find(m_edit->setJoint, "left", m_edit->setDof);
+    right.side = "right";
+    right.curve = core::copyLeftToRight(right.curve, 0.5 * core::kCyclePercent);
+    right.edited = true;
+    auto copied = std::make_shared<core::CurveSet>(*set);
+    copied->set(right);
+    m_applying = true;
+    try {
+        m_document->undoStack()->push(new SetGaitSetCommand(m_document, copied, tr("Copy left to right")));
+    } catch (const std::exception& e) {
+        setMessage(tr("The curve could not be copied: %1").arg(QString::fromStdString(e.what())));
+    }
+    m_applying = false;
+    if (m_edit->setSide == "right") {
+        m_selectedKeys.clear();
+        m_edit->curve = right.curve;
+    }
+    emit editingChanged();
+    update();
+    return true;
+}
+
 void ChartView::setSelectedHandleType(core::HandleType type) {
     if (!m_edit || m_selectedKeys.empty()) return;
     core::Curve curve = m_edit->curve;

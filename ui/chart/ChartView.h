@@ -92,6 +92,12 @@ public:
     /// Moves the one selected key to `time` (the curve's units: seconds of a capture, % of a gait cycle) and
     /// `valueDeg`, clamped between its neighbours; one undo step. False when not exactly one key is selected.
     bool setSelectedKey(double time, double valueDeg);
+    /// On a gait's curve set whose DOF has a curve per side: the right side's curve becomes the left's, half a
+    /// cycle later (the usual "copy left to right" of a symmetric gait; on the limping demo it cures the
+    /// limp). One undo step. False, with the reason in lastMessage(), when it does not apply.
+    bool copyLeftToRight();
+    /// Whether copyLeftToRight() applies to the curve being edited.
+    bool canCopyLeftToRight() const;
     /// True when the edited curve's times are % of the gait cycle (a curve set), false for seconds.
     bool editsGaitCycle() const;
     /// The last sentence for the user (why editing could not start, what a modifier does).
