@@ -20,6 +20,8 @@
 
 #include <benchmark/benchmark.h>
 
+#include "QtBenchmarkMain.h"
+
 #include <QCoreApplication>
 
 #include "core/ClinicalAngles.h"
@@ -259,11 +261,4 @@ BENCHMARK(BM_CopyOfTheAnalysis)
     ->Unit(benchmark::kMillisecond);
 
 // The document and its updater need a Qt event loop (queued results); no widgets.
-int main(int argc, char** argv) {
-    QCoreApplication app(argc, argv);
-    benchmark::Initialize(&argc, argv);
-    if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
-    benchmark::RunSpecifiedBenchmarks();
-    benchmark::Shutdown();
-    return 0;
-}
+int main(int argc, char** argv) { return kinema::bench::runWithQt<QCoreApplication>(argc, argv); }

@@ -19,6 +19,8 @@
 
 #include <benchmark/benchmark.h>
 
+#include "QtBenchmarkMain.h"
+
 #include "io/Bvh.h"
 #include "io/DemoGaits.h"
 #include <QApplication>
@@ -186,11 +188,5 @@ BENCHMARK(BM_LongestUiStallWhileOpening)->UseManualTime()->Unit(benchmark::kMill
 // A QApplication for the desktop program's benchmark; the others need none.
 int main(int argc, char** argv) {
     kinema::ui::useSceneSurfaceFormat();
-    QApplication app(argc, argv);
-    QCoreApplication::setOrganizationName(QStringLiteral("KinemaBench"));
-    benchmark::Initialize(&argc, argv);
-    if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
-    benchmark::RunSpecifiedBenchmarks();
-    benchmark::Shutdown();
-    return 0;
+    return kinema::bench::runWithQt(argc, argv);
 }

@@ -24,7 +24,7 @@ add_library(kinema_core STATIC
   JointRoles.h JointRoles.cpp
   Motion.h
   MotionAnalysis.h MotionAnalysis.cpp
-  MotionCalibration.cpp
+  MotionCalibration.cpp CalibrationMath.h
   MotionFit.h MotionFit.cpp
   NormSet.h NormSet.cpp
   Platform.h Platform.cpp

@@ -58,7 +58,8 @@ kinema_ui_room(panels LIBS kinema_ui_document FILES
   TimelineWidget.h TimelineWidget.cpp)
 
 kinema_ui_room(chart LIBS kinema_ui_document FILES
-  ChartView.h ChartView.cpp)
+  ChartView.h ChartView.cpp
+  ChartEditing.cpp ChartPainting.cpp ChartSupport.h)
 
 kinema_ui_room(app LIBS kinema_ui_scene kinema_ui_panels kinema_ui_chart kinema_ui_document FILES
   AnalysisReactions.h AnalysisReactions.cpp
