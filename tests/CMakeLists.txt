@@ -81,5 +81,5 @@ if(KINEMA_BUILD_UI)
     AnalysisUpdaterTest.cpp ChartMenuTest.cpp ChartViewTest.cpp ClinicalPipelineTest.cpp DeviationTableModelTest.cpp DocumentTest.cpp
     EditDuringAnalysisTest.cpp EditRangeTest.cpp FileLoaderTest.cpp GlMainWindowTest.cpp GlSceneCameraTest.cpp
     GlSceneFramingTest.cpp GlSceneImageTest.cpp GlSceneMeshPartTest.cpp GlScreenshotTest.cpp ReactionTest.cpp
-    SanitizerSupport.cpp UiTestSupport.cpp UiTestSupport.h ViewStateTest.cpp)
+    SanitizerSupport.cpp UiTestSupport.cpp UiTestSupport.h ViewStateTest.cpp WindowFitTest.cpp)
 endif()

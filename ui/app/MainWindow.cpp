@@ -1,5 +1,7 @@
 #include "ui/app/MainWindow.h"
 
+#include <algorithm>
+
 #include <QApplication>
 #include <QCloseEvent>
 #include <QDockWidget>
@@ -9,6 +11,7 @@
 #include <QMessageBox>
 #include <QMimeData>
 #include <QProgressBar>
+#include <QScreen>
 #include <QPushButton>
 #include <QSettings>
 #include <QStatusBar>
@@ -118,6 +121,7 @@ MainWindow::MainWindow(QWidget* parent)
     resize(1560, 940);
     restoreGeometry(settings.value(QStringLiteral("window/geometry")).toByteArray());
     restoreState(settings.value(QStringLiteral("window/state")).toByteArray());
+    fitOnScreen();
     updateTitle();
 }
 
@@ -159,6 +163,17 @@ void MainWindow::createMenus() {
     populateAnalysisMenu(*menuBar()->addMenu(tr("&Analysis")), *m_viewState, this);
     populatePlaybackMenu(*menuBar()->addMenu(tr("&Playback")), *m_viewState);
     addReaction<AboutReaction>(menuBar()->addMenu(tr("&Help")), tr("&About Kinema"), this);
+}
+
+void MainWindow::fitOnScreen() {
+    // A size remembered on a larger screen (or the default one, on a laptop) would put the panels and the
+    // status bar beyond the screen's edge: the window is kept within the screen it opens on.
+    const QScreen* s = screen() ? screen() : QGuiApplication::primaryScreen();
+    if (!s) return;
+    const QRect available = s->availableGeometry();
+    if (width() <= available.width() && height() <= available.height()) return;
+    resize(std::min(width(), available.width()), std::min(height(), available.height()));
+    move(available.topLeft());
 }
 
 void MainWindow::pauseForLoad() {

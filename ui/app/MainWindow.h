@@ -72,6 +72,8 @@ private:
     void onLoadFailed(const QString& message);
     void onLoadEnded();
     void pauseForLoad();
+    /// Keeps the window within the available area of its screen (after restoring a remembered size).
+    void fitOnScreen();
     void resumeAfterFailedLoad();
     void showAnalysis();
     void updateTitle();
