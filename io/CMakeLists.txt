@@ -9,6 +9,7 @@ add_library(kinema_io STATIC
   CurveSetFile.h CurveSetFile.cpp
   DemoGaits.h DemoGaits.cpp
   JointMappingFile.h JointMappingFile.cpp
+  JsonText.h JsonText.cpp
   NormSetFile.h NormSetFile.cpp)
 target_include_directories(kinema_io PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(kinema_io PUBLIC kinema_core nlohmann_json::nlohmann_json PRIVATE FastFloat::fast_float kinema_warnings)

@@ -7,6 +7,7 @@
 #include <nlohmann/json.hpp>
 
 #include "io/AtomicFile.h"
+#include "io/JsonText.h"
 
 namespace kinema::io {
 
@@ -338,35 +339,7 @@ Json curveJson(const CurveEntry& e) {
 
 core::CurveSet parseCurveSet(std::string_view text, const std::string& fileName,
                              std::vector<std::string>* warnings) {
-    Json doc;
-    int maxDepth = 0;
-    try {
-        doc = Json::parse(text.begin(), text.end(), [&](int depth, Json::parse_event_t, Json&) {
-            maxDepth = std::max(maxDepth, depth);
-            return true;
-        });
-    } catch (const Json::parse_error& e) {
-        const std::size_t byte = std::min<std::size_t>(e.byte > 0 ? e.byte - 1 : 0, text.size());
-        std::size_t line = 1;
-        std::size_t column = 1;
-        for (std::size_t i = 0; i < byte; ++i) {
-            if (text[i] == '\n') {
-                ++line;
-                column = 1;
-            } else {
-                ++column;
-            }
-        }
-        std::string message = e.what();
-        const std::size_t colon = message.find(": ", message.find("column"));
-        if (colon != std::string::npos) message = message.substr(colon + 2);
-        throw kinema::ParseError(fileName, line, column, "invalid JSON: " + message);
-    } catch (const Json::exception& e) {
-        throw kinema::ParseError(fileName, 1, 1, std::string("invalid JSON: ") + e.what());
-    }
-    if (maxDepth > kMaxDepth) {
-        throw CurveSetFormatError(fileName, "(root)", "nesting deeper than " + std::to_string(kMaxDepth));
-    }
+    const Json doc = parseJsonText(text, fileName, kMaxDepth);
 
     ObjectReader r(fileName, doc, "");
     const std::string format = r.string("format");

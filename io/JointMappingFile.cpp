@@ -4,17 +4,13 @@
 
 #include "core/Error.h"
 #include "io/AtomicFile.h"
+#include "io/JsonText.h"
 
 namespace kinema::io {
 
 void applyJointMappingJson(const std::string& text, const std::string& path, const core::Skeleton& skeleton,
                            core::JointRoleMap& roles) {
-    nlohmann::json j;
-    try {
-        j = nlohmann::json::parse(text);
-    } catch (const nlohmann::json::parse_error& e) {
-        throw ParseError(path, 1, e.byte, std::string("invalid JSON: ") + e.what());
-    }
+    const nlohmann::json j = parseJsonText(text, path);
     const auto it = j.is_object() ? j.find("roles") : j.end();
     if (it == j.end() || !it->is_object())
         throw Error(path + ": roles: missing field (an object role -> joint name)");

@@ -7,6 +7,7 @@
 
 #include "core/Error.h"
 #include "io/AtomicFile.h"
+#include "io/JsonText.h"
 
 namespace kinema::io {
 namespace {
@@ -14,23 +15,7 @@ namespace {
 using nlohmann::json;
 
 [[noreturn]] void fail(const std::string& path, const std::string& field, const std::string& message) {
-    throw Error(path + ": " + field + ": " + message);
-}
-
-json parseJson(const std::string& text, const std::string& path) {
-    try {
-        return json::parse(text);
-    } catch (const json::parse_error& e) {
-        const std::size_t byte = std::min(e.byte == 0 ? 0 : e.byte - 1, text.size());
-        std::size_t line = 1, column = 1;
-        for (std::size_t i = 0; i < byte; ++i) {
-            if (text[i] == '\n')
-                ++line, column = 1;
-            else
-                ++column;
-        }
-        throw ParseError(path, line, column, std::string("invalid JSON: ") + e.what());
-    }
+    failJsonField(path, field, message);
 }
 
 std::string requireString(const json& j, const char* key, const std::string& path,
@@ -57,7 +42,7 @@ std::string lower(std::string s) {
 }  // namespace
 
 core::NormSet parseNormSetJson(const std::string& text, const std::string& path) {
-    const json j = parseJson(text, path);
+    const json j = parseJsonText(text, path);
     if (!j.is_object()) fail(path, "(top level)", "expected an object");
     core::NormSet n;
     n.name = requireString(j, "name", path);

@@ -65,7 +65,7 @@ kinema_test_suite(core LIBS kinema_core FILES
   MotionAnalysisTest.cpp NormSetTest.cpp RotationTest.cpp RoundingTest.cpp ShoulderIsbTest.cpp)
 kinema_test_suite(io LIBS kinema_io FILES
   BvhErrorTest.cpp BvhReaderTest.cpp BvhWriterTest.cpp ClinicalSignsTest.cpp CurveSetFileTest.cpp
-  DemoGaitsTest.cpp NormSetFileTest.cpp)
+  DemoGaitsTest.cpp JsonTextTest.cpp NormSetFileTest.cpp)
 kinema_test_suite(cli LIBS kinema_cli FILES
   AnglesCliTest.cpp BakeFitCliTest.cpp FoundationCliTest.cpp)
 kinema_test_suite(realdata LIBS kinema_cli LABELS real-data FILES
