@@ -8,6 +8,7 @@ set(KINEMA_CLI_SOURCES
   CmdConvert.cpp
   CmdDemo.cpp
   CmdFit.cpp
+  CmdGait.cpp
   CmdInfo.cpp
   CmdNorms.cpp
   CmdPositions.cpp

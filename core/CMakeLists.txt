@@ -18,6 +18,14 @@ add_library(kinema_core STATIC
   Error.h
   ForwardKinematics.h ForwardKinematics.cpp
   FrameRanges.h FrameRanges.cpp
+  Gait.h Gait.cpp
+  GaitCycles.h GaitCycles.cpp
+  GaitEvents.h GaitEvents.cpp GaitEventsDetail.h
+  GaitAnalysis.h GaitAnalysis.cpp
+  GaitBand.h GaitBand.cpp
+  GaitDeviation.h GaitDeviation.cpp
+  GaitKinematics.h GaitKinematics.cpp
+  GaitScores.h GaitScores.cpp
   GaitSynthesis.h GaitSynthesis.cpp
   HugePages.h HugePages.cpp
   JointRoleShape.h JointRoleShape.cpp

@@ -1,8 +1,13 @@
 #include "core/ClinicalAnalysis.h"
 
 #include <cmath>
+#include <limits>
 
 #include "core/Error.h"
+#include "core/GaitCycles.h"
+#include "core/GaitDeviation.h"
+#include "core/GaitEvents.h"
+#include "core/SkeletonMetrics.h"
 
 namespace kinema::core {
 
@@ -36,6 +41,11 @@ SegmentCalibration calibrate(const Skeleton& skeleton, const Motion& motion, con
 
 std::vector<std::string> ClinicalAnalysis::notes() const {
     std::vector<std::string> out = roles.messages;
+    if (judgedBand && gaitCycles.empty()) {
+        std::string why;
+        for (const std::string& m : gaitMessages) why += (why.empty() ? "" : "; ") + m;
+        out.push_back("nothing judged against the gait band: " + (why.empty() ? std::string("no gait cycles found") : why));
+    }
     out.insert(out.end(), calibration.messages.begin(), calibration.messages.end());
     out.insert(out.end(), calibration.checks.begin(), calibration.checks.end());
     for (ClinicalJoint j : kAllClinicalJoints)
@@ -76,12 +86,39 @@ ClinicalAnalysis analyseClinically(const Skeleton& skeleton, const Motion& motio
     a.calibration = calibrate(skeleton, motion, poses, roles.roles, options.referenceFrame);
     a.angles = computeClinicalAngleSeries(a.calibration, poses, motion.frameTimeSeconds());
     a.leadingReferenceFrames = countLeadingReferenceFrames(skeleton, motion);
-    if (norms) a.report = analyzeDeviations(a.angles, *norms, a.deviationOptions());
+    if (options.findGaitCycles || (norms && norms->judgesAgainstGaitBand())) {
+        a.gaitCyclesSearched = true;
+        GaitEventOptions eventOptions;
+        eventOptions.frameTimeSeconds = motion.frameTimeSeconds();
+        const GaitEventDetection events = detectGaitEvents(skeleton, poses, a.calibration, eventOptions);
+        a.gaitCycles = cyclesFromEvents(events.events, events.excluded);
+        a.gaitMessages = events.messages;
+        a.walkingSpeedMetresPerSecond = std::numeric_limits<double>::quiet_NaN();
+        const HeightEstimate height = estimateHeight(skeleton, motion);
+        if (!a.gaitCycles.empty() && height.metresPerUnit > 0.0)
+            for (const GaitParameter& p : spatioTemporalParameters(skeleton, poses, a.calibration, a.gaitCycles,
+                                                                   motion.frameTimeSeconds(), height.metresPerUnit))
+                if (p.id == "walking_speed") a.walkingSpeedMetresPerSecond = p.both;
+    }
+    if (norms) a.report = redoDeviations(a, *norms, &a.judgedBand);
     return a;
 }
 
-DeviationReport redoDeviations(const ClinicalAnalysis& analysis, const NormSet& norms) {
-    return analyzeDeviations(analysis.angles, norms, analysis.deviationOptions());
+DeviationReport redoDeviations(const ClinicalAnalysis& analysis, const NormSet& norms, std::optional<GaitBand>* band) {
+    if (!norms.judgesAgainstGaitBand()) {
+        if (band) band->reset();
+        return analyzeDeviations(analysis.angles, norms, analysis.deviationOptions());
+    }
+    const double speed = analysis.walkingSpeedMetresPerSecond;
+    const GaitBand* chosen = norms.gaitBands->nearest(std::isfinite(speed) && speed > 0.0 ? std::optional<double>(speed)
+                                                                                           : std::nullopt);
+    if (band) *band = chosen ? std::optional<GaitBand>(*chosen) : std::nullopt;
+    if (!chosen) {
+        DeviationReport empty;
+        empty.frameTimeSeconds = analysis.angles.frameTimeSeconds();
+        return empty;
+    }
+    return analyzeDeviationsAgainstBand(analysis.angles, analysis.gaitCycles, *chosen, analysis.deviationOptions());
 }
 
 }  // namespace kinema::core

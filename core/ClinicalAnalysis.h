@@ -11,6 +11,8 @@
 #include "core/ClinicalAngles.h"
 #include "core/DeviationAnalysis.h"
 #include "core/ForwardKinematics.h"
+#include "core/Gait.h"
+#include "core/GaitBand.h"
 #include "core/JointRoles.h"
 #include "core/NormSet.h"
 
@@ -34,6 +36,8 @@ struct ClinicalAnalysisOptions {
     std::optional<double> fromSeconds, toSeconds;
     /// Outside by at most this (degrees) is borderline.
     double borderlineMarginDeg = 5.0;
+    /// Find the gait cycles too (they are always found when the norms are a gait norm, which judges them).
+    bool findGaitCycles = false;
 };
 
 /// Roles from names, completed from the shape of the motion's middle frame when names fail.
@@ -54,6 +58,14 @@ struct ClinicalAnalysis {
     std::size_t leadingReferenceFrames = 0;  ///< detected (whether or not excluded)
     ClinicalAnalysisOptions options;
     DeviationReport report;  ///< empty when made without norms
+    /// The gait cycles found from the motion's events (core/GaitEvents.h) when asked for or judged, the
+    /// walking speed (m/s, NaN when unknown) and why there are none; `judgedBand`: the band the report is
+    /// against when the norms are a gait norm (nearest to the walking speed).
+    std::vector<GaitCycle> gaitCycles;
+    bool gaitCyclesSearched = false;
+    double walkingSpeedMetresPerSecond = 0.0;
+    std::vector<std::string> gaitMessages;
+    std::optional<GaitBand> judgedBand;
 
     /// Sentences for the user, in this order: how roles were found, what is missing, the cross-checks,
     /// gimbal-lock warnings.
@@ -71,7 +83,10 @@ ClinicalAnalysis analyseClinically(const Skeleton& skeleton, const Motion& motio
                                    const JointRoleSearch& roles, const NormSet* norms,
                                    const ClinicalAnalysisOptions& options = {});
 
-/// The same analysis's deviation report against other norms (same frames and margin).
-DeviationReport redoDeviations(const ClinicalAnalysis& analysis, const NormSet& norms);
+/// The same analysis's deviation report against other norms (same frames and margin). A gait norm judges
+/// the analysis's gait cycles against its band nearest to the walking speed (stored in `band` when given);
+/// without cycles searched (ClinicalAnalysisOptions::findGaitCycles) its report is empty.
+DeviationReport redoDeviations(const ClinicalAnalysis& analysis, const NormSet& norms,
+                               std::optional<GaitBand>* band = nullptr);
 
 }  // namespace kinema::core

@@ -367,44 +367,69 @@ double applyWalkingRoot(const Skeleton& skeleton, const SegmentCalibration& cali
     }
     const std::size_t frames = motion.frameCount();
     std::vector<double> lift(frames, 0.0);
-    std::vector<int> stance(frames, 0);
-    std::vector<double> ankleForward(frames * 2, 0.0);
+    // The root's forward travel: the stance foot's contact point (its lowest point) stays where it is on
+    // the floor, so the root moves forward by as much as that point moves back relative to it (no foot
+    // sliding: a heel rolls onto the toes, the toes pivot). The foot that touched down last carries the
+    // body (the new foot takes over at its foot strike); in flight the last step's travel continues.
+    std::vector<double> travel(frames, 0.0);
+    std::vector<glm::dvec3> prevPos(n);
+    std::vector<glm::dquat> prevRot(n);
+    std::array<std::size_t, 2> contactSince{0, 0};
+    std::array<bool, 2> wasInContact{false, false};
+    double lastStep = 0.0;
+    // A foot's contact points: the heel point and every joint below the ankle; the lowest one now.
+    auto contactPoint = [&](std::size_t side, const std::vector<glm::dvec3>& p, const std::vector<glm::dquat>& r, int which) {
+        const std::size_t a = static_cast<std::size_t>(ankles[side]);
+        if (which < 0) return p[a] + r[a] * heelLocal[side];
+        return p[static_cast<std::size_t>(which)];
+    };
     for (std::size_t f = 0; f < frames; ++f) {
         computeWorldPose(skeleton, motion.frame(f), pos.data(), rot.data());
         double lowest = std::numeric_limits<double>::infinity();
         const std::array<bool, 2> contact =
             options.contact ? options.contact(f) : std::array<bool, 2>{true, true};
+        int anchor = -1;
+        int anchorPoint = -1;
+        double anchorLow = std::numeric_limits<double>::infinity();
         for (std::size_t side = 0; side < 2; ++side) {
-            const std::size_t a = static_cast<std::size_t>(ankles[side]);
-            ankleForward[f * 2 + side] = glm::dot(pos[a], forward);
+            if (contact[side] && !wasInContact[side]) contactSince[side] = f;
+            wasInContact[side] = contact[side];
             if (!contact[side]) continue;
-            double low = glm::dot(pos[a] + rot[a] * heelLocal[side], up);
-            for (int j : below[side]) low = std::min(low, glm::dot(pos[static_cast<std::size_t>(j)], up));
-            if (low < lowest) lowest = low, stance[f] = static_cast<int>(side);
+            int point = -1;
+            double low = glm::dot(contactPoint(side, pos, rot, -1), up);
+            for (int j : below[side])
+                if (glm::dot(pos[static_cast<std::size_t>(j)], up) < low) low = glm::dot(pos[static_cast<std::size_t>(j)], up), point = j;
+            lowest = std::min(lowest, low);
+            // With phases, the foot down most recently carries the body; without, the lower foot.
+            const bool better = anchor < 0 || (options.contact ? contactSince[side] > contactSince[static_cast<std::size_t>(anchor)]
+                                                                : low < anchorLow);
+            if (better) anchor = static_cast<int>(side), anchorPoint = point, anchorLow = low;
         }
         if (std::isfinite(lowest))
             lift[f] = floor - lowest;
         else if (f > 0)
-            lift[f] = lift[f - 1], stance[f] = -1;
-        else
-            stance[f] = -1;
-    }
-    double speed = options.speed;
-    if (speed < 0.0) {
-        double sum = 0.0;
-        std::size_t count = 0;
-        for (std::size_t f = 1; f < frames; ++f)
-            if (stance[f] >= 0 && stance[f] == stance[f - 1]) {
-                const std::size_t s = static_cast<std::size_t>(stance[f]);
-                sum += ankleForward[(f - 1) * 2 + s] - ankleForward[f * 2 + s];
-                ++count;
+            lift[f] = lift[f - 1];
+        if (f > 0) {
+            if (anchor >= 0) {
+                const auto side = static_cast<std::size_t>(anchor);
+                lastStep = glm::dot(contactPoint(side, prevPos, prevRot, anchorPoint) - contactPoint(side, pos, rot, anchorPoint),
+                                    forward);
             }
-        speed = count ? std::max(0.0, sum / (static_cast<double>(count) * motion.frameTimeSeconds())) : 0.0;
+            travel[f] = travel[f - 1] + lastStep;
+        }
+        std::swap(prevPos, pos);
+        std::swap(prevRot, rot);
     }
+    const double duration = static_cast<double>(frames > 1 ? frames - 1 : 1) * motion.frameTimeSeconds();
+    double speed = options.speed;
+    if (speed >= 0.0)
+        for (std::size_t f = 0; f < frames; ++f) travel[f] = speed * static_cast<double>(f) * motion.frameTimeSeconds();
+    else
+        speed = std::max(0.0, travel.empty() ? 0.0 : travel.back() / duration);
     for (std::size_t f = 0; f < frames; ++f) {
         double* row = motion.frame(f);
         glm::dvec3 p(row[root.positionColumn[0]], row[root.positionColumn[1]], row[root.positionColumn[2]]);
-        p += forward * (speed * static_cast<double>(f) * motion.frameTimeSeconds());
+        p += forward * travel[f];
         if (options.groundContact) p += up * lift[f];
         for (int a = 0; a < 3; ++a) row[root.positionColumn[static_cast<std::size_t>(a)]] = p[a];
     }

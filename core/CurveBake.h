@@ -121,7 +121,9 @@ std::vector<double> restPoseRow(const Skeleton& skeleton);
 
 /// Options of applyWalkingRoot.
 struct WalkingRootOptions {
-    /// Forward speed, file units per second; < 0: estimated so the stance foot does not slide on average.
+    /// Forward speed, file units per second (the root moves at it steadily); < 0: the stance foot's contact
+    /// point stays planted and the root travels as far as that point moves back relative to it (no foot
+    /// sliding); the speed returned is then the average.
     double speed = -1.0;
     /// Lower or raise the root each frame so that the lowest foot point (toes, and a heel point below the
     /// ankle at the rest pose's floor level) is on the rest pose's floor: gives the pelvis its bob.

@@ -121,19 +121,23 @@ DeviationReport analyzeDeviations(const ClinicalAngleSeries& series, const NormS
             const DeviationRow* l = find(joint, Side::Left, slot);
             const DeviationRow* r = find(joint, Side::Right, slot);
             if (!l || !r) continue;
-            Asymmetry a;
-            a.joint = joint;
-            a.slot = slot;
-            a.rangeLeftDeg = l->rangeDeg;
-            a.rangeRightDeg = r->rangeDeg;
-            a.rangeDiffDeg = a.rangeLeftDeg - a.rangeRightDeg;
-            a.peakLeftDeg = l->maxDeg;
-            a.peakRightDeg = r->maxDeg;
-            a.peakDiffDeg = a.peakLeftDeg - a.peakRightDeg;
-            report.asymmetries.push_back(a);
+            report.asymmetries.push_back(asymmetryOf(*l, *r));
         }
     }
     return report;
+}
+
+Asymmetry asymmetryOf(const DeviationRow& left, const DeviationRow& right) {
+    Asymmetry a;
+    a.joint = left.dof.joint;
+    a.slot = left.dof.slot;
+    a.rangeLeftDeg = left.rangeDeg;
+    a.rangeRightDeg = right.rangeDeg;
+    a.rangeDiffDeg = a.rangeLeftDeg - a.rangeRightDeg;
+    a.peakLeftDeg = left.maxDeg;
+    a.peakRightDeg = right.maxDeg;
+    a.peakDiffDeg = a.peakLeftDeg - a.peakRightDeg;
+    return a;
 }
 
 std::size_t countLeadingReferenceFrames(const Skeleton& skeleton, const Motion& motion, double toleranceDeg,

@@ -88,6 +88,9 @@ struct Asymmetry {
     double peakLeftDeg = 0.0, peakRightDeg = 0.0, peakDiffDeg = 0.0;  ///< peak = observed maximum
 };
 
+/// The asymmetry of one DOF from its left and right rows (left minus right).
+Asymmetry asymmetryOf(const DeviationRow& left, const DeviationRow& right);
+
 /// Everything the analysis found.
 struct DeviationReport {
     std::size_t firstFrame = 0, lastFrame = 0;  ///< analysed frames [first, last)

@@ -60,4 +60,19 @@ SynthesizedGait synthesizeGait(const CurveSet& set, int cycles, double frameRate
     return gait;
 }
 
+std::vector<GaitEvent> synthesizedGaitEvents(std::size_t frames, double frameRate, double cycleSeconds) {
+    std::vector<GaitEvent> events;
+    if (!(frameRate > 0.0) || !(cycleSeconds > 0.0) || frames == 0) return events;
+    const double cycleFrames = cycleSeconds * frameRate;
+    const double last = static_cast<double>(frames - 1);
+    for (int k = -1; static_cast<double>(k) * cycleFrames <= last; ++k)
+        for (auto [side, offset] : {std::pair{Side::Left, 0.0}, std::pair{Side::Right, 50.0}})
+            for (auto [kind, at] : {std::pair{GaitEventKind::FootStrike, 0.0}, std::pair{GaitEventKind::FootOff, kStancePercent}}) {
+                const double frame = (static_cast<double>(k) + (offset + at) / 100.0) * cycleFrames;
+                if (frame >= 0.0 && frame <= last) events.push_back({side, kind, frame, 1.0, false});
+            }
+    std::sort(events.begin(), events.end(), [](const GaitEvent& a, const GaitEvent& b) { return a.frame < b.frame; });
+    return events;
+}
+
 }  // namespace kinema::core

@@ -3,7 +3,10 @@
 // anteriorly tilted pelvis, walking forward with its stance feet on the floor (the demo gaits, and any
 // edited gait set). No files: io/DemoGaits reads the sets and calls this.
 
+#include <vector>
+
 #include "core/CurveSet.h"
+#include "core/Gait.h"
 #include "core/Motion.h"
 #include "core/Skeleton.h"
 
@@ -25,5 +28,12 @@ struct SynthesizedGait {
 /// pelvis height from ground contact). Throws kinema::Error for a clip set, cycles < 1 or a non-positive
 /// frame rate.
 SynthesizedGait synthesizeGait(const CurveSet& set, int cycles, double frameRate, double cycleSeconds);
+
+/// The gait events of a synthesized gait, by construction: the left foot strikes at 0 % of every cycle and
+/// comes off at kStancePercent, the right half a cycle later, over `frames` frames at `frameRate` with
+/// cycles of `cycleSeconds` (fractional frames; only those inside the motion). The figure's trailing toe
+/// slides forward in double support (its pose comes from the curves, not from contact), so a detector
+/// reading the feet finds its foot off a little earlier: these are the events the curve set means.
+std::vector<GaitEvent> synthesizedGaitEvents(std::size_t frames, double frameRate, double cycleSeconds);
 
 }  // namespace kinema::core

@@ -6,6 +6,7 @@
 #include <cstring>
 
 #include "core/Error.h"
+#include "core/GaitDeviation.h"
 
 namespace kinema::core {
 
@@ -32,7 +33,7 @@ MotionAnalysis::MotionAnalysis(ClinicalAnalysis clinical, std::shared_ptr<const 
 
 void MotionAnalysis::setNorms(std::shared_ptr<const NormSet> norms) {
     m_norms = std::move(norms);
-    if (m_norms) m_clinical.report = redoDeviations(m_clinical, *m_norms);
+    if (m_norms) m_clinical.report = redoDeviations(m_clinical, *m_norms, &m_clinical.judgedBand);
 }
 
 bool nextFrameMayChange(const double* before, const double* after, const double* next) {
@@ -87,7 +88,7 @@ std::vector<std::size_t> MotionAnalysis::updateFrames(const FrameRanges& frames,
         }
         done = f;
     }
-    if (m_norms && !frames.empty()) m_clinical.report = redoDeviations(m_clinical, *m_norms);
+    if (m_norms && !frames.empty()) m_clinical.report = redoDeviations(m_clinical, *m_norms, &m_clinical.judgedBand);
     return left;
 }
 
@@ -110,8 +111,17 @@ std::optional<ClinicalTarget> MotionAnalysis::targetOf(int joint) const {
     return ClinicalTarget{static_cast<ClinicalJoint>(t / 2), static_cast<Side>(t % 2)};
 }
 
+RangeState MotionAnalysis::dofStateAt(const DofId& dof, std::size_t frame, double v) const {
+    if (m_norms && m_norms->judgesAgainstGaitBand()) {
+        if (!m_clinical.judgedBand) return RangeState::NotAnalysed;
+        return bandDofState(*m_clinical.judgedBand, m_clinical.gaitCycles, dof, frame, v,
+                            m_clinical.report.borderlineMarginDeg);
+    }
+    return dofState(dof, v);
+}
+
 RangeState MotionAnalysis::dofState(const DofId& dof, double v) const {
-    if (!m_norms) return RangeState::NotAnalysed;
+    if (!m_norms || m_norms->judgesAgainstGaitBand()) return RangeState::NotAnalysed;
     const NormLimit lim = m_norms->effectiveLimit(dof.joint, dof.slot);
     if (lim.empty() || std::isnan(v)) return RangeState::NotAnalysed;
     double exceed = 0.0;
@@ -131,7 +141,7 @@ std::vector<RangeState> MotionAnalysis::jointStates(std::size_t frame) const {
         RangeState worst = RangeState::NotAnalysed;
         for (int slot = 0; slot < 3; ++slot) {
             const DofId dof{t->joint, t->side, slot};
-            const RangeState s = dofState(dof, row[dof.column()]);
+            const RangeState s = dofStateAt(dof, frame, row[dof.column()]);
             if (static_cast<int>(s) > static_cast<int>(worst)) worst = s;
         }
         states[static_cast<std::size_t>(j)] = worst;

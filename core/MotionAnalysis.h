@@ -66,8 +66,10 @@ public:
     void updateFrames(const FrameRanges& frames, const PoseCache& poses);
 
     /// State of one DOF's value against the norm set (NotAnalysed when it has no bound, is NaN, or there is
-    /// no norm set).
+    /// no norm set; always for a gait norm, whose bounds depend on the frame: dofStateAt).
     RangeState dofState(const DofId& dof, double valueDeg) const;
+    /// The same at `frame`: a gait norm judges it against its band at the frame's percent of its cycle.
+    RangeState dofStateAt(const DofId& dof, std::size_t frame, double valueDeg) const;
     /// State of every skeleton joint at `frame`: the worst of its DOFs.
     std::vector<RangeState> jointStates(std::size_t frame) const;
     /// The clinical joint-side carried by skeleton joint `joint`, if any.

@@ -25,4 +25,16 @@ void NormSet::validate() const {
         }
 }
 
+NormSet gaitBandNormSet(std::shared_ptr<const GaitBandSet> bands) {
+    NormSet n;
+    n.id = bands->id;
+    n.name = "Gait: " + bands->name;
+    n.citation = bands->citation;
+    n.notes = "Each frame of a gait cycle is judged against the band's mean +- 2 SD at that percent of the "
+              "cycle (the band nearest to the walking speed); frames outside the cycles are not judged.";
+    n.zeroToleranceDeg = 0.0;
+    n.gaitBands = std::move(bands);
+    return n;
+}
+
 }  // namespace kinema::core

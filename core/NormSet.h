@@ -3,11 +3,13 @@
 // (docs/angles.md), the same for both sides. Loaded from JSON by io/NormSetFile.h.
 
 #include <array>
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
 
 #include "core/ClinicalAngles.h"
+#include "core/GaitBand.h"
 
 namespace kinema::core {
 
@@ -38,6 +40,11 @@ public:
     double zeroToleranceDeg = 5.0;
     std::string publishedColumns;  ///< what the published values mean, e.g. "(max, min), paper's signs"
     std::vector<PublishedNormValue> published;  ///< the source table as printed (may be empty)
+    /// Set for a gait norm: the walk is judged against these normative gait bands (the band nearest to the
+    /// walking speed; mean +- 2 SD at each percent of the gait cycle) instead of ranges of motion, and the
+    /// limits are empty (core/GaitDeviation.h).
+    std::shared_ptr<const GaitBandSet> gaitBands;
+    bool judgesAgainstGaitBand() const { return gaitBands != nullptr; }
 
     const NormLimit& limit(ClinicalJoint joint, int slot) const { return m_limits[index(joint, slot)]; }
     void setLimit(ClinicalJoint joint, int slot, NormLimit limit) { m_limits[index(joint, slot)] = limit; }
@@ -53,5 +60,8 @@ private:
     }
     std::array<NormLimit, kClinicalJointCount * 3> m_limits{};
 };
+
+/// The gait norm of a band set: id and citation the set's, named "Gait: <set name>".
+NormSet gaitBandNormSet(std::shared_ptr<const GaitBandSet> bands);
 
 }  // namespace kinema::core

@@ -8,6 +8,9 @@ add_library(kinema_io STATIC
   BvhWriter.cpp
   CurveSetFile.h CurveSetFile.cpp
   DemoGaits.h DemoGaits.cpp
+  GaitBandFile.h GaitBandFile.cpp
+  GaitEventsFile.h GaitEventsFile.cpp
+  GaitSession.h GaitSession.cpp
   JointMappingFile.h JointMappingFile.cpp
   JsonText.h JsonText.cpp
   NormSetFile.h NormSetFile.cpp)

@@ -7,6 +7,7 @@
 
 #include "core/Error.h"
 #include "io/AtomicFile.h"
+#include "io/GaitBandFile.h"
 #include "io/JsonText.h"
 
 namespace kinema::io {
@@ -148,14 +149,25 @@ std::vector<core::NormSet> builtInNormSets() {
     return sets;
 }
 
+std::vector<core::NormSet> builtInGaitNormSets() {
+    std::vector<core::NormSet> out;
+    for (core::GaitBandSet& bands : builtInGaitBandSets())
+        out.push_back(core::gaitBandNormSet(std::make_shared<const core::GaitBandSet>(std::move(bands))));
+    return out;
+}
+
 core::NormSet loadNormSet(const std::string& nameOrPath) {
     std::error_code ec;
     if (std::filesystem::is_regular_file(nameOrPath, ec)) return readNormSetFile(nameOrPath);
     const std::vector<core::NormSet> sets = builtInNormSets();
     for (const core::NormSet& s : sets)
         if (lower(s.id) == lower(nameOrPath) || lower(s.name) == lower(nameOrPath)) return s;
+    const std::vector<core::NormSet> gait = builtInGaitNormSets();
+    for (const core::NormSet& s : gait)
+        if (lower(s.id) == lower(nameOrPath) || lower(s.name) == lower(nameOrPath)) return s;
     std::string known;
     for (const core::NormSet& s : sets) known += (known.empty() ? "" : ", ") + s.id;
+    for (const core::NormSet& s : gait) known += (known.empty() ? "" : ", ") + s.id + " (gait)";
     throw Error("unknown norm set '" + nameOrPath + "' (not a file; built-in sets in " +
                 builtInNormDir().string() + ": " + (known.empty() ? "none" : known) + ")");
 }

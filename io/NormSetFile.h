@@ -22,8 +22,12 @@ std::string normSetToJson(const core::NormSet& norms);
 std::filesystem::path builtInNormDir();
 /// Every built-in norm set, sorted by id. Throws like readNormSetFile for a broken file.
 std::vector<core::NormSet> builtInNormSets();
-/// A norm set by file path (when `nameOrPath` is an existing file), by built-in id ("zhao2012") or by
-/// name (case-insensitive). Throws kinema::Error listing the known ids when nothing matches.
+/// The gait norms: every shipped gait band set (io/GaitBandFile.h) as a norm set judging the walk against
+/// its bands (core::gaitBandNormSet), e.g. "schwartz2008". Throws like readGaitBandSet for a broken file.
+std::vector<core::NormSet> builtInGaitNormSets();
+/// A norm set by file path (when `nameOrPath` is an existing file), by built-in id ("zhao2012", or a gait
+/// norm's "schwartz2008") or by name (case-insensitive). Throws kinema::Error listing the known ids when
+/// nothing matches.
 core::NormSet loadNormSet(const std::string& nameOrPath);
 
 }  // namespace kinema::io

@@ -61,17 +61,20 @@ endfunction()
 kinema_test_suite(core LIBS kinema_core FILES
   ClinicalAnglesTest.cpp ColumnRangesTest.cpp CurveAnalysisTest.cpp CurveBakeTest.cpp CurveEditTest.cpp CurveFitTest.cpp
   CurveSetTest.cpp CurveTest.cpp CurveTestSupport.h DefaultSkeletonTest.cpp DeviationAnalysisTest.cpp
-  EditLayerTest.cpp ForwardKinematicsTest.cpp JointRolesShapeTest.cpp JointRolesTest.cpp LayerRuleTest.cpp
-  MotionAnalysisTest.cpp NormSetTest.cpp RotationTest.cpp RoundingTest.cpp ShoulderIsbTest.cpp)
+  EditLayerTest.cpp ForwardKinematicsTest.cpp GaitCyclesTest.cpp GaitEventsTest.cpp JointRolesShapeTest.cpp JointRolesTest.cpp LayerRuleTest.cpp
+  MotionAnalysisTest.cpp NormSetTest.cpp RotationTest.cpp RoundingTest.cpp ShoulderIsbTest.cpp
+  GaitDeviationTest.cpp GaitKinematicsTest.cpp GaitScoresTest.cpp)
 kinema_test_suite(io LIBS kinema_io FILES
   BvhErrorTest.cpp BvhReaderTest.cpp BvhWriterTest.cpp ClinicalSignsTest.cpp CurveSetFileTest.cpp
-  DemoGaitsTest.cpp JsonTextTest.cpp NormSetFileTest.cpp)
+  DemoGaitsTest.cpp GaitEventsFileTest.cpp JsonTextTest.cpp NormSetFileTest.cpp
+  GaitBandFileTest.cpp GaitSchwartzMappingTest.cpp)
 kinema_test_suite(cli LIBS kinema_cli FILES
-  AnglesCliTest.cpp BakeFitCliTest.cpp FoundationCliTest.cpp)
+  AnglesCliTest.cpp BakeFitCliTest.cpp FoundationCliTest.cpp GaitCliTest.cpp)
 kinema_test_suite(realdata LIBS kinema_cli LABELS real-data FILES
   AnalyzeTextTest.cpp AngleInvarianceTest.cpp BlenderReferenceTest.cpp FitBakeRealTest.cpp
-  FlavourEquivalenceTest.cpp RealFilesInfoTest.cpp ReparameteriseTest.cpp RoundTripTest.cpp
-  WalkingAnglesTest.cpp)
+  FlavourEquivalenceTest.cpp GaitDemosTest.cpp GaitEventsRealTest.cpp GaitSyntheticTest.cpp RealFilesInfoTest.cpp ReparameteriseTest.cpp RoundTripTest.cpp
+  WalkingAnglesTest.cpp
+  GaitVariablesRealTest.cpp)
 if(KINEMA_BUILD_UI)
   # OpenImageIO through pkg-config (its CMake config names a missing /usr/include/opencv4).
   pkg_check_modules(OIIO REQUIRED IMPORTED_TARGET OpenImageIO)

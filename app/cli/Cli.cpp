@@ -17,6 +17,7 @@ void registerAll(CLI::App& app, Commands& commands) {
     addFitCommand(app, commands);
     addAnglesCommand(app, commands);
     addAnalyzeCommand(app, commands);
+    addGaitCommand(app, commands);
     addNormsCommand(app, commands);
 }
 

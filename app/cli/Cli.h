@@ -44,5 +44,6 @@ void addFitCommand(CLI::App& app, Commands& commands);
 void addAnglesCommand(CLI::App& app, Commands& commands);
 void addAnalyzeCommand(CLI::App& app, Commands& commands);
 void addNormsCommand(CLI::App& app, Commands& commands);
+void addGaitCommand(CLI::App& app, Commands& commands);
 
 }  // namespace kinema::cli

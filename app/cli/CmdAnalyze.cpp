@@ -176,6 +176,13 @@ void addAnalyzeCommand(CLI::App& app, Commands& commands) {
                               {"min", r.minDeg},
                               {"max", r.maxDeg}});
             j["unassessed"] = un;
+            if (const auto& band = in.analysis.judgedBand)
+                j["gait_band"] = {{"id", band->id},
+                                  {"name", band->name},
+                                  {"cycles", in.analysis.gaitCycles.size()},
+                                  {"walking_speed_m_s", std::isfinite(in.analysis.walkingSpeedMetresPerSecond)
+                                                            ? Json(in.analysis.walkingSpeedMetresPerSecond)
+                                                            : Json(nullptr)}};
             j["messages"] = in.analysis.notes();
             out << j.dump(1) << "\n";
             return kExitOk;
@@ -210,6 +217,19 @@ void addAnalyzeCommand(CLI::App& app, Commands& commands) {
         out << "file:       " << o->file << "\n";
         out << "norm set:   " << norms.name << " [" << norms.id << "]\n";
         out << "citation:   " << norms.citation << "\n";
+        if (const auto& band = in.analysis.judgedBand) {
+            const double v = in.analysis.walkingSpeedMetresPerSecond;
+            char speed[96];
+            if (std::isfinite(v))
+                std::snprintf(speed, sizeof speed, "nearest to the walking speed %.2f m/s", v);
+            else
+                std::snprintf(speed, sizeof speed, "free speed (the walking speed is not known)");
+            std::snprintf(line, sizeof line,
+                          "gait band:  %s, %s; judged: the frames of %zu gait cycles against mean +- 2 SD at each %% "
+                          "of the cycle\n",
+                          band->name.c_str(), speed, in.analysis.gaitCycles.size());
+            out << line;
+        }
         std::snprintf(line, sizeof line,
                       "frames:     %zu-%zu (%.3f-%.3f s), %zu leading reference frames excluded\n",
                       rep.firstFrame, rep.lastFrame - 1, static_cast<double>(rep.firstFrame) * ft,

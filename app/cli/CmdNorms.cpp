@@ -17,7 +17,7 @@ void addNormsCommand(CLI::App& app, Commands& commands) {
     };
     auto o = std::make_shared<Options>();
     CLI::App* sub =
-        app.add_subcommand("norms", "Range-of-motion norm sets (built-in: KINEMA_RESOURCE_DIR/norms)");
+        app.add_subcommand("norms", "Norm sets: ranges of motion (KINEMA_RESOURCE_DIR/norms) and gait bands (KINEMA_RESOURCE_DIR/gait)");
     sub->add_flag("--list", o->list, "List the built-in norm sets: id, name, citation");
     sub->add_option("--show", o->show,
                     "Print one norm set (id, name or JSON file) as JSON in Kinema's signs");
@@ -31,6 +31,12 @@ void addNormsCommand(CLI::App& app, Commands& commands) {
             char line[256];
             std::snprintf(line, sizeof line, "%-10s %-28s tolerance %.1f deg  ", n.id.c_str(), n.name.c_str(),
                           n.zeroToleranceDeg);
+            out << line << n.citation << "\n";
+        }
+        for (const core::NormSet& n : io::builtInGaitNormSets()) {
+            char line[256];
+            std::snprintf(line, sizeof line, "%-10s %-28s gait band: mean +- 2 SD per %% of the cycle  ", n.id.c_str(),
+                          n.name.c_str());
             out << line << n.citation << "\n";
         }
         return kExitOk;
