@@ -82,7 +82,7 @@ if(KINEMA_BUILD_UI)
   # kinema_cli: the program's table is checked against `kinema analyze` run in-process.
   kinema_test_suite(ui LIBS kinema_ui kinema_ui_scene_internals kinema_cli FILES
     AnalysisUpdaterTest.cpp ChartMenuTest.cpp ChartViewTest.cpp ClinicalPipelineTest.cpp DeviationTableModelTest.cpp DocumentTest.cpp
-    EditDuringAnalysisTest.cpp EditRangeTest.cpp FileLoaderTest.cpp GlMainWindowTest.cpp GlSceneCameraTest.cpp
+    EditDuringAnalysisTest.cpp EditRangeTest.cpp FileLoaderTest.cpp GaitViewsTest.cpp GlMainWindowTest.cpp GlSceneCameraTest.cpp
     GlSceneFramingTest.cpp GlSceneImageTest.cpp GlSceneMeshPartTest.cpp GlScreenshotTest.cpp ReactionTest.cpp
     SanitizerSupport.cpp UiTestSupport.cpp UiTestSupport.h ViewStateTest.cpp WindowFitTest.cpp)
 endif()

@@ -3,6 +3,7 @@
 #   scene     the 3D view; the only room with VTK (linked privately: no other room can include it)
 #   panels    the Qt views of the document: deviation table, joint editor, file info, timeline
 #   chart     the joint-angle chart and its Bézier editing
+#   gait      the gait views: the Gait panel (parameters, scores), the cycle view (4x3 page), the event strip
 #   app       the main window, menus as reactions, recent files, start-up: composes the rest
 # A room includes only the rooms listed before it that it links; tests/core/LayerRuleTest checks it.
 # Sources are listed, not globbed: a new file is added here, in its room.
@@ -38,8 +39,11 @@ kinema_ui_room(document LIBS kinema_io Qt5::Widgets Qt5::Concurrent FILES
   SetChannelValuesCommand.h SetChannelValuesCommand.cpp
   SetDofCurveCommand.h SetDofCurveCommand.cpp
   SetGaitSetCommand.h SetGaitSetCommand.cpp
+  GaitModel.h GaitModel.cpp
+  SetGaitEventsCommand.h SetGaitEventsCommand.cpp
   UndoCommandIds.h
-  ViewState.h ViewState.cpp)
+  ViewState.h ViewState.cpp
+  ViewStyle.h)
 
 kinema_ui_room(scene LIBS kinema_ui_document FILES
   Scene.h Scene.cpp
@@ -61,10 +65,16 @@ kinema_ui_room(chart LIBS kinema_ui_document FILES
   ChartView.h ChartView.cpp
   ChartEditing.cpp ChartPainting.cpp ChartSupport.h)
 
-kinema_ui_room(app LIBS kinema_ui_scene kinema_ui_panels kinema_ui_chart kinema_ui_document FILES
+kinema_ui_room(gait LIBS kinema_ui_document FILES
+  CycleView.h CycleView.cpp
+  GaitEventStrip.h GaitEventStrip.cpp
+  GaitPanel.h GaitPanel.cpp)
+
+kinema_ui_room(app LIBS kinema_ui_scene kinema_ui_panels kinema_ui_chart kinema_ui_gait kinema_ui_document FILES
   AnalysisReactions.h AnalysisReactions.cpp
   ChartReactions.h ChartReactions.cpp
   DesktopApp.h DesktopApp.cpp
+  GaitReactions.h GaitReactions.cpp
   MainWindow.h MainWindow.cpp
   Reaction.h Reaction.cpp
   Reactions.h Reactions.cpp

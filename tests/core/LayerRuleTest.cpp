@@ -77,11 +77,13 @@ TEST(LayerRule, UiRoomsIncludeOnlyTheRoomsBelowThem) {
         a.insert(a.end(), b.begin(), b.end());
         return a;
     };
-    const std::vector<Rule> rules = {{"document", with({"ui/scene/", "ui/panels/", "ui/chart/", "ui/app/"}, vtk)},
-                                     {"scene", {"ui/panels/", "ui/chart/", "ui/app/"}},
-                                     {"panels", with({"ui/scene/", "ui/chart/", "ui/app/"}, vtk)},
-                                     {"chart", with({"ui/scene/", "ui/panels/", "ui/app/"}, vtk)},
-                                     {"app", vtk}};
+    const std::vector<Rule> rules = {
+        {"document", with({"ui/scene/", "ui/panels/", "ui/chart/", "ui/gait/", "ui/app/"}, vtk)},
+        {"scene", {"ui/panels/", "ui/chart/", "ui/gait/", "ui/app/"}},
+        {"panels", with({"ui/scene/", "ui/chart/", "ui/gait/", "ui/app/"}, vtk)},
+        {"chart", with({"ui/scene/", "ui/panels/", "ui/gait/", "ui/app/"}, vtk)},
+        {"gait", with({"ui/scene/", "ui/panels/", "ui/chart/", "ui/app/"}, vtk)},
+        {"app", vtk}};
     std::size_t rooms = 0;
     for (const auto& entry : std::filesystem::directory_iterator(kinema::test::sourceDir() / "ui"))
         if (entry.is_directory()) ++rooms;

@@ -15,37 +15,19 @@
 namespace kinema::ui {
 namespace {
 
-/// One chart action: `run` when triggered, enabled while `applies` (checked while `checked`, if given).
-class ChartReaction : public Reaction {
-public:
-    ChartReaction(QAction* action, ChartView& chart, Document& document, ViewState& viewState,
-                  std::function<void()> run, std::function<bool()> applies, std::function<bool()> checked = {})
-        : Reaction(action), m_run(std::move(run)), m_applies(std::move(applies)), m_checked(std::move(checked)) {
-        if (m_checked) action->setCheckable(true);
-        updateOn(&document, &Document::contentReset);
-        updateOn(&document, &Document::analysisChanged);
-        updateOn(&viewState, &ViewState::selectionChanged);
-        updateOn(&chart, &ChartView::messageChanged);
-        updateOn(&chart, &ChartView::editingChanged);
-        updateOn(document.undoStack(), &QUndoStack::indexChanged);
-        updateEnabledState();
-    }
-    void updateEnabledState() override {
-        action()->setEnabled(m_applies());
-        if (m_checked) action()->setChecked(m_checked());
-    }
-
-protected:
-    void onTriggered() override {
-        m_run();
-        updateEnabledState();
-    }
-
-private:
-    std::function<void()> m_run;
-    std::function<bool()> m_applies;
-    std::function<bool()> m_checked;
-};
+/// One chart action, updated when the document, the selection, the chart or the undo stack change.
+FunctionReaction* chartReaction(QAction* action, ChartView& chart, Document& document, ViewState& viewState,
+                                std::function<void()> run, std::function<bool()> applies,
+                                std::function<bool()> checked = {}) {
+    auto* r = new FunctionReaction(action, std::move(run), std::move(applies), std::move(checked));
+    r->updateWhen(&document, &Document::contentReset)
+        .updateWhen(&document, &Document::analysisChanged)
+        .updateWhen(&viewState, &ViewState::selectionChanged)
+        .updateWhen(&chart, &ChartView::messageChanged)
+        .updateWhen(&chart, &ChartView::editingChanged)
+        .updateWhen(document.undoStack(), &QUndoStack::indexChanged);
+    return r;
+}
 
 }  // namespace
 
@@ -59,7 +41,7 @@ void populateChartMenu(QMenu& menu, ChartView& chart, Document& document, ViewSt
         a->setStatusTip(tip);
         menu.addAction(a);
         chart.addAction(a);
-        new ChartReaction(a, chart, document, viewState, std::move(run), std::move(applies), std::move(checked));
+        chartReaction(a, chart, document, viewState, std::move(run), std::move(applies), std::move(checked));
         return a;
     };
     auto open = [&document] { return document.hasContent(); };
@@ -110,8 +92,8 @@ void populateChartMenu(QMenu& menu, ChartView& chart, Document& document, ViewSt
                               std::pair{core::HandleType::Flat, QObject::tr("Flat")}}) {
         auto* a = new QAction(text, types);
         types->addAction(a);
-        new ChartReaction(a, chart, document, viewState, [&chart, type = type] { chart.setSelectedHandleType(type); },
-                          [&chart] { return chart.isEditing() && !chart.selectedKeys().empty(); });
+        chartReaction(a, chart, document, viewState, [&chart, type = type] { chart.setSelectedHandleType(type); },
+                      [&chart] { return chart.isEditing() && !chart.selectedKeys().empty(); });
     }
     menu.addSeparator();
     add(QObject::tr("&Large text and lines"), QKeySequence(), QObject::tr("For a classroom projector"),

@@ -26,11 +26,16 @@
 #include "ui/document/Document.h"
 #include "ui/panels/FileInfoPanel.h"
 #include "ui/document/FileLoader.h"
+#include "ui/document/GaitModel.h"
+#include "ui/gait/CycleView.h"
+#include "ui/gait/GaitEventStrip.h"
+#include "ui/gait/GaitPanel.h"
 #include "ui/panels/JointEditor.h"
 #include "ui/document/NormLibrary.h"
 #include "ui/document/Playback.h"
 #include "ui/app/Reactions.h"
 #include "ui/app/ChartReactions.h"
+#include "ui/app/GaitReactions.h"
 #include "ui/app/RecentFiles.h"
 #include "ui/chart/ChartView.h"
 #include "ui/scene/SceneView.h"
@@ -49,11 +54,15 @@ MainWindow::MainWindow(QWidget* parent)
       m_playback(new Playback(m_viewState, this)),
       m_loader(new FileLoader(this)),
       m_analysis(new AnalysisUpdater(m_document, this)),
+      m_gait(new GaitModel(m_document, this)),
       m_view(new SceneView(m_document, m_viewState, this)),
       m_timeline(new TimelineWidget(m_viewState, this)),
       m_deviations(new DeviationPanel(m_viewState, this)),
       m_editor(new JointEditor(m_document, m_viewState, this)),
       m_chart(new ChartView(m_document, m_viewState, this)),
+      m_gaitPanel(new GaitPanel(m_gait, this)),
+      m_cycles(new CycleView(m_gait, m_viewState, this)),
+      m_events(new GaitEventStrip(m_gait, m_viewState, this)),
       m_info(new FileInfoPanel(this)),
       m_progress(new QProgressBar(this)),
       m_cancel(new QPushButton(tr("Cancel"), this)),
@@ -68,6 +77,7 @@ MainWindow::MainWindow(QWidget* parent)
     layout->setSpacing(0);
     layout->addWidget(m_view, 1);
     layout->addWidget(m_timeline);
+    layout->addWidget(m_events);
     setCentralWidget(centre);
 
     m_progress->setRange(0, 100);
@@ -78,6 +88,7 @@ MainWindow::MainWindow(QWidget* parent)
     statusBar()->addPermanentWidget(m_cancel);
     showLoadProgress(false);
 
+    m_view->setGaitModel(m_gait);
     createDocks();
     createMenus();
 
@@ -142,7 +153,11 @@ void MainWindow::createDocks() {
     auto* editor = dock(m_editor, tr("Joint editor"), QStringLiteral("dockEditor"), Qt::RightDockWidgetArea);
     auto* chartDock = dock(m_chart, tr("Chart"), QStringLiteral("dockChart"), Qt::BottomDockWidgetArea);
     auto* info = dock(m_info, tr("File info"), QStringLiteral("dockInfo"), Qt::RightDockWidgetArea);
+    auto* gait = dock(m_gaitPanel, tr("Gait"), QStringLiteral("dockGait"), Qt::BottomDockWidgetArea);
+    auto* cycles = dock(m_cycles, tr("Gait cycles"), QStringLiteral("dockCycles"), Qt::BottomDockWidgetArea);
     tabifyDockWidget(table, chartDock);
+    tabifyDockWidget(chartDock, cycles);
+    tabifyDockWidget(cycles, gait);
     table->raise();
     splitDockWidget(editor, info, Qt::Vertical);
     resizeDocks({table}, {330}, Qt::Vertical);
@@ -161,6 +176,7 @@ void MainWindow::createMenus() {
     for (QDockWidget* d : findChildren<QDockWidget*>()) view->addAction(d->toggleViewAction());
     populateChartMenu(*menuBar()->addMenu(tr("&Chart")), *m_chart, *m_document, *m_viewState);
     populateAnalysisMenu(*menuBar()->addMenu(tr("&Analysis")), *m_viewState, this);
+    populateGaitMenu(*menuBar()->addMenu(tr("&Gait")), *m_gait, *m_document, *m_cycles, this);
     populatePlaybackMenu(*menuBar()->addMenu(tr("&Playback")), *m_viewState);
     addReaction<AboutReaction>(menuBar()->addMenu(tr("&Help")), tr("&About Kinema"), this);
 }
@@ -207,7 +223,7 @@ void MainWindow::openDemo(const QString& name) {
 
 bool MainWindow::isLoading() const { return m_loader->isRunning(); }
 
-bool MainWindow::isBusy() const { return m_loader->isRunning() || m_analysis->isBusy(); }
+bool MainWindow::isBusy() const { return m_loader->isRunning() || m_analysis->isBusy() || m_gait->isBusy(); }
 
 void MainWindow::showLoadProgress(bool on) {
     m_progress->setValue(0);

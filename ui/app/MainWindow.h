@@ -16,10 +16,14 @@ namespace kinema::ui {
 
 class AnalysisUpdater;
 class ChartView;
+class CycleView;
 class DeviationPanel;
 class Document;
 class FileInfoPanel;
 class FileLoader;
+class GaitEventStrip;
+class GaitModel;
+class GaitPanel;
 class JointEditor;
 class Playback;
 class RecentFiles;
@@ -54,6 +58,10 @@ public:
     DeviationPanel& deviationPanel() { return *m_deviations; }
     JointEditor& jointEditor() { return *m_editor; }
     ChartView& chartView() { return *m_chart; }
+    GaitModel& gaitModel() { return *m_gait; }
+    GaitPanel& gaitPanel() { return *m_gaitPanel; }
+    CycleView& cycleView() { return *m_cycles; }
+    GaitEventStrip& eventStrip() { return *m_events; }
     FileInfoPanel& fileInfo() { return *m_info; }
     /// The last load or save error shown to the user (empty when none).
     QString lastError() const { return m_lastError; }
@@ -85,11 +93,15 @@ private:
     Playback* m_playback;
     FileLoader* m_loader;
     AnalysisUpdater* m_analysis;
+    GaitModel* m_gait;
     SceneView* m_view;
     TimelineWidget* m_timeline;
     DeviationPanel* m_deviations;
     JointEditor* m_editor;
     ChartView* m_chart;
+    GaitPanel* m_gaitPanel;
+    CycleView* m_cycles;
+    GaitEventStrip* m_events;
     FileInfoPanel* m_info;
     RecentFiles* m_recent = nullptr;
     QProgressBar* m_progress;

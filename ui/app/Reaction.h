@@ -6,6 +6,7 @@
 // updateEnabledState() at the end of their constructor (a base constructor cannot call the override).
 // onTriggered() never throws: errors are shown in a dialog there.
 
+#include <functional>
 #include <utility>
 
 #include <QAction>
@@ -35,6 +36,29 @@ protected:
 
 private:
     QAction* m_action;
+};
+
+/// A reaction made of functions: `run` when triggered, enabled while `applies`, checkable and checked while
+/// `checked` when given. Its state is updated on the signals named with updateWhen().
+class FunctionReaction : public Reaction {
+public:
+    FunctionReaction(QAction* action, std::function<void()> run, std::function<bool()> applies,
+                     std::function<bool()> checked = {});
+    /// Updates the enabled (and checked) state whenever `sender` emits `signal`.
+    template <typename Sender, typename Signal>
+    FunctionReaction& updateWhen(const Sender* sender, Signal signal) {
+        updateOn(sender, signal);
+        return *this;
+    }
+    void updateEnabledState() override;
+
+protected:
+    void onTriggered() override;
+
+private:
+    std::function<void()> m_run;
+    std::function<bool()> m_applies;
+    std::function<bool()> m_checked;
 };
 
 /// A new action with `text`, added to `menu` (a QMenu or QToolBar), bound to a new R(action, args...).

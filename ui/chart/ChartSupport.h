@@ -23,6 +23,7 @@
 #include "core/EditLayer.h"
 #include "core/Rounding.h"
 #include "ui/chart/ChartView.h"
+#include "ui/document/ViewStyle.h"
 
 namespace kinema::ui {
 namespace chart {
@@ -30,32 +31,9 @@ namespace chart {
 inline constexpr core::ClinicalJoint kPaperJoints[] = {core::ClinicalJoint::Hip, core::ClinicalJoint::Knee,
                                                 core::ClinicalJoint::Ankle, core::ClinicalJoint::Shoulder,
                                                 core::ClinicalJoint::Elbow};
-/// The clinical convention: left red, right blue (and solid / dashed, so colour is never the only cue).
-inline const QColor kLeftColour(0xC0, 0x1C, 0x28);
-inline const QColor kRightColour(0x1A, 0x5F, 0xB4);
 /// At most this many frames are fitted for editing (a few seconds of fitting at most).
 inline constexpr int kMaxEditFrames = 20000;
 inline constexpr double kPickPixels = 6.0;
-
-inline QColor sideColour(core::Side side) { return side == core::Side::Left ? kLeftColour : kRightColour; }
-
-inline QString capitalised(std::string_view s) {
-    QString q = QString::fromUtf8(s.data(), static_cast<int>(s.size()));
-    if (!q.isEmpty()) q[0] = q[0].toUpper();
-    return q;
-}
-
-/// A tick step of 1, 2 or 5 times a power of ten giving about `target` ticks over `span`.
-inline double niceStep(double span, double target) {
-    if (!(span > 0.0)) return 1.0;
-    const double raw = span / std::max(1.0, target);
-    const double power = std::pow(10.0, std::floor(std::log10(raw)));
-    for (double m : {1.0, 2.0, 2.5, 5.0})
-        if (raw <= m * power) return m * power;
-    return 10.0 * power;
-}
-
-inline QString degreesText(double v) { return QString::number(core::withoutNegativeZero(v), 'f', 1) + QChar(0x00B0); }
 
 /// Margins and rows of the chart, from its font.
 struct Layout {

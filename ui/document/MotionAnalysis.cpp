@@ -22,6 +22,7 @@ AnalysisResult MotionAnalysis::create(const core::Skeleton& skeleton, const core
             io::applyJointMappingJson(choices.mappingJson, choices.mappingPath, skeleton, roles.roles);
         core::ClinicalAnalysisOptions options;
         options.referenceFrame = choices.referenceFrame;
+        options.findGaitCycles = true;  // so that a gait norm can judge them (Analysis menu, table)
         core::ClinicalAnalysis clinical =
             core::analyseClinically(skeleton, motion, poses, roles, norms.get(), options);
         std::vector<std::string> notes = clinical.notes();
@@ -89,7 +90,7 @@ std::string MotionAnalysis::caption(const core::Skeleton& skeleton, int joint, i
         const double v = angles().value(static_cast<std::size_t>(frame), dof);
         char buf[96];
         std::snprintf(buf, sizeof buf, "\n%-18s %7.1f deg  %s", dofLabel(t->joint, slot).c_str(), core::withoutNegativeZero(v),
-                      rangeStateMark(dofState(dof, v)).toStdString().c_str());
+                      rangeStateMark(m_model.dofStateAt(dof, static_cast<std::size_t>(frame), v)).toStdString().c_str());
         text += buf;
     }
     return text;

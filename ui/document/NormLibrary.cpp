@@ -12,6 +12,8 @@ const std::vector<std::shared_ptr<const core::NormSet>>& normLibrary(QString* er
         std::vector<std::shared_ptr<const core::NormSet>> out;
         try {
             for (auto& n : io::builtInNormSets()) out.push_back(std::make_shared<const core::NormSet>(std::move(n)));
+            // The gait norms after the ranges of motion: they judge each gait cycle against a band.
+            for (auto& n : io::builtInGaitNormSets()) out.push_back(std::make_shared<const core::NormSet>(std::move(n)));
         } catch (const std::exception& e) {
             loadError = QString::fromStdString(e.what());
         }

@@ -12,6 +12,7 @@ enum UndoCommandId : int {
     kUndoSetChannelValues = 1,  ///< SetChannelValuesCommand: the joint editor's value at one frame
     kUndoSetDofCurve = 2,       ///< SetDofCurveCommand: a curve of one DOF over a span of frames (the chart)
     kUndoSetGaitSet = 3,        ///< SetGaitSetCommand: the gait's curve set edited (the chart on a demo)
+    kUndoSetGaitEvents = 4,     ///< SetGaitEventsCommand: gait events moved, added or deleted (never merge)
 };
 
 }  // namespace kinema::ui

@@ -13,6 +13,7 @@
 #include <vtkPolyData.h>
 #include <vtkPolyDataMapper.h>
 #include <vtkProperty.h>
+#include <vtkRegularPolygonSource.h>
 #include <vtkRenderWindow.h>
 #include <vtkRenderer.h>
 #include <vtkSphereSource.h>
@@ -49,6 +50,7 @@ struct Scene::Impl {
 
     vtkNew<vtkActor> grid;
     vtkNew<vtkActor> highlight;
+    std::array<vtkNew<vtkActor>, 2> contacts;  ///< the feet in contact: flat discs on the floor
     vtkNew<vtkActor> trail;
     vtkNew<vtkPolyData> trailPoly;
     vtkNew<vtkTextActor> caption;
@@ -103,6 +105,21 @@ Scene::Impl::Impl() {
     caption->GetPositionCoordinate()->SetCoordinateSystemToNormalizedViewport();
     caption->SetPosition(0.012, 0.985);
     caption->VisibilityOff();
+    vtkNew<vtkRegularPolygonSource> disc;
+    disc->SetNumberOfSides(40);
+    disc->SetRadius(1.0);
+    disc->SetNormal(0.0, 1.0, 0.0);
+    disc->GeneratePolylineOff();
+    for (auto& c : contacts) {
+        vtkNew<vtkPolyDataMapper> cm;
+        cm->SetInputConnection(disc->GetOutputPort());
+        c->SetMapper(cm);
+        c->GetProperty()->SetOpacity(0.55);
+        c->GetProperty()->LightingOff();
+        c->PickableOff();
+        c->VisibilityOff();
+        renderer->AddActor(c);
+    }
     renderer->AddActor(grid);
     renderer->AddActor(highlight);
     renderer->AddActor(trail);
@@ -277,6 +294,7 @@ void Scene::clear() {
     m_impl->poses = nullptr;
     m_impl->grid->VisibilityOff();
     m_impl->highlight->VisibilityOff();
+    for (auto& c : m_impl->contacts) c->VisibilityOff();
     m_impl->trail->VisibilityOff();
     m_impl->caption->VisibilityOff();
 }
@@ -398,6 +416,23 @@ void Scene::setTrailJoints(const std::vector<int>& joints, double seconds, doubl
 void Scene::setCaption(const std::string& text) {
     m_impl->caption->SetInput(text.c_str());
     m_impl->caption->SetVisibility(!text.empty());
+}
+
+void Scene::setContactMarks(const std::vector<ContactMark>& marks) {
+    Impl& d = *m_impl;
+    for (std::size_t i = 0; i < d.contacts.size(); ++i) {
+        vtkActor* a = d.contacts[i];
+        if (i >= marks.size() || !d.poses) {
+            a->VisibilityOff();
+            continue;
+        }
+        const ContactMark& m = marks[i];
+        // Just above the floor (and its shadow) so that the disc is not hidden by them.
+        a->SetPosition(m.position.x, d.sizes.floorY + 0.004 * d.sizes.height, m.position.z);
+        a->SetScale(0.07 * d.sizes.height);
+        a->GetProperty()->SetColor(m.colour.redF(), m.colour.greenF(), m.colour.blueF());
+        a->VisibilityOn();
+    }
 }
 
 void Scene::setShadowVisible(bool visible) {

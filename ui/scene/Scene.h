@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include <QColor>
 #include <QImage>
 #include <QPointF>
 #include <QSize>
@@ -65,6 +66,13 @@ public:
     void setTrailJoints(const std::vector<int>& joints, double seconds, double frameTimeSeconds);
     /// Text in the upper-left corner (the selected joint's angles); empty hides it.
     void setCaption(const std::string& text);
+    /// Marks on the floor under the feet in contact at the current frame (at most two shown): each at
+    /// `position`'s floor projection, in `colour`.
+    struct ContactMark {
+        glm::dvec3 position{0.0};
+        QColor colour;
+    };
+    void setContactMarks(const std::vector<ContactMark>& marks);
     void setShadowVisible(bool visible);
     void setGridVisible(bool visible);
 

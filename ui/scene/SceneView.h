@@ -19,6 +19,7 @@ class QVTKOpenGLNativeWidget;
 namespace kinema::ui {
 
 class Document;
+class GaitModel;
 class ViewState;
 
 /// Sets the OpenGL surface format the 3D view needs as the default; call before the QApplication is made.
@@ -54,6 +55,8 @@ public:
     /// Draws the path of the selected joint over the last 1.5 s (on) or none; emits optionsChanged.
     void setTrailsVisible(bool visible);
     bool trailsVisible() const { return m_trails; }
+    /// Marks the feet in contact with the floor from `model`'s gait events (not owned; may be null).
+    void setGaitModel(GaitModel* model);
 
 signals:
     /// The user clicked (without dragging) on joint `joint`; -1 for a click on nothing. The view state
@@ -76,8 +79,11 @@ private:
     /// speak before this view has the new skeleton).
     bool showsDocument() const;
 
+    void updateContactMarks();
+
     Document* m_document;
     ViewState* m_viewState;
+    GaitModel* m_gait = nullptr;
     Scene m_scene;
     std::shared_ptr<const core::PoseCache> m_poses;  ///< the poses the scene draws (kept alive with it)
     std::string m_caption;
