@@ -300,12 +300,6 @@ void combine(const std::vector<double>& contact, const std::vector<double>& zeni
     }
 }
 
-std::string seconds(double frame, double dt) {
-    char buf[32];
-    std::snprintf(buf, sizeof buf, "%.2f", frame * dt);
-    return buf;
-}
-
 // Frames left out, as labelled runs.
 enum Label : char { Ok = 0, Reference, Standing, Turning, Slow, NotWalking };
 
@@ -523,9 +517,6 @@ GaitEventDetection detectGaitEvents(const Skeleton& skeleton, const PoseCache& p
         else
             r.messages.push_back("no gait cycle found: the steps are interrupted by turns, stops or missing foot offs");
     }
-    for (const GaitSpan& s : r.excluded)
-        r.messages.push_back("left out: " + s.reason + " " + seconds(static_cast<double>(s.first), dt) + "-" +
-                             seconds(static_cast<double>(s.last), dt) + " s");
     if (!joints.hasToes) r.messages.push_back("no toe joints: foot off from the ankle");
     return r;
 }
