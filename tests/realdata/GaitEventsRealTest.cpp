@@ -117,7 +117,8 @@ double metresPerUnit(const Capture& c) {
     return core::estimateHeight(c.doc.skeleton, c.doc.motion).metresPerUnit;
 }
 
-// The issue asks for 90 % of the events within 2 frames at 120 Hz. The xia walk meets it; on the CMU walk
+// The issue asks for 90 % of the events within 2 frames at 120 Hz. The xia and figure-of-eight walks meet it
+// (the latter's two misses are foot strikes whose speed falls in two stages); on the CMU walk
 // (noisy toe heights, foot offs ambiguous by 4-6 frames) 8 of 10 are found within 2 frames today. The
 // fraction each capture reaches is asserted so that a regression fails; the gap is in docs/gait.md.
 void checkAgainstHandMarks(const std::string& capture, double requiredFraction) {
@@ -157,6 +158,9 @@ void checkAgainstHandMarks(const std::string& capture, double requiredFraction) 
 TEST(GaitEventsReal, XiaNeutralWalkMatchesHandMarks) { checkAgainstHandMarks("xia_style_neutral_01_000", 0.9); }
 
 TEST(GaitEventsReal, CmuWalkMatchesHandMarks) { checkAgainstHandMarks("cmu_cgspeed_walk_motionbuilder_names", 0.8); }
+
+// The figure-of-eight walk: its two walking stretches (the turns between are left out).
+TEST(GaitEventsReal, FigureOfEightWalkMatchesHandMarks) { checkAgainstHandMarks("pymo_AV_8Walk_Meredith_xyz", 0.9); }
 
 TEST(GaitEventsReal, StartWalkStopHasItsStandingExcluded) {
     const Capture c = load(test::sharedDataDir() / "bvh" / "cmu_cgspeed_131_01_startwalkstop.bvh");
