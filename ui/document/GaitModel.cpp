@@ -142,8 +142,8 @@ std::optional<bool> GaitModel::footInContact(core::Side side, double frame) cons
 
 void GaitModel::schedule() {
     if (m_pending) return;
+    const bool wasBusy = isBusy();
     m_pending = true;
-    const bool wasBusy = m_watcher.isRunning();
     QTimer::singleShot(0, this, [this] {
         m_pending = false;
         startJob();
@@ -152,7 +152,7 @@ void GaitModel::schedule() {
 }
 
 void GaitModel::startJob() {
-    if (m_watcher.isRunning()) {
+    if (m_jobRunning) {
         m_rerun = true;  // started again when this one finishes
         return;
     }
@@ -173,6 +173,7 @@ void GaitModel::startJob() {
     options.bandId = m_bandId;
     const bool user = m_userEvents;
     m_jobReadsDocument = true;
+    m_jobRunning = true;
     m_watcher.setFuture(QtConcurrent::run(
         [skeleton = m_document->skeleton(), motion = m_document->sharedMotion(), poses = m_document->sharedPoses(),
          analysis, bands = m_bands, options, user]() -> std::shared_ptr<const core::GaitAnalysis> {
@@ -185,6 +186,7 @@ void GaitModel::startJob() {
 
 void GaitModel::onFinished() {
     m_jobReadsDocument = false;
+    m_jobRunning = false;
     const bool stale = m_jobGeneration != m_generation;
     if (!stale) {
         m_analysis = m_watcher.result();
@@ -197,7 +199,7 @@ void GaitModel::onFinished() {
     if (m_rerun || stale) {
         m_rerun = false;
         startJob();
-        if (m_watcher.isRunning()) return;
+        if (m_jobRunning) return;
     }
     emit busyChanged(isBusy());
 }

@@ -28,8 +28,9 @@ public:
 
     /// The latest analysis, null before the first one (or without content).
     std::shared_ptr<const core::GaitAnalysis> analysis() const { return m_analysis; }
-    /// True while a job computes (the panel says "Analysing").
-    bool isBusy() const { return m_watcher.isRunning() || m_pending; }
+    /// True from a job's start (or its scheduling) until its result is installed (the panel says "Finding
+    /// the gait cycles"). QFutureWatcher::isRunning() turns false before the result is delivered.
+    bool isBusy() const { return m_jobRunning || m_pending; }
     /// Blocks until no job runs or waits to start (tests).
     void waitForIdle();
 
@@ -87,6 +88,7 @@ private:
     bool m_rerun = false;
     std::uint64_t m_generation = 0, m_jobGeneration = 0;
     bool m_jobReadsDocument = false;
+    bool m_jobRunning = false;  ///< a job started and its result is not installed yet
     QFutureWatcher<std::shared_ptr<const core::GaitAnalysis>> m_watcher;
 };
 
