@@ -239,6 +239,21 @@ Contact footContact(const PoseCache& poses, int ankle, int toe, const glm::dvec3
                     break;
                 }
             }
+            // A heel whose speed falls in two stages (a steep fall, a short plateau or bump, a slower fall to
+            // the stance) lands at the end of the steep stage: look back up to 80 ms for an earlier knee
+            // where the ankle is already near the floor and slower than the walking speed.
+            const auto back = static_cast<std::size_t>(std::round(0.08 / dt));
+            const auto fallAt = [&](std::size_t g) { return (speed[0][g] - speed[0][g + 1]) / dt; };
+            for (auto g = static_cast<std::size_t>(std::max(1.0, std::floor(strike) - static_cast<double>(back)));
+                 g + 1 < n && static_cast<double>(g) + 1.0 < strike; ++g) {
+                const double allowed = kLandedDecel * vTol(g) / kContactSpeedFraction;
+                if (height[0][g] < 2.0 * hTol && speed[0][g] < vTol(g) / kContactSpeedFraction &&
+                    fallAt(g) < allowed && fallAt(g - 1) >= allowed) {
+                    const double before = fallAt(g - 1), fall = fallAt(g);
+                    strike = static_cast<double>(g) - std::clamp((allowed - fall) / (before - fall), 0.0, 1.0);
+                    break;
+                }
+            }
             c.strikes.push_back(strike);
         } else if (!c.inContact[f] && c.inContact[f - 1]) {
             // The toe leaves the floor where its speed first rises past a quarter of the walking speed

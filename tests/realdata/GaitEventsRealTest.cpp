@@ -118,7 +118,7 @@ double metresPerUnit(const Capture& c) {
 }
 
 // The issue asks for 90 % of the events within 2 frames at 120 Hz. The xia and figure-of-eight walks meet it
-// (the latter's two misses are foot strikes whose speed falls in two stages); on the CMU walk
+// (all their events); on the CMU walk
 // (noisy toe heights, foot offs ambiguous by 4-6 frames) 8 of 10 are found within 2 frames today. The
 // fraction each capture reaches is asserted so that a regression fails; the gap is in docs/gait.md.
 void checkAgainstHandMarks(const std::string& capture, double requiredFraction) {
@@ -161,6 +161,19 @@ TEST(GaitEventsReal, CmuWalkMatchesHandMarks) { checkAgainstHandMarks("cmu_cgspe
 
 // The figure-of-eight walk: its two walking stretches (the turns between are left out).
 TEST(GaitEventsReal, FigureOfEightWalkMatchesHandMarks) { checkAgainstHandMarks("pymo_AV_8Walk_Meredith_xyz", 0.9); }
+
+// The issue's measure over every event marked by hand: 90 % within 2 frames at 120 Hz.
+TEST(GaitEventsReal, NinetyPercentOfAllMarkedEventsWithinTwoFrames) {
+    std::size_t matched = 0, marked = 0;
+    for (const char* capture : {"xia_style_neutral_01_000", "cmu_cgspeed_walk_motionbuilder_names", "pymo_AV_8Walk_Meredith_xyz"}) {
+        const Capture c = load(test::sharedDataDir() / "bvh" / (std::string(capture) + ".bvh"));
+        const Accuracy a = compare(readMarks(capture), detect(c), (2.0 / 120.0) / c.doc.motion.frameTimeSeconds());
+        matched += a.matched;
+        marked += a.marked;
+    }
+    std::printf("all marked walks: %zu of %zu events within 2 frames\n", matched, marked);
+    EXPECT_GE(static_cast<double>(matched), 0.9 * static_cast<double>(marked));
+}
 
 TEST(GaitEventsReal, StartWalkStopHasItsStandingExcluded) {
     const Capture c = load(test::sharedDataDir() / "bvh" / "cmu_cgspeed_131_01_startwalkstop.bvh");
