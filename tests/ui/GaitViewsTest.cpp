@@ -24,6 +24,7 @@
 #include "ui/document/MotionAnalysis.h"
 #include "ui/document/NormLibrary.h"
 #include "ui/document/ViewState.h"
+#include "ui/chart/ChartView.h"
 #include "ui/gait/CycleView.h"
 #include "ui/gait/GaitEventStrip.h"
 #include "ui/gait/GaitPanel.h"
@@ -175,6 +176,35 @@ TEST(GaitViewsTest, MovingAnEventIsOneUndoStepSavedBesideTheCapture) {
     EXPECT_TRUE(again.gait.userEvents());
     EXPECT_TRUE(again.gait.eventsSource().contains(QStringLiteral("events.json")));
     EXPECT_EQ(again.gait.events().size(), p.gait.events().size());
+}
+
+TEST(GaitViewsTest, AnEventDraggedInTheChartMovesAsOneUndoStep) {
+    Program p;
+    const QString file = walkCopy("GaitViewsChart");
+    ASSERT_TRUE(p.open(file));
+    ui::ChartView chart(&p.doc, &p.view);
+    chart.setGaitModel(&p.gait);
+    chart.resize(1200, 600);
+    ASSERT_FALSE(p.gait.events().empty());
+    const std::size_t index = p.gait.events().size() / 2;
+    const core::GaitEvent e = p.gait.events()[index];
+    const QPointF handle = chart.gaitEventHandle(index);
+    ASSERT_EQ(chart.gaitEventAt(handle), std::optional<std::size_t>(index));
+    // 10 frames later on the chart's time axis.
+    const double x10 = chart.toPixel(0, (e.frame + 10.0) * p.doc.frameTimeSeconds(), 0.0).x();
+    const QPoint from = handle.toPoint(), to(static_cast<int>(std::lround(x10)), from.y());
+    QTest::mousePress(&chart, Qt::LeftButton, {}, from);
+    QMouseEvent move(QEvent::MouseMove, to, Qt::LeftButton, Qt::LeftButton, Qt::NoModifier);
+    QApplication::sendEvent(&chart, &move);
+    QTest::mouseRelease(&chart, Qt::LeftButton, {}, to);
+    ASSERT_EQ(p.doc.undoStack()->count(), 1);
+    bool moved = false;
+    for (const core::GaitEvent& m : p.gait.events())
+        moved = moved || (m.side == e.side && m.kind == e.kind && m.manual && std::abs(m.frame - e.frame - 10.0) <= 1.0);
+    EXPECT_TRUE(moved);
+    EXPECT_TRUE(std::filesystem::exists(io::gaitEventsPathFor(file.toStdString())));
+    p.doc.undoStack()->undo();
+    EXPECT_DOUBLE_EQ(p.gait.events()[index].frame, e.frame);
 }
 
 TEST(GaitViewsTest, TheGaitNormJudgesTheCrouchDemosKneesInTheTable) {

@@ -89,6 +89,7 @@ MainWindow::MainWindow(QWidget* parent)
     showLoadProgress(false);
 
     m_view->setGaitModel(m_gait);
+    m_chart->setGaitModel(m_gait);
     createDocks();
     createMenus();
 

@@ -71,6 +71,7 @@ void ChartView::paintEvent(QPaintEvent*) {
         m_layerKey = key;
     }
     p.drawImage(0, 0, m_layer);
+    paintGaitEvents(p);
     for (std::size_t i = 0; i < ls.size(); ++i) paintCursor(p, static_cast<int>(i), ls[i]);
     paintEditedCurve(p);
     if (m_drag == Drag::Box) {

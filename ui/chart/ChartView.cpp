@@ -20,6 +20,7 @@
 #include "core/Error.h"
 #include "core/Rounding.h"
 #include "ui/document/Document.h"
+#include "ui/document/GaitModel.h"
 #include "ui/document/MotionAnalysis.h"
 #include "ui/document/RangeStateStyle.h"
 #include "ui/document/SetDofCurveCommand.h"
@@ -348,6 +349,12 @@ void ChartView::mousePressEvent(QMouseEvent* event) {
         update();
         return;
     }
+    if (const auto gaitEvent = gaitEventAt(event->localPos())) {  // a gait event's handle: drag the event
+        m_drag = Drag::MoveEvent;
+        m_draggedEvent = *gaitEvent;
+        m_draggedEventFrame = m_gait->events()[*gaitEvent].frame;
+        return;
+    }
     if (const auto dof = curveAt(event->localPos())) m_viewState->selectDof(*dof);
     m_drag = Drag::Scrub;
     m_viewState->setPlaying(false);
@@ -367,6 +374,11 @@ void ChartView::mouseMoveEvent(QMouseEvent* event) {
             break;
         }
         case Drag::Box: update(); break;
+        case Drag::MoveEvent:
+            m_draggedEventFrame = std::max(0.0, std::round(secondsAt(p.x()) / frameTime()));
+            m_viewState->setFrame(static_cast<int>(m_draggedEventFrame));
+            update();
+            break;
         case Drag::MoveKeys: {
             const int lane = editedLane();
             if (lane < 0) break;
@@ -388,7 +400,11 @@ void ChartView::mouseMoveEvent(QMouseEvent* event) {
 void ChartView::mouseReleaseEvent(QMouseEvent* event) {
     const Drag drag = m_drag;
     m_drag = Drag::None;
-    if (drag == Drag::MoveKeys && m_edit && m_edit->before) {
+    if (drag == Drag::MoveEvent && m_gait) {
+        if (m_draggedEvent < m_gait->events().size() && m_gait->events()[m_draggedEvent].frame != m_draggedEventFrame)
+            m_gait->moveEvent(m_draggedEvent, m_draggedEventFrame);
+        update();
+    } else if (drag == Drag::MoveKeys && m_edit && m_edit->before) {
         // Back to the state before the drag, then the whole drag as one undo command.
         takeBackPreview();
         const core::Curve moved = m_edit->curve;

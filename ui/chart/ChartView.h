@@ -37,6 +37,7 @@
 namespace kinema::ui {
 
 class Document;
+class GaitModel;
 class ViewState;
 
 class ChartView : public QWidget {
@@ -113,6 +114,14 @@ public:
     /// The angle at widget y in lane `index`.
     double degreesAt(int index, double y) const;
 
+    /// Shows `model`'s gait events as lines through the lanes with handles at their tops (drag a handle to
+    /// move its event; right-click to add or delete one; each edit one undo step). Not owned; may be null.
+    void setGaitModel(GaitModel* model);
+    /// The event whose handle is under `pos` (index into the model's events), or nullopt.
+    std::optional<std::size_t> gaitEventAt(const QPointF& pos) const;
+    /// Where the handle of event `index` is drawn (widget pixels), for the tests.
+    QPointF gaitEventHandle(std::size_t index) const;
+
 signals:
     /// lastMessage() changed (for the status bar).
     void messageChanged(const QString& message);
@@ -126,12 +135,13 @@ protected:
     void mouseReleaseEvent(QMouseEvent* event) override;
     void wheelEvent(QWheelEvent* event) override;
     void keyPressEvent(QKeyEvent* event) override;
+    void contextMenuEvent(QContextMenuEvent* event) override;
     bool event(QEvent* event) override;
 
 private:
     struct EditState;
     struct CurveCache;
-    enum class Drag { None, Scrub, Pan, MoveKeys, Box };
+    enum class Drag { None, Scrub, Pan, MoveKeys, Box, MoveEvent };
 
     void onContentReset();
     void onEditsOrAnalysis();
@@ -182,9 +192,14 @@ private:
     void paintEditedCurve(class QPainter& p) const;
     void paintTimeAxis(class QPainter& p) const;
     void paintLegend(class QPainter& p) const;
+    /// The gait events (ChartGaitEvents.cpp): a line per event through every lane, handles on top.
+    void paintGaitEvents(class QPainter& p) const;
 
     Document* m_document;
     ViewState* m_viewState;
+    GaitModel* m_gait = nullptr;
+    std::size_t m_draggedEvent = 0;   ///< with Drag::MoveEvent
+    double m_draggedEventFrame = 0.0;
     double m_viewStart = 0.0;
     double m_viewEnd = 1.0;
     /// Per lane (by joint and slot) the user's angle zoom: a range that replaces the automatic one.

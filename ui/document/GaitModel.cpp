@@ -1,5 +1,7 @@
 #include "ui/document/GaitModel.h"
 
+#include <algorithm>
+
 #include <QCoreApplication>
 #include <QFile>
 #include <QFileInfo>
@@ -12,6 +14,7 @@
 #include "io/GaitEventsFile.h"
 #include "ui/document/Document.h"
 #include "ui/document/MotionAnalysis.h"
+#include "ui/document/SetGaitEventsCommand.h"
 
 namespace kinema::ui {
 
@@ -105,6 +108,52 @@ void GaitModel::setEvents(std::vector<core::GaitEvent> events, bool user) {
     }
     emit eventsChanged();
     schedule();
+}
+
+namespace {
+
+QString sideName(core::Side side) { return side == core::Side::Left ? GaitModel::tr("left") : GaitModel::tr("right"); }
+QString kindName(core::GaitEventKind kind) {
+    return kind == core::GaitEventKind::FootStrike ? GaitModel::tr("foot strike") : GaitModel::tr("foot off");
+}
+void sortByFrame(std::vector<core::GaitEvent>& events) {
+    std::stable_sort(events.begin(), events.end(),
+                     [](const core::GaitEvent& a, const core::GaitEvent& b) { return a.frame < b.frame; });
+}
+
+}  // namespace
+
+void GaitModel::moveEvent(std::size_t index, double frame) {
+    std::vector<core::GaitEvent> events = m_events;
+    if (index >= events.size()) return;
+    core::GaitEvent& e = events[index];
+    const QString text = tr("Move %1 %2").arg(sideName(e.side), kindName(e.kind));
+    e.frame = std::clamp(frame, 0.0, static_cast<double>(std::max(0, m_document->frameCount() - 1)));
+    e.manual = true;
+    e.confidence = 1.0;
+    sortByFrame(events);
+    m_document->undoStack()->push(new SetGaitEventsCommand(this, std::move(events), text));
+}
+
+void GaitModel::addEvent(core::Side side, core::GaitEventKind kind, double frame) {
+    std::vector<core::GaitEvent> events = m_events;
+    core::GaitEvent e;
+    e.side = side;
+    e.kind = kind;
+    e.frame = std::clamp(frame, 0.0, static_cast<double>(std::max(0, m_document->frameCount() - 1)));
+    e.manual = true;
+    events.push_back(e);
+    sortByFrame(events);
+    m_document->undoStack()->push(
+        new SetGaitEventsCommand(this, std::move(events), tr("Add %1 %2").arg(sideName(side), kindName(kind))));
+}
+
+void GaitModel::deleteEvent(std::size_t index) {
+    std::vector<core::GaitEvent> events = m_events;
+    if (index >= events.size()) return;
+    const QString text = tr("Delete %1 %2").arg(sideName(events[index].side), kindName(events[index].kind));
+    events.erase(events.begin() + static_cast<std::ptrdiff_t>(index));
+    m_document->undoStack()->push(new SetGaitEventsCommand(this, std::move(events), text));
 }
 
 void GaitModel::setBands(std::shared_ptr<const core::GaitBandSet> bands) {

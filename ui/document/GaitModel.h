@@ -42,6 +42,11 @@ public:
     /// Replaces the events (the undo commands call this) and recomputes; with a capture file, writes them
     /// beside it. `user` false goes back to the detected events (and removes the file an edit wrote).
     void setEvents(std::vector<core::GaitEvent> events, bool user);
+    /// Edits as the views make them (the event strip, the chart): each one undo step on the document's
+    /// stack (SetGaitEventsCommand); the moved or added event is the user's (manual, confidence 1).
+    void moveEvent(std::size_t index, double frame);
+    void addEvent(core::Side side, core::GaitEventKind kind, double frame);
+    void deleteEvent(std::size_t index);
     /// An error writing the sidecar, for the status bar (empty when the last write succeeded).
     QString lastSaveError() const { return m_saveError; }
 

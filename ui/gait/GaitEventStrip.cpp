@@ -13,7 +13,6 @@
 #include "core/GaitAnalysis.h"
 #include "ui/document/Document.h"
 #include "ui/document/GaitModel.h"
-#include "ui/document/SetGaitEventsCommand.h"
 #include "ui/document/ViewState.h"
 #include "ui/document/ViewStyle.h"
 
@@ -201,38 +200,13 @@ void GaitEventStrip::contextMenuEvent(QContextMenuEvent* event) {
     menu.exec(event->globalPos());
 }
 
-void GaitEventStrip::moveGaitEvent(std::size_t index, double frame) {
-    std::vector<GaitEvent> events = m_model->events();
-    if (index >= events.size()) return;
-    GaitEvent& e = events[index];
-    const QString text = tr("Move %1 %2").arg(sideName(e.side), kindName(e.kind));
-    e.frame = std::clamp(frame, 0.0, static_cast<double>(std::max(0, m_viewState->frameCount() - 1)));
-    e.manual = true;
-    e.confidence = 1.0;
-    std::stable_sort(events.begin(), events.end(), [](const GaitEvent& a, const GaitEvent& b) { return a.frame < b.frame; });
-    m_viewState->document().undoStack()->push(new SetGaitEventsCommand(m_model, std::move(events), text));
-}
+void GaitEventStrip::moveGaitEvent(std::size_t index, double frame) { m_model->moveEvent(index, frame); }
 
-void GaitEventStrip::addGaitEvent(Side side, GaitEventKind kind, double frame) {
-    std::vector<GaitEvent> events = m_model->events();
-    GaitEvent e;
-    e.side = side;
-    e.kind = kind;
-    e.frame = std::clamp(frame, 0.0, static_cast<double>(std::max(0, m_viewState->frameCount() - 1)));
-    e.manual = true;
-    events.push_back(e);
-    std::stable_sort(events.begin(), events.end(), [](const GaitEvent& a, const GaitEvent& b) { return a.frame < b.frame; });
-    m_viewState->document().undoStack()->push(
-        new SetGaitEventsCommand(m_model, std::move(events), tr("Add %1 %2").arg(sideName(side), kindName(kind))));
-}
+void GaitEventStrip::addGaitEvent(Side side, GaitEventKind kind, double frame) { m_model->addEvent(side, kind, frame); }
 
 void GaitEventStrip::deleteGaitEvent(std::size_t index) {
-    std::vector<GaitEvent> events = m_model->events();
-    if (index >= events.size()) return;
-    const QString text = tr("Delete %1 %2").arg(sideName(events[index].side), kindName(events[index].kind));
-    events.erase(events.begin() + static_cast<std::ptrdiff_t>(index));
     m_selected.reset();
-    m_viewState->document().undoStack()->push(new SetGaitEventsCommand(m_model, std::move(events), text));
+    m_model->deleteEvent(index);
 }
 
 }  // namespace kinema::ui
