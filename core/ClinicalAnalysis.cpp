@@ -43,7 +43,8 @@ std::vector<std::string> ClinicalAnalysis::notes() const {
     std::vector<std::string> out = roles.messages;
     if (judgedBand && gaitCycles.empty()) {
         std::string why;
-        for (const std::string& m : gaitMessages) why += (why.empty() ? "" : "; ") + m;
+        if (gaitEvents)
+            for (const std::string& m : gaitEvents->messages) why += (why.empty() ? "" : "; ") + m;
         out.push_back("nothing judged against the gait band: " + (why.empty() ? std::string("no gait cycles found") : why));
     }
     out.insert(out.end(), calibration.messages.begin(), calibration.messages.end());
@@ -87,12 +88,10 @@ ClinicalAnalysis analyseClinically(const Skeleton& skeleton, const Motion& motio
     a.angles = computeClinicalAngleSeries(a.calibration, poses, motion.frameTimeSeconds());
     a.leadingReferenceFrames = countLeadingReferenceFrames(skeleton, motion);
     if (options.findGaitCycles || (norms && norms->judgesAgainstGaitBand())) {
-        a.gaitCyclesSearched = true;
         GaitEventOptions eventOptions;
         eventOptions.frameTimeSeconds = motion.frameTimeSeconds();
-        const GaitEventDetection events = detectGaitEvents(skeleton, poses, a.calibration, eventOptions);
-        a.gaitCycles = cyclesFromEvents(events.events, events.excluded);
-        a.gaitMessages = events.messages;
+        a.gaitEvents = detectGaitEvents(skeleton, poses, a.calibration, eventOptions);
+        a.gaitCycles = cyclesFromEvents(a.gaitEvents->events, a.gaitEvents->excluded);
         a.walkingSpeedMetresPerSecond = std::numeric_limits<double>::quiet_NaN();
         const HeightEstimate height = estimateHeight(skeleton, motion);
         if (!a.gaitCycles.empty() && height.metresPerUnit > 0.0)

@@ -13,6 +13,7 @@
 #include "core/ForwardKinematics.h"
 #include "core/Gait.h"
 #include "core/GaitBand.h"
+#include "core/GaitEvents.h"
 #include "core/JointRoles.h"
 #include "core/NormSet.h"
 
@@ -58,13 +59,14 @@ struct ClinicalAnalysis {
     std::size_t leadingReferenceFrames = 0;  ///< detected (whether or not excluded)
     ClinicalAnalysisOptions options;
     DeviationReport report;  ///< empty when made without norms
-    /// The gait cycles found from the motion's events (core/GaitEvents.h) when asked for or judged, the
-    /// walking speed (m/s, NaN when unknown) and why there are none; `judgedBand`: the band the report is
-    /// against when the norms are a gait norm (nearest to the walking speed).
+    /// The motion's gait events (core/GaitEvents.h) when asked for or judged (with why there are none), the
+    /// cycles they make and the walking speed (m/s, NaN when unknown); `judgedBand`: the band the report is
+    /// against when the norms are a gait norm (nearest to the walking speed). After an edit `gaitEvents` is
+    /// dropped (the edited motion's events are found again by the gait analysis) while the cycles stay, as
+    /// the report's frames do.
+    std::optional<GaitEventDetection> gaitEvents;
     std::vector<GaitCycle> gaitCycles;
-    bool gaitCyclesSearched = false;
     double walkingSpeedMetresPerSecond = 0.0;
-    std::vector<std::string> gaitMessages;
     std::optional<GaitBand> judgedBand;
 
     /// Sentences for the user, in this order: how roles were found, what is missing, the cross-checks,

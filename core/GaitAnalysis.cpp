@@ -52,9 +52,13 @@ GaitAnalysis analyseGait(const Skeleton& skeleton, const Motion& motion, const P
     const SegmentCalibration& calibration = clinical.calibration;
     const double frameTime = motion.frameTimeSeconds();
 
-    GaitEventOptions eventOptions;
-    eventOptions.frameTimeSeconds = frameTime;
-    out.detection = detectGaitEvents(skeleton, poses, calibration, eventOptions);
+    if (clinical.gaitEvents) {
+        out.detection = *clinical.gaitEvents;  // found with the clinical analysis, from the same motion
+    } else {
+        GaitEventOptions eventOptions;
+        eventOptions.frameTimeSeconds = frameTime;
+        out.detection = detectGaitEvents(skeleton, poses, calibration, eventOptions);
+    }
     if (options.events) {
         // The user's events replace the detected ones; what the detection left out still holds.
         out.detection.events = *options.events;

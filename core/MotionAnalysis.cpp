@@ -55,6 +55,7 @@ bool nextFrameMayChange(const double* before, const double* after, const double*
 
 std::vector<std::size_t> MotionAnalysis::updateFrames(const FrameRanges& frames,
                                                       const RotationsOfFrame& rotationsOf) {
+    m_clinical.gaitEvents.reset();  // of the motion before the edit: the gait analysis finds them again
     ClinicalAngleSeries& series = m_clinical.angles;
     const std::size_t n = series.frameCount();
     std::vector<std::size_t> left;

@@ -88,17 +88,7 @@ void ChartView::contextMenuEvent(QContextMenuEvent* event) {
     }
     const double frame = std::round(std::max(0.0, secondsAt(event->pos().x()) / frameTime()));
     QMenu menu(this);
-    for (core::Side side : core::kBothSides)
-        for (core::GaitEventKind kind : {core::GaitEventKind::FootStrike, core::GaitEventKind::FootOff})
-            menu.addAction(tr("Add %1 %2 at frame %3")
-                               .arg(side == core::Side::Left ? tr("left") : tr("right"),
-                                    kind == core::GaitEventKind::FootStrike ? tr("foot strike") : tr("foot off"))
-                               .arg(frame + 1),
-                           [this, side, kind, frame] { m_gait->addEvent(side, kind, frame); });
-    if (const auto hit = gaitEventAt(event->pos())) {
-        menu.addSeparator();
-        menu.addAction(tr("Delete this gait event"), [this, index = *hit] { m_gait->deleteEvent(index); });
-    }
+    m_gait->addEditActions(menu, frame, std::nullopt, gaitEventAt(event->pos()));
     menu.exec(event->globalPos());
 }
 

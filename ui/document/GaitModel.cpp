@@ -4,6 +4,7 @@
 
 #include <QCoreApplication>
 #include <QFile>
+#include <QMenu>
 #include <QFileInfo>
 #include <QTimer>
 #include <QtConcurrent/QtConcurrentRun>
@@ -14,18 +15,18 @@
 #include "io/GaitEventsFile.h"
 #include "ui/document/Document.h"
 #include "ui/document/MotionAnalysis.h"
+#include "ui/document/NormLibrary.h"
 #include "ui/document/SetGaitEventsCommand.h"
 
 namespace kinema::ui {
 
 namespace {
 
+// The shipped bands, as the norm library read them for its gait norm (the file is read once).
 std::shared_ptr<const core::GaitBandSet> shippedBands() {
-    try {
-        return std::make_shared<const core::GaitBandSet>(io::loadGaitBandSet(io::kDefaultGaitBandSetId));
-    } catch (const Error&) {
-        return nullptr;  // no scores then; the panel says there is no band
-    }
+    for (const auto& n : normLibrary())
+        if (n->judgesAgainstGaitBand() && n->id == io::kDefaultGaitBandSetId) return n->gaitBands;
+    return nullptr;  // no scores then; the panel says there is no band
 }
 
 }  // namespace
@@ -112,10 +113,6 @@ void GaitModel::setEvents(std::vector<core::GaitEvent> events, bool user) {
 
 namespace {
 
-QString sideName(core::Side side) { return side == core::Side::Left ? GaitModel::tr("left") : GaitModel::tr("right"); }
-QString kindName(core::GaitEventKind kind) {
-    return kind == core::GaitEventKind::FootStrike ? GaitModel::tr("foot strike") : GaitModel::tr("foot off");
-}
 void sortByFrame(std::vector<core::GaitEvent>& events) {
     std::stable_sort(events.begin(), events.end(),
                      [](const core::GaitEvent& a, const core::GaitEvent& b) { return a.frame < b.frame; });
@@ -123,11 +120,31 @@ void sortByFrame(std::vector<core::GaitEvent>& events) {
 
 }  // namespace
 
+QString GaitModel::eventName(core::Side side, core::GaitEventKind kind) {
+    const bool left = side == core::Side::Left;
+    if (kind == core::GaitEventKind::FootStrike) return left ? tr("left foot strike") : tr("right foot strike");
+    return left ? tr("left foot off") : tr("right foot off");
+}
+
+void GaitModel::addEditActions(QMenu& menu, double frame, std::optional<core::Side> side, std::optional<std::size_t> hit) {
+    for (core::Side s : core::kBothSides) {
+        if (side && *side != s) continue;
+        for (core::GaitEventKind kind : {core::GaitEventKind::FootStrike, core::GaitEventKind::FootOff})
+            menu.addAction(tr("Add %1 at frame %2").arg(eventName(s, kind)).arg(frame + 1),
+                           [this, s, kind, frame] { addEvent(s, kind, frame); });
+    }
+    if (hit && *hit < m_events.size()) {
+        menu.addSeparator();
+        const core::GaitEvent& e = m_events[*hit];
+        menu.addAction(tr("Delete this %1").arg(eventName(e.side, e.kind)), [this, index = *hit] { deleteEvent(index); });
+    }
+}
+
 void GaitModel::moveEvent(std::size_t index, double frame) {
     std::vector<core::GaitEvent> events = m_events;
     if (index >= events.size()) return;
     core::GaitEvent& e = events[index];
-    const QString text = tr("Move %1 %2").arg(sideName(e.side), kindName(e.kind));
+    const QString text = tr("Move %1").arg(eventName(e.side, e.kind));
     e.frame = std::clamp(frame, 0.0, static_cast<double>(std::max(0, m_document->frameCount() - 1)));
     e.manual = true;
     e.confidence = 1.0;
@@ -145,13 +162,13 @@ void GaitModel::addEvent(core::Side side, core::GaitEventKind kind, double frame
     events.push_back(e);
     sortByFrame(events);
     m_document->undoStack()->push(
-        new SetGaitEventsCommand(this, std::move(events), tr("Add %1 %2").arg(sideName(side), kindName(kind))));
+        new SetGaitEventsCommand(this, std::move(events), tr("Add %1").arg(eventName(side, kind))));
 }
 
 void GaitModel::deleteEvent(std::size_t index) {
     std::vector<core::GaitEvent> events = m_events;
     if (index >= events.size()) return;
-    const QString text = tr("Delete %1 %2").arg(sideName(events[index].side), kindName(events[index].kind));
+    const QString text = tr("Delete %1").arg(eventName(events[index].side, events[index].kind));
     events.erase(events.begin() + static_cast<std::ptrdiff_t>(index));
     m_document->undoStack()->push(new SetGaitEventsCommand(this, std::move(events), text));
 }

@@ -14,6 +14,8 @@
 #include <QObject>
 #include <QString>
 
+class QMenu;
+
 #include "core/GaitAnalysis.h"
 
 namespace kinema::ui {
@@ -47,6 +49,11 @@ public:
     void moveEvent(std::size_t index, double frame);
     void addEvent(core::Side side, core::GaitEventKind kind, double frame);
     void deleteEvent(std::size_t index);
+    /// "left foot strike", "right foot off" (menus, undo texts).
+    static QString eventName(core::Side side, core::GaitEventKind kind);
+    /// Adds to `menu` the editing actions at `frame` of a view of the events: add a foot strike and a foot
+    /// off for `side` (both sides when nullopt) and, when `hit` is an event, delete it.
+    void addEditActions(QMenu& menu, double frame, std::optional<core::Side> side, std::optional<std::size_t> hit);
     /// An error writing the sidecar, for the status bar (empty when the last write succeeded).
     QString lastSaveError() const { return m_saveError; }
 

@@ -27,6 +27,9 @@ constexpr std::optional<GaitVariable> kPage[kRows][kColumns] = {
     {GaitVariable::KneeFlexion, GaitVariable::KneeAdduction, GaitVariable::KneeRotation},
     {GaitVariable::AnkleDorsiflexion, std::nullopt, GaitVariable::FootProgression}};
 
+// The cells that carry the percent labels: the bottom row's, and the knee's frontal cell above the empty one.
+bool labelsPercent(int row, int column) { return !(row + 1 < kRows && kPage[row + 1][column]); }
+
 QString label(GaitVariable v) {
     const std::string_view s = core::gaitVariableLabel(v);
     return QString::fromUtf8(s.data(), static_cast<int>(s.size()));
@@ -94,7 +97,7 @@ QRectF plotIn(const QRectF& cell, const QFontMetricsF& fm, bool bottomRow) {
 QRectF CycleView::plotRect(GaitVariable variable) const {
     for (int r = 0; r < kRows; ++r)
         for (int c = 0; c < kColumns; ++c)
-            if (kPage[r][c] == variable) return plotIn(cellRect(r, c, QRectF(rect())), QFontMetricsF(font()), r == kRows - 1 || (r == kRows - 2 && c == 1));
+            if (kPage[r][c] == variable) return plotIn(cellRect(r, c, QRectF(rect())), QFontMetricsF(font()), labelsPercent(r, c));
     return {};
 }
 
@@ -259,7 +262,7 @@ void CycleView::paintPage(QPainter& p, const QRectF& area) const {
                Qt::AlignLeft | Qt::AlignVCenter, fm.elidedText(legend, Qt::ElideRight, area.width() - 12.0));
     for (int r = 0; r < kRows; ++r)
         for (int c = 0; c < kColumns; ++c)
-            if (kPage[r][c]) paintCell(p, *kPage[r][c], cellRect(r, c, area), r == kRows - 1 || (r == kRows - 2 && c == 1));
+            if (kPage[r][c]) paintCell(p, *kPage[r][c], cellRect(r, c, area), labelsPercent(r, c));
     if (!a || !a->hasCycles()) {
         QString text;
         if (m_model->isBusy() || !a)
@@ -295,7 +298,7 @@ void CycleView::mousePressEvent(QMouseEvent* event) {
     for (int r = 0; r < kRows; ++r)
         for (int c = 0; c < kColumns; ++c) {
             if (!kPage[r][c]) continue;
-            const QRectF plot = plotIn(cellRect(r, c, QRectF(rect())), QFontMetricsF(font()), r == kRows - 1 || (r == kRows - 2 && c == 1));
+            const QRectF plot = plotIn(cellRect(r, c, QRectF(rect())), QFontMetricsF(font()), labelsPercent(r, c));
             if (!plot.contains(event->pos())) continue;
             const double pct = std::clamp(100.0 * (event->pos().x() - plot.left()) / plot.width(), 0.0, 100.0);
             // The left cycle the current frame is in, else the first one.

@@ -24,11 +24,6 @@ using core::GaitEvent;
 using core::GaitEventKind;
 using core::Side;
 
-QString sideName(Side side) { return side == Side::Left ? GaitEventStrip::tr("left") : GaitEventStrip::tr("right"); }
-QString kindName(GaitEventKind kind) {
-    return kind == GaitEventKind::FootStrike ? GaitEventStrip::tr("foot strike") : GaitEventStrip::tr("foot off");
-}
-
 }  // namespace
 
 GaitEventStrip::GaitEventStrip(GaitModel* model, ViewState* viewState, QWidget* parent)
@@ -188,15 +183,7 @@ void GaitEventStrip::contextMenuEvent(QContextMenuEvent* event) {
     const Side side = pos.y() < (rowCentre(Side::Left) + rowCentre(Side::Right)) / 2 ? Side::Left : Side::Right;
     const double frame = std::round(frameOfX(pos.x()));
     QMenu menu(this);
-    menu.addAction(tr("Add %1 foot strike at frame %2").arg(sideName(side)).arg(frame + 1),
-                   [this, side, frame] { addGaitEvent(side, GaitEventKind::FootStrike, frame); });
-    menu.addAction(tr("Add %1 foot off at frame %2").arg(sideName(side)).arg(frame + 1),
-                   [this, side, frame] { addGaitEvent(side, GaitEventKind::FootOff, frame); });
-    if (const auto hit = eventAt(pos)) {
-        const GaitEvent& e = m_model->events()[*hit];
-        menu.addAction(tr("Delete this %1 %2").arg(sideName(e.side), kindName(e.kind)),
-                       [this, index = *hit] { deleteGaitEvent(index); });
-    }
+    m_model->addEditActions(menu, frame, side, eventAt(pos));
     menu.exec(event->globalPos());
 }
 
