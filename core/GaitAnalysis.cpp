@@ -113,7 +113,7 @@ GaitAnalysis analyseGait(const Skeleton& skeleton, const Motion& motion, const P
             band = bands->nearest(metresPerSecond);
             out.bandChoice = metresPerSecond
                                  ? "nearest to the measured walking speed " + formatNumber(*metresPerSecond, 2) + " m/s"
-                                 : "free speed (the walking speed is not known)";
+                                 : "as the walking speed is not known";
         }
         if (band) {
             out.band = *band;

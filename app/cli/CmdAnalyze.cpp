@@ -223,7 +223,7 @@ void addAnalyzeCommand(CLI::App& app, Commands& commands) {
             if (std::isfinite(v))
                 std::snprintf(speed, sizeof speed, "nearest to the walking speed %.2f m/s", v);
             else
-                std::snprintf(speed, sizeof speed, "free speed (the walking speed is not known)");
+                std::snprintf(speed, sizeof speed, "as the walking speed is not known");
             std::snprintf(line, sizeof line,
                           "gait band:  %s, %s; judged: the frames of %zu gait cycles against mean +- 2 SD at each %% "
                           "of the cycle\n",
