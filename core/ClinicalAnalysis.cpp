@@ -7,6 +7,7 @@
 #include "core/GaitCycles.h"
 #include "core/GaitDeviation.h"
 #include "core/GaitEvents.h"
+#include "core/GaitKinematics.h"
 #include "core/SkeletonMetrics.h"
 
 namespace kinema::core {
@@ -94,10 +95,12 @@ ClinicalAnalysis analyseClinically(const Skeleton& skeleton, const Motion& motio
         a.gaitCycles = cyclesFromEvents(a.gaitEvents->events, a.gaitEvents->excluded);
         a.walkingSpeedMetresPerSecond = std::numeric_limits<double>::quiet_NaN();
         const HeightEstimate height = estimateHeight(skeleton, motion);
-        if (!a.gaitCycles.empty() && height.metresPerUnit > 0.0)
+        if (!a.gaitCycles.empty() && height.metresPerUnit > 0.0) {
             for (const GaitParameter& p : spatioTemporalParameters(skeleton, poses, a.calibration, a.gaitCycles,
                                                                    motion.frameTimeSeconds(), height.metresPerUnit))
                 if (p.id == "walking_speed") a.walkingSpeedMetresPerSecond = p.both;
+            a.legLengthMetres = meanLegLength(poses, a.calibration.roles) * height.metresPerUnit;
+        }
     }
     if (norms) a.report = redoDeviations(a, *norms, &a.judgedBand);
     return a;
@@ -109,8 +112,9 @@ DeviationReport redoDeviations(const ClinicalAnalysis& analysis, const NormSet& 
         return analyzeDeviations(analysis.angles, norms, analysis.deviationOptions());
     }
     const double speed = analysis.walkingSpeedMetresPerSecond;
-    const GaitBand* chosen = norms.gaitBands->nearest(std::isfinite(speed) && speed > 0.0 ? std::optional<double>(speed)
-                                                                                           : std::nullopt);
+    const GaitBand* chosen = norms.gaitBands->nearest(
+        std::isfinite(speed) && speed > 0.0 ? std::optional<double>(speed) : std::nullopt,
+        analysis.legLengthMetres > 0.0 ? std::optional<double>(analysis.legLengthMetres) : std::nullopt);
     if (band) *band = chosen ? std::optional<GaitBand>(*chosen) : std::nullopt;
     if (!chosen) {
         DeviationReport empty;

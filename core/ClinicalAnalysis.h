@@ -67,6 +67,7 @@ struct ClinicalAnalysis {
     std::optional<GaitEventDetection> gaitEvents;
     std::vector<GaitCycle> gaitCycles;
     double walkingSpeedMetresPerSecond = 0.0;
+    double legLengthMetres = 0.0;  ///< thigh + shank (meanLegLength), for the bands' dimensionless speeds; 0: unknown
     std::optional<GaitBand> judgedBand;
 
     /// Sentences for the user, in this order: how roles were found, what is missing, the cross-checks,

@@ -5,6 +5,7 @@
 #include <cstdio>
 #include <limits>
 
+#include "core/GaitKinematics.h"
 #include "core/SkeletonMetrics.h"
 
 namespace kinema::core {
@@ -77,6 +78,7 @@ GaitAnalysis analyseGait(const Skeleton& skeleton, const Motion& motion, const P
     const HeightEstimate height = estimateHeight(skeleton, motion);
     out.metresPerUnit = height.metresPerUnit > 0.0 ? height.metresPerUnit : 1.0;
     out.scaling = scalingText(height);
+    if (height.metresPerUnit > 0.0) out.legLengthMetres = meanLegLength(poses, calibration.roles) * height.metresPerUnit;
 
     out.variables = computeGaitVariables(clinical.angles, poses, calibration,
                                          walkingDirections(poses, calibration, frameTime));
@@ -110,10 +112,17 @@ GaitAnalysis analyseGait(const Skeleton& skeleton, const Motion& motion, const P
             const GaitParameter* speed = out.parameter("walking_speed");
             std::optional<double> metresPerSecond;
             if (speed && std::isfinite(speed->both) && height.metresPerUnit > 0.0) metresPerSecond = speed->both;
-            band = bands->nearest(metresPerSecond);
+            const std::optional<double> leg =
+                out.legLengthMetres > 0.0 ? std::optional<double>(out.legLengthMetres) : std::nullopt;
+            band = bands->nearest(metresPerSecond, leg);
             out.bandChoice = metresPerSecond
                                  ? "nearest to the measured walking speed " + formatNumber(*metresPerSecond, 2) + " m/s"
                                  : "as the walking speed is not known";
+            if (metresPerSecond && leg && band && band->speedDimensionless && !band->speedMetresPerSecond)
+                out.bandChoice += " (dimensionless " +
+                                  formatNumber(*metresPerSecond / std::sqrt(kGravityMetresPerSecond2 * *leg), 3) +
+                                  " with a leg length of " + formatNumber(*leg, 2) + " m; the band's " +
+                                  formatNumber(*band->speedDimensionless, 3) + ")";
         }
         if (band) {
             out.band = *band;

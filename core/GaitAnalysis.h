@@ -44,6 +44,9 @@ struct GaitAnalysis {
     std::array<std::array<CycleStatistics, kGaitVariableCount>, 2> statistics{};  ///< mean and SD per side
     std::vector<GaitParameter> parameters;
     double metresPerUnit = 0.0;
+    /// Thigh + shank in metres (meanLegLength), which turns the walking speed into the bands' dimensionless
+    /// speed; 0 when the unit or the legs are unknown.
+    double legLengthMetres = 0.0;
     std::string scaling;              ///< e.g. "lengths in metres: standing height 1.72 m (centimetres)"
     std::optional<GaitBand> band;     ///< the band compared with
     std::string bandChoice;           ///< why this band, e.g. "nearest to the measured speed 1.21 m/s"

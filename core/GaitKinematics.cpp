@@ -45,8 +45,9 @@ glm::dmat3 segmentWorld(const PoseCache& poses, const SegmentFrame& seg, std::si
     return glm::mat3_cast(poses.rotation(frame, seg.joint) * seg.anatomical);
 }
 
-// Mean leg length (hip-knee + knee-ankle) over a few frames, file units; 0 when the legs are not found.
-double legLength(const PoseCache& poses, const JointRoleMap& roles) {
+}  // namespace
+
+double meanLegLength(const PoseCache& poses, const JointRoleMap& roles) {
     for (Side side : kBothSides) {
         const int hip = roles.joint(Role::Hip, side), knee = roles.joint(Role::Knee, side),
                   ankle = roles.joint(Role::Ankle, side);
@@ -63,6 +64,8 @@ double legLength(const PoseCache& poses, const JointRoleMap& roles) {
     }
     return 0.0;
 }
+
+namespace {
 
 // A horizontal unit vector perpendicular to `up`, for when nothing else is known.
 glm::dvec3 anyHorizontal(const glm::dvec3& up) {
@@ -127,7 +130,7 @@ std::vector<glm::dvec3> walkingDirections(const PoseCache& poses, const SegmentC
     }
     const double dt = frameTimeSeconds > 0.0 ? frameTimeSeconds : 1.0 / 30.0;
     const auto half = static_cast<std::size_t>(std::max(1.0, std::round(0.5 / dt)));
-    const double leg = legLength(poses, calibration.roles);
+    const double leg = meanLegLength(poses, calibration.roles);
     const double slow = 0.05 * leg, fast = 0.15 * leg;  // file units per second
     for (std::size_t f = 0; f < n; ++f) {
         glm::dvec3 facing = fallback;

@@ -44,6 +44,11 @@ struct GaitClinicalSource {
 /// (varus) = -knee abduction (valgus), the others +); nullopt for the pelvis and foot progression, which
 /// come from segment frames.
 std::optional<GaitClinicalSource> clinicalSourceOf(GaitVariable variable);
+
+/// The leg length (thigh + shank: hip-knee + knee-ankle, the first side that has all three) averaged over up
+/// to 64 frames, file units; 0 when no leg is found. Scales a walking speed to the dimensionless speed of
+/// the normative bands (Hof 1996: v / sqrt(g * leg length)).
+double meanLegLength(const PoseCache& poses, const JointRoleMap& roles);
 /// The gait variable read from a clinical DOF (the inverse of clinicalSourceOf), with its sign; nullopt
 /// for DOFs without one (ankle inversion and rotation, shoulder, elbow).
 std::optional<GaitVariable> gaitVariableOfDof(ClinicalJoint joint, int slot, double* sign = nullptr);

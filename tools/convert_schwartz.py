@@ -47,6 +47,14 @@ CONVENTIONS = (
     "foot_progression internal (toes toward the midline) +")
 
 
+# The mean dimensionless walking speed v / sqrt(g * leg length) of each of the paper's speed groups (Schwartz
+# 2008; the groups' bounds 0.231, 0.360, 0.494 and 0.627 are the midpoints between these means).
+DIMENSIONLESS_SPEED = {"VerySlow": 0.172, "Slow": 0.290, "Free": 0.429, "Fast": 0.560, "VeryFast": 0.694}
+DIMENSIONLESS_SOURCE = ("Schwartz 2008, as transcribed in biomechZoo, file Toolbox/Gait/Walking norm "
+                        "data/Schwartz/schwartz2mat.m at commit 02de9caed2d52640c4ce7f187b0cabec5f457afd: means "
+                        "0.172, 0.290, 0.429, 0.560, 0.694, SD 0.035, 0.027, 0.026, 0.031, 0.047")
+
+
 def half(x):
     # The source has 4 decimals: a half-sum or half-difference is exact at 5.
     return round(x / 2.0, 5) + 0.0
@@ -77,7 +85,7 @@ def convert(source):
             "name": "Schwartz 2008, " + SPEED_WORDS[speed] + " speed",
             "speed": speed,
             "speed_m_per_s": None,
-            "speed_dimensionless": None,
+            "speed_dimensionless": DIMENSIONLESS_SPEED[speed],
             "curves": curves,
         })
     return {
@@ -95,9 +103,11 @@ def convert(source):
             "sd = (upper - lower) / 2 at the same 51 points; PelvisAngles X/Y/Z -> pelvis_tilt/obliquity/"
             "rotation, HipAngles and KneeAngles X/Y/Z -> flexion/adduction/rotation, AnkleAngles X -> "
             "ankle_dorsiflexion, FootProgressAngles Z -> foot_progression; values otherwise unchanged, signs "
-            "unchanged (Plug-in Gait's). The source gives no walking speed for its five speed groups (the "
-            "paper groups its trials by dimensionless speed, v / sqrt(g * leg length)), so speed_m_per_s and "
-            "speed_dimensionless are null and the Free band is the default."),
+            "unchanged (Plug-in Gait's). The source gives no walking speed for its five speed groups; the paper "
+            "groups its trials by dimensionless speed v / sqrt(g * leg length) (Hof 1996), and "
+            "speed_dimensionless is each group's mean as the paper gives it (" + DIMENSIONLESS_SOURCE + "): "
+            "the band nearest to a patient's dimensionless speed is the paper's group (the midpoints between "
+            "the means are its group bounds 0.231, 0.360, 0.494, 0.627)."),
         "percent": percent,
         "bands": bands,
     }

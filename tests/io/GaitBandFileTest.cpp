@@ -83,6 +83,36 @@ TEST(GaitBandFile, ShippedSchwartzBandsLoadWithAttribution) {
               -10.0);
 }
 
+TEST(GaitBandFile, ShippedSchwartzBandIsChosenByDimensionlessSpeed) {
+    const core::GaitBandSet set = io::loadGaitBandSet();
+    // The paper's group means of v / sqrt(g * leg length), slowest first.
+    const std::vector<double> means = {0.172, 0.290, 0.429, 0.560, 0.694};
+    ASSERT_EQ(set.bands.size(), means.size());
+    for (std::size_t i = 0; i < means.size(); ++i) {
+        ASSERT_TRUE(set.bands[i].speedDimensionless) << set.bands[i].id;
+        EXPECT_DOUBLE_EQ(*set.bands[i].speedDimensionless, means[i]);
+    }
+    // The same dimensionless speed at two leg lengths picks the same group; the paper's group bounds
+    // (0.231, 0.360, 0.494, 0.627) separate the groups.
+    const double g = core::kGravityMetresPerSecond2;
+    for (double leg : {0.55, 0.9}) {
+        auto at = [&](double dimensionless) { return set.nearest(dimensionless * std::sqrt(g * leg), leg)->speed; };
+        EXPECT_EQ(at(0.10), "VerySlow");
+        EXPECT_EQ(at(0.225), "VerySlow");
+        EXPECT_EQ(at(0.24), "Slow");
+        EXPECT_EQ(at(0.355), "Slow");
+        EXPECT_EQ(at(0.365), "Free");
+        EXPECT_EQ(at(0.49), "Free");
+        EXPECT_EQ(at(0.50), "Fast");
+        EXPECT_EQ(at(0.63), "VeryFast");
+        EXPECT_EQ(at(0.9), "VeryFast");
+    }
+    // 1.2 m/s is free for an adult's 0.9 m legs (0.40) and fast for a child's 0.55 m legs (0.52).
+    EXPECT_EQ(set.nearest(1.2, 0.9)->speed, "Free");
+    EXPECT_EQ(set.nearest(1.2, 0.55)->speed, "Fast");
+    EXPECT_EQ(set.nearest(1.2, std::nullopt)->speed, "Free") << "without a leg length: the Free band";
+}
+
 TEST(GaitBandFile, ShippedFileIsTheConvertersOutput) {
     // Each band's curve equals the source's (lower + upper) / 2 and (upper - lower) / 2.
     const auto src = nlohmann::json::parse(
