@@ -40,6 +40,9 @@ find_package(nlohmann_json 3.10 REQUIRED)
 find_package(FastFloat REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(PkgConfig REQUIRED)
+# OpenImageIO through pkg-config (its CMake config names a missing /usr/include/opencv4): io writes images
+# with it, the image tests read them back.
+pkg_check_modules(OIIO REQUIRED IMPORTED_TARGET OpenImageIO)
 
 enable_testing()
 

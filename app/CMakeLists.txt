@@ -21,6 +21,12 @@ target_link_libraries(kinema_cli PUBLIC kinema_io CLI11::CLI11 PRIVATE kinema_wa
 add_executable(kinema main.cpp)
 target_link_libraries(kinema PRIVATE kinema_cli kinema_warnings)
 if(KINEMA_BUILD_UI)
-  target_link_libraries(kinema PRIVATE kinema_ui)
+  # The drawing commands (report, snapshot, animate): the command line over the desktop program's views.
+  add_library(kinema_cli_render STATIC
+    render/RenderCommands.h render/RenderCommands.cpp render/RenderSession.h render/RenderSession.cpp
+    render/CmdReport.cpp
+    render/CmdSnapshot.cpp render/CmdAnimate.cpp render/ImageCommands.h render/ImageCommands.cpp)
+  target_link_libraries(kinema_cli_render PUBLIC kinema_cli kinema_ui PRIVATE kinema_warnings)
+  target_link_libraries(kinema PRIVATE kinema_cli_render kinema_ui)
   target_compile_definitions(kinema PRIVATE KINEMA_HAVE_UI=1)
 endif()

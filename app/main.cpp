@@ -10,6 +10,7 @@
 #ifdef KINEMA_HAVE_UI
 #include <QApplication>
 
+#include "app/render/RenderCommands.h"
 #include "ui/app/DesktopApp.h"
 #include "ui/scene/SceneView.h"
 #endif
@@ -17,12 +18,17 @@
 int main(int argc, char** argv) {
     std::vector<std::string> args(argv + 1, argv + argc);
 #ifdef KINEMA_HAVE_UI
-    if (args.empty() || !kinema::cli::isCliCommand(args.front())) {
+    const std::vector<kinema::cli::Registrar> drawing{&kinema::cli::addRenderCommands};
+    if (args.empty() || !kinema::cli::isCliCommand(args.front(), drawing)) {
         kinema::ui::useSceneSurfaceFormat();
         QApplication app(argc, argv);
         const QStringList rest = QApplication::arguments().mid(1);
         return kinema::ui::runDesktop(rest.isEmpty() ? QString() : rest.front());
     }
-#endif
+    // A drawing command without a display draws its 3D figures on an Xvfb of its own when it can.
+    if (const auto code = kinema::cli::runUnderOwnXvfb(argc, argv)) return *code;
+    return kinema::cli::runCli(args, std::cout, std::cerr, drawing);
+#else
     return kinema::cli::runCli(args, std::cout, std::cerr);
+#endif
 }

@@ -3,7 +3,7 @@ find_package(benchmark REQUIRED)
 # globbed: a new benchmark is added here). RenderBench, EditBench and ChartBench measure the 3D scene, the chart and the document's
 # undo stack, so they need the desktop program's library.
 set(KINEMA_BENCHMARKS AnglesBench BakeBench BvhBench CurveBench FkBench GaitBench)
-set(KINEMA_UI_BENCHMARKS RenderBench EditBench ChartBench)  # with bench/QtBenchmarkMain.h
+set(KINEMA_UI_BENCHMARKS RenderBench EditBench ChartBench ReportBench ExportBench)  # with bench/QtBenchmarkMain.h
 if(KINEMA_BUILD_UI)
   list(APPEND KINEMA_BENCHMARKS ${KINEMA_UI_BENCHMARKS})
 endif()
@@ -14,5 +14,8 @@ foreach(name ${KINEMA_BENCHMARKS})
   target_compile_definitions(kinema_bench_${name} PRIVATE KINEMA_SHARED_DATA_DIR="${PROJECT_SOURCE_DIR}/../shared/data")
   if(name IN_LIST KINEMA_UI_BENCHMARKS)
     target_link_libraries(kinema_bench_${name} PRIVATE kinema_ui)
+  endif()
+  if(name STREQUAL "ReportBench")
+    target_link_libraries(kinema_bench_${name} PRIVATE kinema_cli_render)  # loads a motion as `kinema report` does
   endif()
 endforeach()

@@ -44,6 +44,9 @@ function(kinema_test_suite folder)
     # One label each ("ui-gl" matches both `ctest -L ui` and `ctest -L gl`): a list value would be split
     # by the discovery script.
     target_link_libraries(${target} PRIVATE PkgConfig::OIIO Qt5::Test)
+    # The program itself, for the tests that run it as a user would (without a display, ...).
+    target_compile_definitions(${target} PRIVATE KINEMA_EXECUTABLE="$<TARGET_FILE:kinema>")
+    add_dependencies(${target} kinema)
     gtest_discover_tests(${target} TEST_FILTER "-Gl*" DISCOVERY_TIMEOUT 60
       PROPERTIES LABELS "ui" ENVIRONMENT "QT_QPA_PLATFORM=offscreen" ${KINEMA_SANITIZER_UI_ENV})
     gtest_discover_tests(${target} TEST_FILTER "Gl*" DISCOVERY_TIMEOUT 60
@@ -64,9 +67,9 @@ kinema_test_suite(core LIBS kinema_core FILES
   EditLayerTest.cpp ForwardKinematicsTest.cpp GaitCyclesTest.cpp GaitEventsTest.cpp JointRolesShapeTest.cpp JointRolesTest.cpp LayerRuleTest.cpp
   MotionAnalysisTest.cpp NormSetTest.cpp RotationTest.cpp RoundingTest.cpp ShoulderIsbTest.cpp
   GaitDeviationTest.cpp GaitKinematicsTest.cpp GaitScoresTest.cpp)
-kinema_test_suite(io LIBS kinema_io FILES
+kinema_test_suite(io LIBS kinema_io PkgConfig::OIIO FILES
   BvhErrorTest.cpp BvhReaderTest.cpp BvhWriterTest.cpp ClinicalSignsTest.cpp CurveSetFileTest.cpp
-  DemoGaitsTest.cpp GaitEventsFileTest.cpp JsonTextTest.cpp NormSetFileTest.cpp
+  DemoGaitsTest.cpp GaitEventsFileTest.cpp ImageFileTest.cpp JsonTextTest.cpp NormSetFileTest.cpp
   GaitBandFileTest.cpp GaitSchwartzMappingTest.cpp)
 kinema_test_suite(cli LIBS kinema_cli FILES
   AnglesCliTest.cpp BakeFitCliTest.cpp FoundationCliTest.cpp GaitCliTest.cpp)
@@ -76,13 +79,12 @@ kinema_test_suite(realdata LIBS kinema_cli LABELS real-data FILES
   WalkingAnglesTest.cpp
   GaitVariablesRealTest.cpp)
 if(KINEMA_BUILD_UI)
-  # OpenImageIO through pkg-config (its CMake config names a missing /usr/include/opencv4).
-  pkg_check_modules(OIIO REQUIRED IMPORTED_TARGET OpenImageIO)
   find_package(Qt5 5.15 REQUIRED COMPONENTS Test)
   # kinema_cli: the program's table is checked against `kinema analyze` run in-process.
-  kinema_test_suite(ui LIBS kinema_ui kinema_ui_scene_internals kinema_cli FILES
+  # kinema_cli_render: the drawing commands (report, snapshot, animate) run in-process.
+  kinema_test_suite(ui LIBS kinema_ui kinema_ui_scene_internals kinema_cli kinema_cli_render FILES
     AnalysisUpdaterTest.cpp ChartMenuTest.cpp ChartViewTest.cpp ClinicalPipelineTest.cpp DeviationTableModelTest.cpp DocumentTest.cpp
-    EditDuringAnalysisTest.cpp EditRangeTest.cpp FileLoaderTest.cpp GaitViewsTest.cpp GlMainWindowTest.cpp GlSceneCameraTest.cpp
+    EditDuringAnalysisTest.cpp EditRangeTest.cpp FileLoaderTest.cpp GaitViewsTest.cpp GlImageExportTest.cpp ImageExportTest.cpp GlMainWindowTest.cpp GlReportTest.cpp GlSceneCameraTest.cpp
     GlSceneFramingTest.cpp GlSceneImageTest.cpp GlSceneMeshPartTest.cpp GlScreenshotTest.cpp ReactionTest.cpp
     SanitizerSupport.cpp UiTestSupport.cpp UiTestSupport.h ViewStateTest.cpp WindowFitTest.cpp)
 endif()

@@ -4,6 +4,7 @@
 #   panels    the Qt views of the document: deviation table, joint editor, file info, timeline
 #   chart     the joint-angle chart and its Bézier editing
 #   gait      the gait views: the Gait panel (parameters, scores), the cycle view (4x3 page), the event strip
+#   report    the PDF report and the image exports (PNG/JPEG/TIFF, frame sequences, GIF): draws the other views
 #   app       the main window, menus as reactions, recent files, start-up: composes the rest
 # A room includes only the rooms listed before it that it links; tests/core/LayerRuleTest checks it.
 # Sources are listed, not globbed: a new file is added here, in its room.
@@ -36,6 +37,7 @@ kinema_ui_room(document LIBS kinema_io Qt5::Widgets Qt5::Concurrent FILES
   NormLibrary.h NormLibrary.cpp
   Playback.h Playback.cpp
   RangeStateStyle.h RangeStateStyle.cpp
+  ReportFields.h
   SetChannelValuesCommand.h SetChannelValuesCommand.cpp
   SetDofCurveCommand.h SetDofCurveCommand.cpp
   SetGaitSetCommand.h SetGaitSetCommand.cpp
@@ -49,6 +51,7 @@ kinema_ui_room(scene LIBS kinema_ui_document FILES
   Scene.h Scene.cpp
   SceneAccess.h
   SceneBodies.h SceneBodies.cpp
+  SceneDocument.h SceneDocument.cpp
   SceneMeshBody.cpp
   SceneView.h SceneView.cpp)
 target_link_libraries(kinema_ui_scene PRIVATE ${VTK_LIBRARIES})
@@ -70,15 +73,23 @@ kinema_ui_room(gait LIBS kinema_ui_document FILES
   GaitEventStrip.h GaitEventStrip.cpp
   GaitPanel.h GaitPanel.cpp)
 
-kinema_ui_room(app LIBS kinema_ui_scene kinema_ui_panels kinema_ui_chart kinema_ui_gait kinema_ui_document FILES
+kinema_ui_room(report LIBS kinema_ui_scene kinema_ui_panels kinema_ui_chart kinema_ui_gait kinema_ui_document FILES
+  ReportWriter.h ReportWriter.cpp
+  ReportDialog.h ReportDialog.cpp
+  ReportPages.h ReportPages.cpp
+  ImageExport.h ImageExport.cpp)
+
+kinema_ui_room(app LIBS kinema_ui_report kinema_ui_scene kinema_ui_panels kinema_ui_chart kinema_ui_gait kinema_ui_document FILES
   AnalysisReactions.h AnalysisReactions.cpp
   ChartReactions.h ChartReactions.cpp
   DesktopApp.h DesktopApp.cpp
+  ExportReactions.h ExportReactions.cpp
   GaitReactions.h GaitReactions.cpp
   MainWindow.h MainWindow.cpp
   Reaction.h Reaction.cpp
   Reactions.h Reactions.cpp
   RecentFiles.h RecentFiles.cpp
+  ReportReactions.h ReportReactions.cpp
   ViewReactions.h ViewReactions.cpp)
 target_sources(kinema_ui_app PRIVATE ${PROJECT_SOURCE_DIR}/resources/ui/kinema_ui.qrc)
 

@@ -8,7 +8,7 @@
 namespace kinema::cli {
 namespace {
 
-void registerAll(CLI::App& app, Commands& commands) {
+void registerAll(CLI::App& app, Commands& commands, const std::vector<Registrar>& more) {
     addInfoCommand(app, commands);
     addPositionsCommand(app, commands);
     addConvertCommand(app, commands);
@@ -19,26 +19,28 @@ void registerAll(CLI::App& app, Commands& commands) {
     addAnalyzeCommand(app, commands);
     addGaitCommand(app, commands);
     addNormsCommand(app, commands);
+    for (Registrar add : more) add(app, commands);
 }
 
 }  // namespace
 
-bool isCliCommand(const std::string& firstArg) {
+bool isCliCommand(const std::string& firstArg, const std::vector<Registrar>& more) {
     if (firstArg == "--help" || firstArg == "-h" || firstArg == "--version") return true;
     CLI::App app;
     Commands commands;
-    registerAll(app, commands);
+    registerAll(app, commands, more);
     for (const auto& [sub, action] : commands.actions)
         if (sub->get_name() == firstArg) return true;
     return false;
 }
 
-int runCli(const std::vector<std::string>& args, std::ostream& out, std::ostream& err) {
+int runCli(const std::vector<std::string>& args, std::ostream& out, std::ostream& err,
+           const std::vector<Registrar>& more) {
     CLI::App app{"Kinema: clinical joint angles from motion capture (BVH)", "kinema"};
     app.set_version_flag("--version", std::string("kinema ") + core::kVersion);
     app.require_subcommand(1);
     Commands commands;
-    registerAll(app, commands);
+    registerAll(app, commands, more);
     std::vector<std::string> reversed(args.rbegin(), args.rend());
     try {
         app.parse(reversed);

@@ -19,12 +19,6 @@ inline constexpr int kExitOk = 0;
 inline constexpr int kExitBadInput = 1;
 inline constexpr int kExitUsage = 2;
 
-/// Runs one command; args excludes the program name. Never throws.
-int runCli(const std::vector<std::string>& args, std::ostream& out, std::ostream& err);
-
-/// True when `firstArg` names a command of the command line (so main() should not start the GUI).
-bool isCliCommand(const std::string& firstArg);
-
 /// What a command does once its options are parsed; returns the exit code. May throw kinema::Error
 /// (reported as bad input, exit 1).
 using Action = std::function<int(std::ostream& out, std::ostream& err)>;
@@ -33,6 +27,17 @@ using Action = std::function<int(std::ostream& out, std::ostream& err)>;
 struct Commands {
     std::vector<std::pair<CLI::App*, Action>> actions;
 };
+
+/// Adds commands defined outside this library (the drawing commands of app/render, which need the
+/// desktop program's views): main() passes them when the program is built with its UI.
+using Registrar = void (*)(CLI::App& app, Commands& commands);
+
+/// Runs one command; args excludes the program name. Never throws.
+int runCli(const std::vector<std::string>& args, std::ostream& out, std::ostream& err,
+           const std::vector<Registrar>& more = {});
+
+/// True when `firstArg` names a command of the command line (so main() should not start the GUI).
+bool isCliCommand(const std::string& firstArg, const std::vector<Registrar>& more = {});
 
 // One function per command (app/cli/Cmd<Name>.cpp).
 void addInfoCommand(CLI::App& app, Commands& commands);

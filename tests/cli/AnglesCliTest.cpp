@@ -6,6 +6,7 @@
 #include <nlohmann/json.hpp>
 
 #include "support/CliRun.h"
+#include "support/SmallBvh.h"
 #include "support/TestData.h"
 
 using kinema::test::runKinema;
@@ -19,19 +20,7 @@ std::string walk() {
 // A BVH with a trunk and arms but no legs.
 std::string armsOnlyFile() {
     const auto path = kinema::test::scratchDir("AnglesCliArms") / "arms.bvh";
-    std::ofstream(path)
-        << "HIERARCHY\nROOT Hips\n{\n OFFSET 0 0 0\n CHANNELS 6 Xposition Yposition Zposition Zrotation "
-           "Xrotation Yrotation\n"
-           " JOINT Spine2\n {\n  OFFSET 0 40 0\n  CHANNELS 3 Zrotation Xrotation Yrotation\n"
-           "  JOINT LeftArm\n  {\n   OFFSET 15 0 0\n   CHANNELS 3 Zrotation Xrotation Yrotation\n"
-           "   JOINT LeftForeArm\n   {\n    OFFSET 28 0 0\n    CHANNELS 3 Zrotation Xrotation Yrotation\n"
-           "    End Site\n    {\n     OFFSET 25 0 0\n    }\n   }\n  }\n"
-           "  JOINT RightArm\n  {\n   OFFSET -15 0 0\n   CHANNELS 3 Zrotation Xrotation Yrotation\n"
-           "   JOINT RightForeArm\n   {\n    OFFSET -28 0 0\n    CHANNELS 3 Zrotation Xrotation Yrotation\n"
-           "    End Site\n    {\n     OFFSET -25 0 0\n    }\n   }\n  }\n }\n}\n"
-           "MOTION\nFrames: 2\nFrame Time: 0.1\n"
-           "0 90 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0\n"
-           "0 90 0 0 0 0 0 0 0 0 0 0 30 0 0 0 0 0 0 0 0\n";
+    std::ofstream(path) << kinema::test::kArmsOnlyBvh;
     return path.string();
 }
 

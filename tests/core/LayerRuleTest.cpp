@@ -78,11 +78,13 @@ TEST(LayerRule, UiRoomsIncludeOnlyTheRoomsBelowThem) {
         return a;
     };
     const std::vector<Rule> rules = {
-        {"document", with({"ui/scene/", "ui/panels/", "ui/chart/", "ui/gait/", "ui/app/"}, vtk)},
-        {"scene", {"ui/panels/", "ui/chart/", "ui/gait/", "ui/app/"}},
-        {"panels", with({"ui/scene/", "ui/chart/", "ui/gait/", "ui/app/"}, vtk)},
-        {"chart", with({"ui/scene/", "ui/panels/", "ui/gait/", "ui/app/"}, vtk)},
-        {"gait", with({"ui/scene/", "ui/panels/", "ui/chart/", "ui/app/"}, vtk)},
+        {"document", with({"ui/scene/", "ui/panels/", "ui/chart/", "ui/gait/", "ui/report/", "ui/app/"}, vtk)},
+        {"scene", {"ui/panels/", "ui/chart/", "ui/gait/", "ui/report/", "ui/app/"}},
+        {"panels", with({"ui/scene/", "ui/chart/", "ui/gait/", "ui/report/", "ui/app/"}, vtk)},
+        {"chart", with({"ui/scene/", "ui/panels/", "ui/gait/", "ui/report/", "ui/app/"}, vtk)},
+        {"gait", with({"ui/scene/", "ui/panels/", "ui/chart/", "ui/report/", "ui/app/"}, vtk)},
+        // The report draws what the other views draw (the chart, the cycle page, the table, the 3D figure).
+        {"report", with({"ui/app/"}, vtk)},
         {"app", vtk}};
     std::size_t rooms = 0;
     for (const auto& entry : std::filesystem::directory_iterator(kinema::test::sourceDir() / "ui"))

@@ -14,9 +14,10 @@ struct CliRun {
     std::string out, err;
 };
 
-inline CliRun runKinema(const std::vector<std::string>& args) {
+/// `more`: commands from outside kinema_cli (the drawing commands: cli::addRenderCommands).
+inline CliRun runKinema(const std::vector<std::string>& args, const std::vector<cli::Registrar>& more = {}) {
     std::ostringstream out, err;
-    const int code = kinema::cli::runCli(args, out, err);
+    const int code = kinema::cli::runCli(args, out, err, more);
     return {code, out.str(), err.str()};
 }
 

@@ -29,4 +29,20 @@ inline const std::string kSmallBvh =
     "1 2 3 4 5 6 7 8 9\n"
     "10 11 12 13 14 15 16 17 18\n";
 
+/// A trunk and arms but no legs (Hips, Spine2, both arms and forearms), two frames: the second bends the
+/// left elbow.
+inline const std::string kArmsOnlyBvh =
+    "HIERARCHY\nROOT Hips\n{\n OFFSET 0 0 0\n CHANNELS 6 Xposition Yposition Zposition Zrotation "
+    "Xrotation Yrotation\n"
+    " JOINT Spine2\n {\n  OFFSET 0 40 0\n  CHANNELS 3 Zrotation Xrotation Yrotation\n"
+    "  JOINT LeftArm\n  {\n   OFFSET 15 0 0\n   CHANNELS 3 Zrotation Xrotation Yrotation\n"
+    "   JOINT LeftForeArm\n   {\n    OFFSET 28 0 0\n    CHANNELS 3 Zrotation Xrotation Yrotation\n"
+    "    End Site\n    {\n     OFFSET 25 0 0\n    }\n   }\n  }\n"
+    "  JOINT RightArm\n  {\n   OFFSET -15 0 0\n   CHANNELS 3 Zrotation Xrotation Yrotation\n"
+    "   JOINT RightForeArm\n   {\n    OFFSET -28 0 0\n    CHANNELS 3 Zrotation Xrotation Yrotation\n"
+    "    End Site\n    {\n     OFFSET -25 0 0\n    }\n   }\n  }\n }\n}\n"
+    "MOTION\nFrames: 2\nFrame Time: 0.1\n"
+    "0 90 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0\n"
+    "0 90 0 0 0 0 0 0 0 0 0 0 30 0 0 0 0 0 0 0 0\n";
+
 }  // namespace kinema::test

@@ -2,6 +2,7 @@
 
 #include <QApplication>
 #include <QElapsedTimer>
+#include <QProcess>
 #include <QSettings>
 #include <QSurfaceFormat>
 #include <QTemporaryDir>
@@ -78,6 +79,18 @@ std::unique_ptr<ui::DocumentContent> demoContent() {
     EXPECT_TRUE(result.analysis) << result.error;
     content->analysis = result.analysis;
     return content;
+}
+
+ProgramRun runWithoutDisplay(const QStringList& args, const QString& path) {
+    QProcess p;
+    QProcessEnvironment env = QProcessEnvironment::systemEnvironment();
+    env.remove(QStringLiteral("DISPLAY"));
+    env.remove(QStringLiteral("QT_QPA_PLATFORM"));
+    env.insert(QStringLiteral("PATH"), path);
+    p.setProcessEnvironment(env);
+    p.start(QStringLiteral(KINEMA_EXECUTABLE), args);
+    EXPECT_TRUE(p.waitForFinished(120000)) << args.join(QLatin1Char(' ')).toStdString();
+    return {p.exitCode(), QString::fromUtf8(p.readAllStandardOutput()), QString::fromUtf8(p.readAllStandardError())};
 }
 
 QString bigBvhFile() {

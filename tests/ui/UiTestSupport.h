@@ -6,6 +6,7 @@
 #include <memory>
 
 #include <QString>
+#include <QStringList>
 
 #include "ui/document/Document.h"
 
@@ -18,6 +19,13 @@ bool waitUntil(const std::function<bool()>& done, int timeoutMs = 30000);
 std::unique_ptr<ui::DocumentContent> loadedContent(const QString& source);
 /// The baked normal demo as document content (loaded synchronously, with analysis).
 std::unique_ptr<ui::DocumentContent> demoContent();
+/// Kinema itself (the `kinema` executable) run as a user would, without a display: DISPLAY and
+/// QT_QPA_PLATFORM removed, PATH = `path` (without xvfb-run, or with it). Waits up to two minutes.
+struct ProgramRun {
+    int code = -1;
+    QString out, err;
+};
+ProgramRun runWithoutDisplay(const QStringList& args, const QString& path);
 /// A big BVH file (the demo baked with many cycles) written once to the scratch folder.
 QString bigBvhFile();
 

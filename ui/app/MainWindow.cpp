@@ -35,8 +35,10 @@
 #include "ui/document/Playback.h"
 #include "ui/app/Reactions.h"
 #include "ui/app/ChartReactions.h"
+#include "ui/app/ExportReactions.h"
 #include "ui/app/GaitReactions.h"
 #include "ui/app/RecentFiles.h"
+#include "ui/app/ReportReactions.h"
 #include "ui/chart/ChartView.h"
 #include "ui/scene/SceneView.h"
 #include "ui/panels/TimelineWidget.h"
@@ -168,7 +170,10 @@ void MainWindow::createDocks() {
 void MainWindow::createMenus() {
     QToolBar* tools = addToolBar(tr("Main"));
     tools->setObjectName(QStringLiteral("mainToolBar"));
-    m_recent = populateFileMenu(*menuBar()->addMenu(tr("&File")), *tools, *this);
+    QMenu* file = menuBar()->addMenu(tr("&File"));
+    m_recent = populateFileMenu(*file, *tools, *this);
+    addExportActions(*file, *this);  // Export image, Export frames / animation (ExportReactions.h)
+    addReportAction(*file, *this);   // Export report, before them (ReportReactions.h)
     populateEditMenu(*menuBar()->addMenu(tr("&Edit")), *tools, *this);
     tools->addSeparator();
     QMenu* view = menuBar()->addMenu(tr("&View"));

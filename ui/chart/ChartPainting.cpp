@@ -8,6 +8,7 @@
 #include <QHelpEvent>
 #include <QKeyEvent>
 #include <QMouseEvent>
+#include <QPaintEngine>
 #include <QPainter>
 #include <QPainterPath>
 #include <QSettings>
@@ -55,7 +56,14 @@ void ChartView::paintEvent(QPaintEvent*) {
     LayerKey key{m_analysisGeneration, m_viewStart, m_viewEnd, size(), devicePixelRatioF(),
                  m_large, sel.clinical ? static_cast<int>(sel.clinical->joint) * 2 + static_cast<int>(sel.clinical->side) : -1,
                  sel.dofSlot, m_edit ? m_edit->ghostRange : std::pair<double, double>{}, m_edit ? m_edit->curve.size() : 0};
-    if (!(key == m_layerKey) || m_layer.isNull()) {
+    // Drawn into a PDF (the report) or a picture, everything is drawn as vectors, never through the layer.
+    const QPaintEngine::Type engine = p.paintEngine() ? p.paintEngine()->type() : QPaintEngine::Raster;
+    const bool vector = engine == QPaintEngine::Pdf || engine == QPaintEngine::Picture || engine == QPaintEngine::SVG;
+    if (vector) {
+        paintLegend(p);
+        for (std::size_t i = 0; i < ls.size(); ++i) paintLane(p, static_cast<int>(i), ls[i]);
+        paintTimeAxis(p);
+    } else if (!(key == m_layerKey) || m_layer.isNull()) {
         if (m_layer.isNull() || m_layer.size() != size() * devicePixelRatioF()) {
             // The format of a raster backing store: drawn over it without a conversion.
             m_layer = QImage(size() * devicePixelRatioF(), QImage::Format_ARGB32_Premultiplied);
@@ -70,7 +78,7 @@ void ChartView::paintEvent(QPaintEvent*) {
         paintTimeAxis(lp);
         m_layerKey = key;
     }
-    p.drawImage(0, 0, m_layer);
+    if (!vector) p.drawImage(0, 0, m_layer);
     paintGaitEvents(p);
     for (std::size_t i = 0; i < ls.size(); ++i) paintCursor(p, static_cast<int>(i), ls[i]);
     paintEditedCurve(p);
@@ -153,18 +161,7 @@ void ChartView::paintLane(QPainter& p, int index, const Lane& lane) const {
     auto yOf = [&](double v) { return r.bottom() - (v - lo) / (hi - lo) * r.height(); };
 
     // Title: the DOF and, per side, "edited" when the edit layer changed its joint.
-    const core::Skeleton& skeleton = m_document->skeleton();
-    auto edited = [&](core::Side side) {
-        const int j = analysis->jointOf(lane.joint, side);
-        const int carrier = core::channelJoint(analysis->calibration(), lane.joint, side);
-        const int joint = carrier >= 0 ? carrier : j;
-        if (joint < 0 || m_document->edits().empty()) return false;
-        const core::Joint& sj = skeleton.joints()[static_cast<std::size_t>(joint)];
-        const int c0 = sj.firstChannel, c1 = c0 + static_cast<int>(sj.channels.size());
-        for (const core::ChannelSpan& s : m_document->edits().spans())
-            if (s.column >= c0 && s.column < c1) return true;
-        return false;
-    };
+    auto edited = [&](core::Side side) { return !m_document->editedFramesOf(lane.joint, side).empty(); };
     QString title = capitalised(core::toString(lane.joint)) + QLatin1Char(' ') +
                     QString::fromStdString(core::dofLabel(lane.joint, lane.slot)) + QStringLiteral(" (°)");
     const core::NormLimit band = analysis->norms().effectiveLimit(lane.joint, lane.slot);

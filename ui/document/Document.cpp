@@ -19,6 +19,7 @@ void Document::setContent(std::unique_ptr<DocumentContent> content) {
     m_editRevision = 0;
     m_analysisRevision = 0;  // a loaded content's analysis (if any) is of its captured motion
     m_savedPath.clear();
+    m_reportFields = {};
     m_content = std::move(content);
     emit contentReset();
     emit modifiedChanged(false);
@@ -30,6 +31,20 @@ void Document::setGaitSet(std::shared_ptr<const core::CurveSet> set) {
     emit gaitSetChanged();
 }
 
+core::FrameRanges Document::editedFramesOf(core::ClinicalJoint joint, core::Side side) const {
+    core::FrameRanges frames;
+    const auto a = analysis();
+    if (!a || m_edits.empty()) return frames;
+    const int carrier = core::channelJoint(a->calibration(), joint, side);
+    const int j = carrier >= 0 ? carrier : a->jointOf(joint, side);
+    if (j < 0) return frames;
+    const core::Joint& sj = skeleton().joints()[static_cast<std::size_t>(j)];
+    const int c0 = sj.firstChannel, c1 = c0 + static_cast<int>(sj.channels.size());
+    for (const core::ChannelSpan& s : m_edits.spans())
+        if (s.column >= c0 && s.column < c1 && !s.values.empty()) frames.add(s.first, s.first + s.values.size() - 1);
+    return frames;
+}
+
 double Document::gaitCycleSeconds() const {
     const auto set = gaitSet();
     return set ? io::cycleSecondsOf(*set).value_or(io::kDefaultCycleSeconds) : io::kDefaultCycleSeconds;
@@ -38,17 +53,22 @@ double Document::gaitCycleSeconds() const {
 core::EditRegion Document::gaitSetEdit(const core::CurveSet& set) const {
     if (!m_content || !m_content->gaitSet) throw Error("this motion is not made from a curve set");
     const io::BvhDocument baked = io::bakeGaitOnDefaultSkeleton(set, m_content->gaitCycles, m_content->gaitFrameRate);
+    return editTo(baked.motion);
+}
+
+core::EditRegion Document::editTo(const core::Motion& target) const {
+    if (!m_content) throw Error("no motion to edit");
     const core::Motion& made = m_content->bvh.motion;
-    if (baked.motion.frameCount() != made.frameCount() || baked.motion.channelCount() != made.channelCount())
-        throw Error("the edited curve set does not bake to the same frames and channels");
+    if (target.frameCount() != made.frameCount() || target.channelCount() != made.channelCount())
+        throw Error("the edited motion does not have the same frames and channels");
     const std::size_t frames = made.frameCount(), channels = made.channelCount();
     std::vector<core::ChannelSpan> spans;
     for (std::size_t c = 0; c < channels; ++c) {
         bool differs = false;
-        for (std::size_t f = 0; f < frames && !differs; ++f) differs = baked.motion.frame(f)[c] != made.frame(f)[c];
+        for (std::size_t f = 0; f < frames && !differs; ++f) differs = target.frame(f)[c] != made.frame(f)[c];
         if (!differs) continue;
         core::ChannelSpan span{static_cast<int>(c), 0, std::vector<double>(frames)};
-        for (std::size_t f = 0; f < frames; ++f) span.values[f] = baked.motion.frame(f)[c];
+        for (std::size_t f = 0; f < frames; ++f) span.values[f] = target.frame(f)[c];
         spans.push_back(std::move(span));
     }
     core::EditRegion region;

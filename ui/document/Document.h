@@ -18,6 +18,7 @@
 #include "core/ForwardKinematics.h"
 #include "io/Bvh.h"
 #include "ui/document/AnalysisChoices.h"
+#include "ui/document/ReportFields.h"
 
 namespace kinema::ui {
 
@@ -130,6 +131,18 @@ public:
     /// rate): every channel over every frame, spans where it differs from the motion as made. Throws
     /// kinema::Error without a gait set or when the set cannot be baked.
     core::EditRegion gaitSetEdit(const core::CurveSet& set) const;
+    /// The region that makes the effective motion `target` (same frames and channels as the captured one):
+    /// every channel over every frame, spans where it differs from the capture. Throws kinema::Error when the
+    /// shapes differ.
+    core::EditRegion editTo(const core::Motion& target) const;
+
+    /// The frames where the edit layer changed the angles of clinical joint-side (joint, side): the edits of
+    /// the channels of the joint that carries them (empty when none, or without an analysis).
+    core::FrameRanges editedFramesOf(core::ClinicalJoint joint, core::Side side) const;
+
+    /// The patient and session fields of a report of this motion (empty for a new content).
+    const ReportFields& reportFields() const { return m_reportFields; }
+    void setReportFields(const ReportFields& fields) { m_reportFields = fields; }
 
     QUndoStack* undoStack() { return &m_undo; }
     /// True when there are edits not yet saved.
@@ -160,6 +173,7 @@ private:
     std::uint64_t m_analysisRevision = 0;  ///< the edit revision the analysis was computed from
     QUndoStack m_undo;
     QString m_savedPath;
+    ReportFields m_reportFields;
 };
 
 }  // namespace kinema::ui

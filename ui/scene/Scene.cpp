@@ -7,6 +7,7 @@
 #include <vtkActor.h>
 #include <vtkCamera.h>
 #include <vtkCellArray.h>
+#include <vtkCoordinate.h>
 #include <vtkImageData.h>
 #include <vtkNew.h>
 #include <vtkPoints.h>
@@ -60,6 +61,7 @@ struct Scene::Impl {
     int trailFrames = 0;
     int frame = 0;
     int selected = -1;
+    double pixelScale = 1.0;
     CameraPreset preset = CameraPreset::Side;
     bool follow = false;
     bool shadow = true;
@@ -68,6 +70,12 @@ struct Scene::Impl {
     Impl();
     BodyActors& body(BodyModel m);
     void buildGrid();
+    /// Line widths and text size for pixelScale.
+    void applyPixelScale();
+    /// The offscreen window's image, rows from the top.
+    QImage grabWindow();
+    /// An image of width x height drawn as tiles x tiles parts (renderOffscreen).
+    QImage renderTiles(int width, int height, int tiles);
     void updateColours();
     void updateFrameGeometry();
     void updateTrail();
@@ -93,10 +101,8 @@ Scene::Impl::Impl() {
     tm->SetInputData(trailPoly);
     trail->SetMapper(tm);
     trail->GetProperty()->SetColor(0xCC / 255.0, 0x79 / 255.0, 0xA7 / 255.0);
-    trail->GetProperty()->SetLineWidth(3.0f);
     trail->GetProperty()->LightingOff();
     trail->VisibilityOff();
-    caption->GetTextProperty()->SetFontSize(15);
     caption->GetTextProperty()->SetColor(0.08, 0.08, 0.1);
     caption->GetTextProperty()->SetBackgroundColor(1.0, 1.0, 1.0);
     caption->GetTextProperty()->SetBackgroundOpacity(0.75);
@@ -114,7 +120,6 @@ Scene::Impl::Impl() {
         vtkNew<vtkPolyDataMapper> cm;
         cm->SetInputConnection(disc->GetOutputPort());
         c->SetMapper(cm);
-        c->GetProperty()->SetOpacity(0.55);
         c->GetProperty()->LightingOff();
         c->PickableOff();
         c->VisibilityOff();
@@ -124,6 +129,7 @@ Scene::Impl::Impl() {
     renderer->AddActor(highlight);
     renderer->AddActor(trail);
     renderer->AddActor2D(caption);
+    applyPixelScale();
 }
 
 BodyActors& Scene::Impl::body(BodyModel m) {
@@ -144,6 +150,7 @@ BodyActors& Scene::Impl::body(BodyModel m) {
         }
         slot->addTo(renderer);
         slot->setVisible(false, false);
+        slot->setPixelScale(pixelScale);
     }
     return *slot;
 }
@@ -190,9 +197,18 @@ void Scene::Impl::buildGrid() {
     mapper->SetInputData(poly);
     grid->SetMapper(mapper);
     grid->GetProperty()->SetColor(0.55, 0.58, 0.62);
-    grid->GetProperty()->SetLineWidth(1.0f);
     grid->GetProperty()->LightingOff();
     grid->PickableOff();
+}
+
+void Scene::Impl::applyPixelScale() {
+    const auto s = static_cast<float>(pixelScale);
+    // Whole pixels for the thin grid: a fractional width blurs it.
+    grid->GetProperty()->SetLineWidth(std::max(1.0f, std::round(s)));
+    trail->GetProperty()->SetLineWidth(3.0f * s);
+    caption->GetTextProperty()->SetFontSize(static_cast<int>(std::lround(15.0 * pixelScale)));
+    for (auto& b : bodies)
+        if (b) b->setPixelScale(pixelScale);
 }
 
 void Scene::Impl::updateColours() {
@@ -427,10 +443,17 @@ void Scene::setContactMarks(const std::vector<ContactMark>& marks) {
             continue;
         }
         const ContactMark& m = marks[i];
-        // Just above the floor (and its shadow) so that the disc is not hidden by them.
+        // Just above the floor (and its shadow) so that the disc is not hidden by them; opaque, in the colour a
+        // 55 % disc shows over the background. (A translucent actor sends every frame through VTK 9.1's
+        // order-independent translucency pass, whose floating-point buffers of the window's size cost a quarter
+        // of the first 3840x2160 image on llvmpipe, ExportBench, and time in every frame.)
         a->SetPosition(m.position.x, d.sizes.floorY + 0.004 * d.sizes.height, m.position.z);
         a->SetScale(0.07 * d.sizes.height);
-        a->GetProperty()->SetColor(m.colour.redF(), m.colour.greenF(), m.colour.blueF());
+        const double* bg = d.renderer->GetBackground();
+        constexpr double kOpacity = 0.55;
+        a->GetProperty()->SetColor(kOpacity * m.colour.redF() + (1.0 - kOpacity) * bg[0],
+                                   kOpacity * m.colour.greenF() + (1.0 - kOpacity) * bg[1],
+                                   kOpacity * m.colour.blueF() + (1.0 - kOpacity) * bg[2]);
         a->VisibilityOn();
     }
 }
@@ -438,6 +461,11 @@ void Scene::setContactMarks(const std::vector<ContactMark>& marks) {
 void Scene::setShadowVisible(bool visible) {
     m_impl->shadow = visible;
     if (m_impl->poses) m_impl->body(m_impl->model).setVisible(true, visible);
+}
+
+void Scene::setPixelScale(double scale) {
+    m_impl->pixelScale = std::clamp(scale, 0.25, 16.0);
+    m_impl->applyPixelScale();
 }
 
 void Scene::setGridVisible(bool visible) {
@@ -498,6 +526,67 @@ void Scene::finish() {
     if (m_impl->window) m_impl->window->WaitForCompletion();
 }
 
+bool Scene::canRender() { return !qEnvironmentVariableIsEmpty("DISPLAY"); }
+
+QImage Scene::Impl::grabWindow() {
+    vtkNew<vtkWindowToImageFilter> grab;
+    grab->SetInput(ownWindow);
+    grab->SetInputBufferTypeToRGB();
+    grab->ReadFrontBufferOff();
+    grab->Update();
+    vtkImageData* img = grab->GetOutput();
+    int dims[3];
+    img->GetDimensions(dims);
+    QImage out(dims[0], dims[1], QImage::Format_RGB888);
+    const auto* src = static_cast<const unsigned char*>(img->GetScalarPointer());
+    for (int row = 0; row < dims[1]; ++row)
+        std::copy_n(src + static_cast<std::size_t>(row) * dims[0] * 3, dims[0] * 3, out.scanLine(dims[1] - 1 - row));
+    return out;
+}
+
+QImage Scene::Impl::renderTiles(int width, int height, int tiles) {
+    // Each tile is the part of the whole image it covers (the camera's view angle narrowed, its window centre
+    // moved), drawn with a guard band wider than the largest point sprite: a point whose centre lies outside a
+    // window is not drawn at all, and would be cut at the tile's edge.
+    const int tileWidth = (width + tiles - 1) / tiles, tileHeight = (height + tiles - 1) / tiles;
+    const int guard = static_cast<int>(std::ceil(6.0 * pixelScale)) + 4;
+    const int windowWidth = tileWidth + 2 * guard, windowHeight = tileHeight + 2 * guard;
+    ownWindow->SetSize(windowWidth, windowHeight);
+    vtkCamera* cam = renderer->GetActiveCamera();
+    const double viewAngle = cam->GetViewAngle();
+    double centre[2];
+    cam->GetWindowCenter(centre);
+    const double halfTan = std::tan(glm::radians(viewAngle / 2.0));
+    cam->SetViewAngle(2.0 * glm::degrees(std::atan(halfTan * windowHeight / height)));
+    // The caption at its place in the whole image, in each tile's pixels.
+    vtkCoordinate* captionAt = caption->GetPositionCoordinate();
+    const int captionSystem = captionAt->GetCoordinateSystem();
+    double captionPosition[3];
+    captionAt->GetValue(captionPosition);
+    captionAt->SetCoordinateSystemToDisplay();
+    QImage out(width, height, QImage::Format_RGB888);
+    for (int ty = 0; ty < tiles; ++ty)
+        for (int tx = 0; tx < tiles; ++tx) {
+            const int x0 = tx * tileWidth, y0 = ty * tileHeight;  // lower-left pixel of the tile, y up
+            if (x0 >= width || y0 >= height) continue;
+            cam->SetWindowCenter((centre[0] * width + 2.0 * x0 + tileWidth - width) / windowWidth,
+                                 (centre[1] * height + 2.0 * y0 + tileHeight - height) / windowHeight);
+            caption->SetPosition(captionPosition[0] * width - (x0 - guard), captionPosition[1] * height - (y0 - guard));
+            ownWindow->Render();
+            const QImage tile = grabWindow();
+            const int columns = std::min(tileWidth, width - x0), rows = std::min(tileHeight, height - y0);
+            for (int r = 0; r < rows; ++r) {
+                const uchar* from = tile.constScanLine(windowHeight - 1 - (guard + r)) + guard * 3;
+                std::copy_n(from, columns * 3, out.scanLine(height - 1 - (y0 + r)) + x0 * 3);
+            }
+        }
+    cam->SetViewAngle(viewAngle);
+    cam->SetWindowCenter(centre[0], centre[1]);
+    captionAt->SetCoordinateSystem(captionSystem);
+    caption->SetPosition(captionPosition[0], captionPosition[1]);
+    return out;
+}
+
 QImage Scene::renderOffscreen(int width, int height) {
     Impl& d = *m_impl;
     if (!d.ownWindow) {
@@ -508,23 +597,15 @@ QImage Scene::renderOffscreen(int width, int height) {
         d.ownWindow->AddRenderer(d.renderer);
         d.window = d.ownWindow;
     }
-    d.ownWindow->SetSize(width, height);
     d.renderer->ResetCameraClippingRange();
+    // Beyond full HD the image is drawn in tiles by a window of about 1920x1080: a new window's buffers are
+    // allocated (and page-faulted) at its size, which was most of the first 3840x2160 image on llvmpipe
+    // (ExportBench: 1.08 s, 0.5 s in tiles).
+    const int tiles = std::max({1, (width + 1919) / 1920, (height + 1079) / 1080});
+    if (tiles > 1) return d.renderTiles(width, height, tiles);
+    d.ownWindow->SetSize(width, height);
     d.ownWindow->Render();
-    vtkNew<vtkWindowToImageFilter> grab;
-    grab->SetInput(d.ownWindow);
-    grab->SetInputBufferTypeToRGB();
-    grab->ReadFrontBufferOff();
-    grab->Update();
-    vtkImageData* img = grab->GetOutput();
-    int dims[3];
-    img->GetDimensions(dims);
-    QImage out(dims[0], dims[1], QImage::Format_RGB888);
-    const auto* src = static_cast<const unsigned char*>(img->GetScalarPointer());
-    for (int row = 0; row < dims[1]; ++row)
-        std::copy_n(src + static_cast<std::size_t>(row) * dims[0] * 3, dims[0] * 3,
-                    out.scanLine(dims[1] - 1 - row));
-    return out;
+    return d.grabWindow();
 }
 
 vtkRenderer* detail::SceneAccess::renderer(Scene& scene) {

@@ -75,6 +75,9 @@ public:
     void setContactMarks(const std::vector<ContactMark>& marks);
     void setShadowVisible(bool visible);
     void setGridVisible(bool visible);
+    /// Multiplies what is drawn in pixels (the stick figure's lines and points, the grid, trails, the caption's
+    /// text) by `scale` (1: as on screen), so that an image larger than the screen looks as the view does.
+    void setPixelScale(double scale);
 
     /// Attaches a user's mesh (OBJ, STL, 3DS; coordinates in the joint's local frame, file units) to
     /// the segment that starts at `joint`, replacing the generated part there. Throws kinema::Error
@@ -90,6 +93,10 @@ public:
     QPointF projectJoint(int joint) const;
     /// The size of the render area, pixels.
     QSize viewportSize() const;
+
+    /// Whether a scene can be drawn at all in this process: VTK draws through the display's OpenGL (X11), so
+    /// not without one (DISPLAY unset: a server without Xvfb).
+    static bool canRender();
 
     /// Renders into the attached window.
     void render();

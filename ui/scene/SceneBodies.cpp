@@ -170,8 +170,6 @@ public:
         mapper->SetColorModeToDirectScalars();
         mapper->SetScalarModeToUseCellData();
         m_actor->SetMapper(mapper);
-        m_actor->GetProperty()->SetLineWidth(5.0f);
-        m_actor->GetProperty()->SetPointSize(11.0f);
         m_actor->GetProperty()->RenderLinesAsTubesOn();
         m_actor->GetProperty()->RenderPointsAsSpheresOn();
 
@@ -179,9 +177,16 @@ public:
         shadowMapper->SetInputData(m_poly);
         shadowMapper->ScalarVisibilityOff();
         m_shadow->SetMapper(shadowMapper);
-        m_shadow->GetProperty()->SetLineWidth(5.0f);
-        m_shadow->GetProperty()->SetPointSize(9.0f);
         styleShadow(m_shadow, sizes.floorY);
+        setPixelScale(1.0);
+    }
+
+    void setPixelScale(double scale) override {
+        const auto s = static_cast<float>(scale);
+        m_actor->GetProperty()->SetLineWidth(5.0f * s);
+        m_actor->GetProperty()->SetPointSize(11.0f * s);
+        m_shadow->GetProperty()->SetLineWidth(5.0f * s);
+        m_shadow->GetProperty()->SetPointSize(9.0f * s);
     }
 
     void addTo(vtkRenderer* r) override {

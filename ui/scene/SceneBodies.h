@@ -105,6 +105,9 @@ public:
     virtual void setColours(const std::vector<Rgb>& jointColours) = 0;
     /// Attaches a user's part to the segment starting at `joint` (mesh model only). Throws kinema::Error.
     virtual void loadPart(int /*joint*/, const std::string& /*path*/) {}
+    /// Multiplies the widths drawn in pixels (lines, points) by `scale` (Scene::setPixelScale); models drawn
+    /// in file units ignore it.
+    virtual void setPixelScale(double /*scale*/) {}
 };
 
 std::unique_ptr<BodyActors> makeLineBody(const core::Skeleton& skeleton, std::vector<Bone> bones,

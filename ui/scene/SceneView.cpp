@@ -16,9 +16,9 @@
 
 #include "ui/document/Document.h"
 #include "ui/document/GaitModel.h"
-#include "ui/document/ViewStyle.h"
 #include "ui/document/MotionAnalysis.h"
 #include "ui/scene/SceneAccess.h"
+#include "ui/scene/SceneDocument.h"
 #include "ui/document/ViewState.h"
 
 namespace kinema::ui {
@@ -107,11 +107,7 @@ void SceneView::onSelectionChanged() {
 
 void SceneView::showCurrentFrame() {
     if (!showsDocument()) return;
-    const int frame = m_viewState->frame();
-    m_scene.showFrame(frame);
-    const auto analysis = m_document->analysis();
-    m_scene.setJointStates(analysis ? analysis->jointStates(frame) : std::vector<RangeState>{});
-    updateContactMarks();
+    showDocumentFrame(m_scene, *m_document, m_gait, m_viewState->frame());
     updateCaption();
     render();
 }
@@ -125,26 +121,7 @@ void SceneView::setGaitModel(GaitModel* model) {
     });
 }
 
-void SceneView::updateContactMarks() {
-    std::vector<Scene::ContactMark> marks;
-    const auto analysis = m_document->analysis();
-    if (m_gait && analysis) {
-        const core::JointRoleMap& roles = analysis->calibration().roles;
-        const int frame = m_viewState->frame();
-        for (core::Side side : core::kBothSides) {
-            const auto contact = m_gait->footInContact(side, static_cast<double>(frame));
-            const int ankle = roles.joint(core::Role::Ankle, side);
-            if (!contact || !*contact || ankle < 0) continue;
-            // Under the middle of the foot: between the ankle and the toe when there is one.
-            const int toe = roles.joint(core::Role::Toe, side);
-            const core::PoseCache& poses = m_document->poses();
-            glm::dvec3 p = poses.position(static_cast<std::size_t>(frame), ankle);
-            if (toe >= 0) p = 0.5 * (p + poses.position(static_cast<std::size_t>(frame), toe));
-            marks.push_back({p, sideColour(side)});
-        }
-    }
-    m_scene.setContactMarks(marks);
-}
+void SceneView::updateContactMarks() { m_scene.setContactMarks(contactMarksAt(*m_document, m_gait, m_viewState->frame())); }
 
 void SceneView::updateCaption() {
     const int joint = m_viewState->selectedJoint();

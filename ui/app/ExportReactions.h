@@ -1,0 +1,58 @@
+#pragma once
+// File ▸ Export image… and File ▸ Export frames / animation… (ui/app/Reaction.h): images of the views through
+// ui/report/ImageExport.h. Each asks in a small dialog (what, size, file; the last folder and size are
+// remembered in QSettings "export/..."), draws on the UI thread (VTK renders there) with a progress dialog
+// whose Cancel stops a long export (events are processed between frames: the window never freezes), shows
+// errors in a message box naming the file, and opens the result in the desktop's viewer when asked.
+
+#include <QString>
+
+#include "ui/app/Reaction.h"
+
+class QMenu;
+
+namespace kinema::ui {
+
+class MainWindow;
+
+/// Export image…: the 3D view (the view's body model and camera preset, at twice the view's size or a chosen
+/// one, larger than the screen), the chart or the deviation table, as PNG, JPEG or TIFF by the extension.
+/// Enabled while a motion is open and not loading.
+class ExportImageReaction : public Reaction {
+    Q_OBJECT
+public:
+    ExportImageReaction(QAction* action, MainWindow& window);
+    void updateEnabledState() override;
+
+protected:
+    void onTriggered() override;
+
+private:
+    MainWindow& m_window;
+};
+
+/// Export frames / animation…: the 3D figure over all frames, the view state's range or one gait cycle, as an
+/// animated GIF or a numbered PNG sequence. Enabled while a motion is open and not loading.
+class ExportAnimationReaction : public Reaction {
+    Q_OBJECT
+public:
+    ExportAnimationReaction(QAction* action, MainWindow& window);
+    void updateEnabledState() override;
+
+protected:
+    void onTriggered() override;
+
+private:
+    MainWindow& m_window;
+};
+
+/// Adds both actions to the File menu after its save and export entries (before the separator above Quit).
+void addExportActions(QMenu& fileMenu, MainWindow& window);
+
+/// What the user chose in the export dialogs, remembered between them.
+struct ExportSettings {
+    static QString lastFolder();
+    static void setLastFolder(const QString& folder);
+};
+
+}  // namespace kinema::ui
