@@ -180,8 +180,7 @@ void ExportSettings::setLastFolder(const QString& folder) {
     QSettings().setValue(kFolderKey, folder);
 }
 
-ExportImageReaction::ExportImageReaction(QAction* action, MainWindow& window)
-    : Reaction(action), m_window(window) {
+ExportReaction::ExportReaction(QAction* action, MainWindow& window) : Reaction(action), m_window(window) {
     updateOn(&window.document(), &Document::contentReset);
     updateOn(&window.loader(), &FileLoader::loaded);
     updateOn(&window.loader(), &FileLoader::failed);
@@ -190,9 +189,7 @@ ExportImageReaction::ExportImageReaction(QAction* action, MainWindow& window)
     updateEnabledState();
 }
 
-void ExportImageReaction::updateEnabledState() {
-    action()->setEnabled(enabledFor(m_window));
-}
+void ExportReaction::updateEnabledState() { action()->setEnabled(enabledFor(m_window)); }
 
 void ExportImageReaction::onTriggered() {
     Document& doc = m_window.document();
@@ -269,20 +266,6 @@ void ExportImageReaction::onTriggered() {
         QApplication::restoreOverrideCursor();
         QMessageBox::critical(&m_window, tr("Could not export the image"), QString::fromStdString(e.what()));
     }
-}
-
-ExportAnimationReaction::ExportAnimationReaction(QAction* action, MainWindow& window)
-    : Reaction(action), m_window(window) {
-    updateOn(&window.document(), &Document::contentReset);
-    updateOn(&window.loader(), &FileLoader::loaded);
-    updateOn(&window.loader(), &FileLoader::failed);
-    updateOn(&window.loader(), &FileLoader::cancelled);
-    updateOn(&window.loader(), &FileLoader::progressChanged);
-    updateEnabledState();
-}
-
-void ExportAnimationReaction::updateEnabledState() {
-    action()->setEnabled(enabledFor(m_window));
 }
 
 void ExportAnimationReaction::onTriggered() {

@@ -15,35 +15,39 @@ namespace kinema::ui {
 
 class MainWindow;
 
-/// Export image…: the 3D view (the view's body model and camera preset, at twice the view's size or a chosen
-/// one, larger than the screen), the chart or the deviation table, as PNG, JPEG or TIFF by the extension.
-/// Enabled while a motion is open and not loading.
-class ExportImageReaction : public Reaction {
+/// What both exports share: the window, and when they apply.
+class ExportReaction : public Reaction {
     Q_OBJECT
 public:
-    ExportImageReaction(QAction* action, MainWindow& window);
+    /// Enabled while a motion is open and not loading (updated on the document's and the loader's signals).
+    ExportReaction(QAction* action, MainWindow& window);
     void updateEnabledState() override;
 
 protected:
-    void onTriggered() override;
-
-private:
     MainWindow& m_window;
+};
+
+/// Export image…: the 3D view (the view's body model and camera preset, at twice the view's size or a chosen
+/// one, larger than the screen), the chart or the deviation table, as PNG, JPEG or TIFF by the extension.
+/// Enabled while a motion is open and not loading.
+class ExportImageReaction : public ExportReaction {
+    Q_OBJECT
+public:
+    using ExportReaction::ExportReaction;
+
+protected:
+    void onTriggered() override;
 };
 
 /// Export frames / animation…: the 3D figure over all frames, the view state's range or one gait cycle, as an
 /// animated GIF or a numbered PNG sequence. Enabled while a motion is open and not loading.
-class ExportAnimationReaction : public Reaction {
+class ExportAnimationReaction : public ExportReaction {
     Q_OBJECT
 public:
-    ExportAnimationReaction(QAction* action, MainWindow& window);
-    void updateEnabledState() override;
+    using ExportReaction::ExportReaction;
 
 protected:
     void onTriggered() override;
-
-private:
-    MainWindow& m_window;
 };
 
 /// Adds both actions to the File menu after its save and export entries (before the separator above Quit).
