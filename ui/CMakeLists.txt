@@ -48,7 +48,7 @@ kinema_ui_room(document LIBS kinema_io Qt5::Widgets Qt5::Concurrent FILES
   ViewStyle.h)
 
 kinema_ui_room(scene LIBS kinema_ui_document FILES
-  Scene.h Scene.cpp
+  Scene.h Scene.cpp SceneImpl.h SceneOffscreen.cpp
   SceneAccess.h
   SceneBodies.h SceneBodies.cpp
   SceneDocument.h SceneDocument.cpp
@@ -76,7 +76,7 @@ kinema_ui_room(gait LIBS kinema_ui_document FILES
 kinema_ui_room(report LIBS kinema_ui_scene kinema_ui_panels kinema_ui_chart kinema_ui_gait kinema_ui_document FILES
   ReportWriter.h ReportWriter.cpp
   ReportDialog.h ReportDialog.cpp
-  ReportPages.h ReportPages.cpp
+  ReportPages.h ReportPages.cpp ReportGaitPages.cpp ReportDrawing.h
   ImageExport.h ImageExport.cpp)
 
 kinema_ui_room(app LIBS kinema_ui_report kinema_ui_scene kinema_ui_panels kinema_ui_chart kinema_ui_gait kinema_ui_document FILES

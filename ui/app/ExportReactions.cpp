@@ -180,6 +180,24 @@ void ExportSettings::setLastFolder(const QString& folder) {
     QSettings().setValue(kFolderKey, folder);
 }
 
+namespace {
+
+/// The end of both export dialogs: "Open when done" (remembered) and Export / Cancel. Returns the check box.
+QCheckBox* addOpenAndButtons(QFormLayout& form, QDialog& dialog, const QSettings& settings) {
+    auto* open = new QCheckBox(QObject::tr("Open when done"), &dialog);
+    open->setObjectName(QStringLiteral("exportOpen"));
+    open->setChecked(settings.value(kOpenKey, false).toBool());
+    form.addRow(open);
+    auto* buttons = new QDialogButtonBox(QDialogButtonBox::Ok | QDialogButtonBox::Cancel, &dialog);
+    buttons->button(QDialogButtonBox::Ok)->setText(QObject::tr("Export"));
+    QObject::connect(buttons, &QDialogButtonBox::accepted, &dialog, &QDialog::accept);
+    QObject::connect(buttons, &QDialogButtonBox::rejected, &dialog, &QDialog::reject);
+    form.addRow(buttons);
+    return open;
+}
+
+}  // namespace
+
 ExportReaction::ExportReaction(QAction* action, MainWindow& window) : Reaction(action), m_window(window) {
     updateOn(&window.document(), &Document::contentReset);
     updateOn(&window.loader(), &FileLoader::loaded);
@@ -226,15 +244,7 @@ void ExportImageReaction::onTriggered() {
         suggested, tr("PNG image (*.png);;JPEG image (*.jpg *.jpeg);;TIFF image (*.tif *.tiff)"), &dialog);
     form->addRow(tr("File:"), file);
     form->addRow(new QLabel(tr("The format follows the extension: .png, .jpg, .tif."), &dialog));
-    auto* open = new QCheckBox(tr("Open when done"), &dialog);
-    open->setObjectName(QStringLiteral("exportOpen"));
-    open->setChecked(settings.value(kOpenKey, false).toBool());
-    form->addRow(open);
-    auto* buttons = new QDialogButtonBox(QDialogButtonBox::Ok | QDialogButtonBox::Cancel, &dialog);
-    buttons->button(QDialogButtonBox::Ok)->setText(tr("Export"));
-    connect(buttons, &QDialogButtonBox::accepted, &dialog, &QDialog::accept);
-    connect(buttons, &QDialogButtonBox::rejected, &dialog, &QDialog::reject);
-    form->addRow(buttons);
+    QCheckBox* open = addOpenAndButtons(*form, dialog, settings);
     if (dialog.exec() != QDialog::Accepted) return;
 
     const QString path = file->path();
@@ -343,15 +353,7 @@ void ExportAnimationReaction::onTriggered() {
     auto* file = new FileField(QDir(folder).filePath(baseName(doc) + QStringLiteral(".gif")),
                                tr("Animated GIF (*.gif);;PNG sequence (*.png)"), &dialog);
     form->addRow(tr("File:"), file);
-    auto* open = new QCheckBox(tr("Open when done"), &dialog);
-    open->setObjectName(QStringLiteral("exportOpen"));
-    open->setChecked(settings.value(kOpenKey, false).toBool());
-    form->addRow(open);
-    auto* buttons = new QDialogButtonBox(QDialogButtonBox::Ok | QDialogButtonBox::Cancel, &dialog);
-    buttons->button(QDialogButtonBox::Ok)->setText(tr("Export"));
-    connect(buttons, &QDialogButtonBox::accepted, &dialog, &QDialog::accept);
-    connect(buttons, &QDialogButtonBox::rejected, &dialog, &QDialog::reject);
-    form->addRow(buttons);
+    QCheckBox* open = addOpenAndButtons(*form, dialog, settings);
     // The format and the file's extension follow each other; a PNG sequence may take every frame.
     connect(format, QOverload<int>::of(&QComboBox::currentIndexChanged), &dialog, [=](int index) {
         const QFileInfo info(file->path());

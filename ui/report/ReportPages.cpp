@@ -1,5 +1,8 @@
-// The report's pages (ReportPages.h): the frame of every page, the summary, a page per joint, the gait pages.
+// The report's pages (ReportPages.h): the frame of every page, the summary, a page per joint; the drawing
+// helpers of ReportDrawing.h. The gait pages are in ReportGaitPages.cpp.
 #include "ui/report/ReportPages.h"
+
+#include "ui/report/ReportDrawing.h"
 
 #include <algorithm>
 #include <cmath>
@@ -32,21 +35,18 @@ constexpr double kBottom = 26.0;
 /// A joint page's chart shows the whole clip up to this length, else kWindowSeconds around the worst frame.
 constexpr double kWholeClipSeconds = 30.0;
 constexpr double kWindowSeconds = 10.0;
-const QColor kInk(0x20, 0x20, 0x20);
-const QColor kMuted(0x60, 0x60, 0x60);
-const QColor kRule(0xb0, 0xb0, 0xb0);
-const QColor kEditedColour(0xd5, 0x5e, 0x00);  // Okabe-Ito vermilion, as "outside"
 
-QFont font(double points, bool bold = false, bool mono = false) {
+}  // namespace
+
+QFont font(double points, bool bold, bool mono) {
     QFont f(mono ? QStringLiteral("DejaVu Sans Mono") : QStringLiteral("DejaVu Sans"));
     f.setPointSizeF(points);
     f.setBold(bold);
     return f;
 }
 
-/// Draws `text` wrapped in `width` from `top`; returns the height used.
 double paragraph(QPainter& p, double left, double top, double width, const QString& text, const QFont& f,
-                 const QColor& colour = kInk) {
+                 const QColor& colour) {
     p.setFont(f);
     p.setPen(colour);
     const QRectF r(left, top, width, 10000.0);
@@ -55,21 +55,12 @@ double paragraph(QPainter& p, double left, double top, double width, const QStri
     return used.height();
 }
 
-/// A bold title, wrapped within `width`; returns the height used.
-double heading(QPainter& p, double left, double top, double width, const QString& text, double points = 12.0) {
+double heading(QPainter& p, double left, double top, double width, const QString& text, double points) {
     return paragraph(p, left, top, width, text, font(points, true)) + 4.0;
 }
 
-/// A table: `widths` in points, the header row bold on grey, each cell wrapped; `style(row, column)` may
-/// give a cell its background and text colour. Returns the height used.
-struct CellStyle {
-    QColor background = Qt::transparent;
-    QColor text = kInk;
-    bool bold = false;
-};
 double table(QPainter& p, double left, double top, const std::vector<double>& widths, const QStringList& header,
-             const std::vector<QStringList>& rows, const std::function<CellStyle(int, int)>& style = {},
-             double points = 7.5) {
+             const std::vector<QStringList>& rows, const std::function<CellStyle(int, int)>& style, double points) {
     const double pad = 3.0;
     auto rowHeight = [&](const QStringList& cells, const QFont& f) {
         p.setFont(f);
@@ -112,6 +103,8 @@ double table(QPainter& p, double left, double top, const std::vector<double>& wi
     return y - top;
 }
 
+namespace {
+
 /// A light palette for the views drawn on paper, whatever the desktop's theme.
 QPalette paperPalette() {
     QPalette pal;
@@ -122,9 +115,8 @@ QPalette paperPalette() {
     return pal;
 }
 
-/// Draws `widget` (a view of the document) into `area`, laid out at the area's size: the widget's pixels
-/// are 1/logical-dpi inch (its fonts are sized in them), scaled to the page's points; a PDF painter keeps
-/// the drawing as vectors.
+}  // namespace
+
 void drawView(QPainter& p, QWidget& widget, const QRectF& area) {
     widget.setPalette(paperPalette());
     widget.setFont(font(7.0));
@@ -139,7 +131,6 @@ void drawView(QPainter& p, QWidget& widget, const QRectF& area) {
     p.restore();
 }
 
-/// The page's edits, one line each in the edited colour; returns the height used.
 double paintEdits(QPainter& p, const Page& page, double left, double top, double width) {
     double h = 0.0;
     for (const QString& e : page.edits) h += paragraph(p, left, top + h, width, e, font(8.0, true), kEditedColour);
@@ -153,8 +144,6 @@ QString sideName(core::Side side) { return side == core::Side::Left ? QObject::t
 QString number(double v, int decimals) {
     return std::isfinite(v) ? QString::number(core::withoutNegativeZero(v, decimals), 'f', decimals) : QStringLiteral("–");
 }
-
-}  // namespace
 
 const MotionAnalysis& Context::analysis() const { return *document->analysis(); }
 
@@ -527,75 +516,6 @@ void paintJoint(QPainter& p, const Context& ctx, const Page& page, const QRectF&
         }
     if (lines.isEmpty()) lines << QObject::tr("Within the normal range on every DOF of both sides.");
     for (const QString& l : lines) ry += paragraph(p, x, ry, half, l, font(7.3)) + 2.0;
-}
-
-void paintGaitParameters(QPainter& p, const Context& ctx, const Page& page, const QRectF& body) {
-    const core::GaitAnalysis& g = *ctx.gait->analysis();
-    double y = body.top();
-    y += heading(p, body.left(), y, body.width(), QObject::tr("Gait: spatio-temporal parameters and scores"), 14.0);
-    QStringList about;
-    about << QObject::tr("%1 cycles left, %2 right; events %3.").arg(g.cycleCount(core::Side::Left)).arg(g.cycleCount(core::Side::Right))
-                 .arg(ctx.gait->eventsSource());
-    if (!g.scaling.empty()) about << capitalised(g.scaling) + QLatin1Char('.');
-    if (g.band) about << QObject::tr("Normative band: %1 (%2).").arg(QString::fromStdString(g.band->name), QString::fromStdString(g.bandChoice));
-    y += paragraph(p, body.left(), y, body.width(), about.join(QLatin1Char(' ')), font(8.5)) + 6.0;
-    y += paintEdits(p, page, body.left(), y, body.width());
-
-    std::vector<QStringList> rows;
-    for (const core::GaitParameter& par : g.parameters)
-        rows.push_back({QString::fromStdString(par.label), QString::fromStdString(par.unit), number(par.left, 2),
-                        number(par.right, 2), number(par.both, 2), number(par.symmetryIndexPct(), 1)});
-    const double w = body.width();
-    const double cw = (w - 150.0 - 60.0) / 4.0;
-    y += table(p, body.left(), y, {150.0, 60.0, cw, cw, cw, cw},
-               {QObject::tr("Parameter"), QObject::tr("Unit"), QObject::tr("Left"), QObject::tr("Right"), QObject::tr("Both"),
-                QObject::tr("Symmetry index %")},
-               rows, {}, 7.5) + 12.0;
-
-    y += heading(p, body.left(), y, body.width(), QObject::tr("Gait Profile Score and Movement Analysis Profile"), 11.0);
-    QString scores;
-    if (g.scores.refused) {
-        scores = QObject::tr("No scores: %1").arg(QString::fromStdString(*g.scores.refused));
-    } else if (g.band) {
-        scores = QObject::tr("GPS %1° (left %2°, right %3°): the RMS difference from the band's mean over %4 points of the "
-                             "cycle, against %5; a change of more than %6° is clinically meaningful (Baker 2009).")
-                     .arg(number(g.scores.overallGps, 1), number(g.scores.sides[0].meanGps, 1), number(g.scores.sides[1].meanGps, 1))
-                     .arg(g.scores.points)
-                     .arg(QString::fromStdString(g.band->name))
-                     .arg(core::kGpsMcidDeg, 0, 'f', 1);
-    } else {
-        scores = QObject::tr("No scores: no normative band.");
-    }
-    y += paragraph(p, body.left(), y, w, scores, font(8.5)) + 6.0;
-    MapChart map(ctx.gait);
-    const double mapHeight = std::min(230.0, body.bottom() - y - 60.0);
-    if (mapHeight > 80.0) {
-        drawView(p, map, QRectF(body.left(), y, w, mapHeight));
-        y += mapHeight + 2.0;
-        y += paragraph(p, body.left(), y, w,
-                       QObject::tr("Bars: the Gait Variable Score of each variable, left red, right blue hatched; the dashed "
-                                   "line is the MCID (%1°).").arg(core::kGpsMcidDeg, 0, 'f', 1),
-                       font(7.3), kMuted) + 6.0;
-    }
-    QStringList messages;
-    for (const std::string& m : g.messages) messages << QString::fromStdString(m);
-    for (const std::string& m : g.scores.notes) messages << QString::fromStdString(m);
-    if (!messages.isEmpty()) paragraph(p, body.left(), y, w, messages.join(QStringLiteral("\n")), font(7.3), kMuted);
-}
-
-void paintGaitCycles(QPainter& p, const Context& ctx, const Page& page, const QRectF& body) {
-    double y = body.top();
-    y += heading(p, body.left(), y, body.width(), QObject::tr("Gait: kinematics over the cycle"), 14.0);
-    y += paintEdits(p, page, body.left(), y, body.width());
-    const core::GaitAnalysis& g = *ctx.gait->analysis();
-    y += paragraph(p, body.left(), y, body.width(),
-                   QObject::tr("Degrees in Plug-in Gait signs over 0–100 % of the cycle, from foot strike to the next; band: %1.")
-                       .arg(g.band ? QString::fromStdString(g.band->name) : QObject::tr("none")),
-                   font(8.0), kMuted) + 4.0;
-    ViewState view(ctx.document);
-    CycleView cycles(ctx.gait, &view);
-    const double h = std::min(body.bottom() - y, body.width() * 1.05);
-    drawView(p, cycles, QRectF(body.left(), y, body.width(), h));
 }
 
 }  // namespace kinema::ui::report

@@ -1,0 +1,87 @@
+#pragma once
+// Internal to ui/scene: the Scene's VTK objects and state (Scene.cpp builds and poses them; SceneOffscreen.cpp
+// renders them into images). Nothing outside ui/scene includes this.
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+
+#include <vtkActor.h>
+#include <vtkCamera.h>
+#include <vtkCellArray.h>
+#include <vtkCoordinate.h>
+#include <vtkImageData.h>
+#include <vtkNew.h>
+#include <vtkPoints.h>
+#include <vtkPolyData.h>
+#include <vtkPolyDataMapper.h>
+#include <vtkProperty.h>
+#include <vtkRegularPolygonSource.h>
+#include <vtkRenderWindow.h>
+#include <vtkRenderer.h>
+#include <vtkSphereSource.h>
+#include <vtkTextActor.h>
+#include <vtkTextProperty.h>
+#include <vtkUnsignedCharArray.h>
+#include <vtkWindowToImageFilter.h>
+
+#include "core/Error.h"
+#include "core/SkeletonMetrics.h"
+#include "ui/scene/SceneBodies.h"
+
+namespace kinema::ui {
+
+using detail::BodyActors;
+using detail::Rgb;
+
+struct Scene::Impl {
+    vtkNew<vtkRenderer> renderer;
+    vtkSmartPointer<vtkRenderWindow> ownWindow;
+    vtkRenderWindow* window = nullptr;
+
+    core::Skeleton skeleton;
+    const core::PoseCache* poses = nullptr;
+    std::vector<detail::Bone> bones;
+    detail::FigureSizes sizes;
+    core::Bounds motionBounds;
+    /// Horizontal unit direction the figure walks in (root's first to last frame), or +Z when it stays put:
+    /// Front looks at the figure against it and Side looks across it (a true sagittal view of a walk).
+    glm::dvec3 walkDirection{0.0, 0.0, 1.0};
+    std::array<std::unique_ptr<BodyActors>, 3> bodies;
+    BodyModel model = BodyModel::Surfaces;
+
+    vtkNew<vtkActor> grid;
+    vtkNew<vtkActor> highlight;
+    std::array<vtkNew<vtkActor>, 2> contacts;  ///< the feet in contact: flat discs on the floor
+    vtkNew<vtkActor> trail;
+    vtkNew<vtkPolyData> trailPoly;
+    vtkNew<vtkTextActor> caption;
+
+    std::vector<RangeState> states;
+    std::vector<int> trailJoints;
+    int trailFrames = 0;
+    int frame = 0;
+    int selected = -1;
+    double pixelScale = 1.0;
+    CameraPreset preset = CameraPreset::Side;
+    bool follow = false;
+    bool shadow = true;
+    glm::dvec3 followAnchor{0.0};
+
+    Impl();
+    BodyActors& body(BodyModel m);
+    void buildGrid();
+    /// Line widths and text size for pixelScale.
+    void applyPixelScale();
+    /// The offscreen window's image, rows from the top.
+    QImage grabWindow();
+    /// An image of width x height drawn as tiles x tiles parts (renderOffscreen).
+    QImage renderTiles(int width, int height, int tiles);
+    void updateColours();
+    void updateFrameGeometry();
+    void updateTrail();
+    void placeCamera();
+    core::Bounds frameBounds(int f) const;
+};
+
+}  // namespace kinema::ui
