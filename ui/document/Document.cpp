@@ -1,5 +1,8 @@
 #include "ui/document/Document.h"
 
+#include <QCryptographicHash>
+#include <QFile>
+
 #include "core/ClinicalEdit.h"
 #include "core/Error.h"
 #include "io/DemoGaits.h"
@@ -20,6 +23,7 @@ void Document::setContent(std::unique_ptr<DocumentContent> content) {
     m_analysisRevision = 0;  // a loaded content's analysis (if any) is of its captured motion
     m_savedPath.clear();
     m_reportFields = {};
+    m_fileSha256.clear();
     m_content = std::move(content);
     emit contentReset();
     emit modifiedChanged(false);
@@ -43,6 +47,17 @@ core::FrameRanges Document::editedFramesOf(core::ClinicalJoint joint, core::Side
     for (const core::ChannelSpan& s : m_edits.spans())
         if (s.column >= c0 && s.column < c1 && !s.values.empty()) frames.add(s.first, s.first + s.values.size() - 1);
     return frames;
+}
+
+QString Document::fileSha256() const {
+    const QString path = filePath();
+    if (path.isEmpty() || !m_fileSha256.isEmpty()) return m_fileSha256;
+    QFile file(path);
+    QCryptographicHash hash(QCryptographicHash::Sha256);
+    if (!file.open(QIODevice::ReadOnly) || !hash.addData(&file))
+        throw IoError(path.toStdString() + ": cannot be read for its SHA-256");
+    m_fileSha256 = QString::fromLatin1(hash.result().toHex());
+    return m_fileSha256;
 }
 
 double Document::gaitCycleSeconds() const {

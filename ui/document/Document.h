@@ -140,6 +140,10 @@ public:
     /// the channels of the joint that carries them (empty when none, or without an analysis).
     core::FrameRanges editedFramesOf(core::ClinicalJoint joint, core::Side side) const;
 
+    /// The SHA-256 (hex) of the file as it is on disk, computed once per content on first use (the report's
+    /// header); empty without a file. Throws kinema::IoError when the file cannot be read.
+    QString fileSha256() const;
+
     /// The patient and session fields of a report of this motion (empty for a new content).
     const ReportFields& reportFields() const { return m_reportFields; }
     void setReportFields(const ReportFields& fields) { m_reportFields = fields; }
@@ -174,6 +178,7 @@ private:
     QUndoStack m_undo;
     QString m_savedPath;
     ReportFields m_reportFields;
+    mutable QString m_fileSha256;  ///< fileSha256()'s cache, cleared with the content
 };
 
 }  // namespace kinema::ui

@@ -1,9 +1,7 @@
 #include "ui/report/ReportWriter.h"
 
 #include <QBuffer>
-#include <QCryptographicHash>
 #include <QDateTime>
-#include <QFile>
 #include <QFileInfo>
 #include <QPageLayout>
 #include <QPageSize>
@@ -29,14 +27,6 @@ struct Report::Impl {
 };
 
 namespace {
-
-QString sha256Of(const QString& path) {
-    QFile file(path);
-    if (!file.open(QIODevice::ReadOnly)) throw IoError(path.toStdString() + ": cannot be read for its SHA-256");
-    QCryptographicHash hash(QCryptographicHash::Sha256);
-    if (!hash.addData(&file)) throw IoError(path.toStdString() + ": cannot be read for its SHA-256");
-    return QString::fromLatin1(hash.result().toHex());
-}
 
 /// The 3D figure at each joint page's worst frame, from the front and the side, as the program draws it
 /// (surfaces, joints in their deviation colours, the joint highlighted).
@@ -94,7 +84,7 @@ Report::Report(Document* document, GaitModel* gait, ReportFields fields, ReportO
     ctx.pageSize = options.paper == Paper::Letter ? QSizeF(612.0, 792.0) : QPageSize(QPageSize::A4).size(QPageSize::Point);
     const QString path = document->filePath();
     ctx.fileName = path.isEmpty() ? document->displayName() : QFileInfo(path).fileName();
-    if (!path.isEmpty()) ctx.sha256 = sha256Of(path);
+    ctx.sha256 = document->fileSha256();  // once per opened file, not per preview
     // SOURCE_DATE_EPOCH (reproducible builds' convention) fixes the date printed, for identical reports.
     bool fixed = false;
     const qint64 epoch = qEnvironmentVariable("SOURCE_DATE_EPOCH").toLongLong(&fixed);

@@ -40,8 +40,9 @@ using ReportProgress = std::function<bool(int done, int total)>;
 class Report {
 public:
     /// A report of `document`'s motion and analysis (it must have one) and, when `gait` is given and found
-    /// cycles, its gait analysis. Reads the capture file once for its SHA-256. Neither is owned; both must
-    /// outlive the report and not change while it exists (a UI thread object: build, write, drop).
+    /// cycles, its gait analysis. Neither is owned; both must
+    /// outlive the report and not change while it exists (a UI thread object: build, write, drop). The
+    /// capture's SHA-256 is the document's (read once per opened file, not once per report or preview).
     Report(Document* document, GaitModel* gait, ReportFields fields, ReportOptions options = {});
     ~Report();
     Report(const Report&) = delete;
