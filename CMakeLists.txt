@@ -43,6 +43,10 @@ find_package(PkgConfig REQUIRED)
 # OpenImageIO through pkg-config (its CMake config names a missing /usr/include/opencv4): io writes images
 # with it, the image tests read them back.
 pkg_check_modules(OIIO REQUIRED IMPORTED_TARGET OpenImageIO)
+# The suit's USB transport: hidapi's hidraw backend (io/SuitHid.cpp is the only file that includes it), and
+# Boost.Lockfree's single-producer ring between the acquisition thread and its consumer (headers only).
+pkg_check_modules(HIDAPI REQUIRED IMPORTED_TARGET hidapi-hidraw)
+find_package(Boost 1.74 REQUIRED)
 
 enable_testing()
 

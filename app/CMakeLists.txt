@@ -7,11 +7,14 @@ set(KINEMA_CLI_SOURCES
   CmdBake.cpp
   CmdConvert.cpp
   CmdDemo.cpp
+  CmdDevices.cpp
+  CmdEmulate.cpp
   CmdFit.cpp
   CmdGait.cpp
   CmdInfo.cpp
   CmdNorms.cpp
   CmdPositions.cpp
+  CmdRecord.cpp
   FrameSelection.h FrameSelection.cpp)
 list(TRANSFORM KINEMA_CLI_SOURCES PREPEND cli/)
 add_library(kinema_cli STATIC ${KINEMA_CLI_SOURCES})

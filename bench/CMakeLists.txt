@@ -2,7 +2,7 @@ find_package(benchmark REQUIRED)
 # Each benchmark is one Google Benchmark executable, kinema_bench_<name>, from bench/<name>.cpp (listed, not
 # globbed: a new benchmark is added here). RenderBench, EditBench and ChartBench measure the 3D scene, the chart and the document's
 # undo stack, so they need the desktop program's library.
-set(KINEMA_BENCHMARKS AnglesBench BakeBench BvhBench CurveBench FkBench GaitBench)
+set(KINEMA_BENCHMARKS AnglesBench BakeBench BvhBench CurveBench FkBench GaitBench SuitBench SuitPipelineBench)
 set(KINEMA_UI_BENCHMARKS RenderBench EditBench ChartBench ReportBench ExportBench)  # with bench/QtBenchmarkMain.h
 if(KINEMA_BUILD_UI)
   list(APPEND KINEMA_BENCHMARKS ${KINEMA_UI_BENCHMARKS})

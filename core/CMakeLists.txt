@@ -1,4 +1,4 @@
-# kinema_core: C++17 and GLM only (no Qt, no VTK, no hidapi; tests/core/LayerRuleTest checks it).
+# kinema_core: C++17, GLM and header-only Boost.CRC only (no Qt, no VTK, no hidapi; tests/core/LayerRuleTest checks it).
 # Sources are listed, not globbed: a new file is added here.
 add_library(kinema_core STATIC
   Bezier.h Bezier.cpp
@@ -42,9 +42,17 @@ add_library(kinema_core STATIC
   ShoulderIsb.h ShoulderIsb.cpp
   Skeleton.h Skeleton.cpp
   SkeletonMetrics.h SkeletonMetrics.cpp
+  SuitProtocol.h SuitProtocol.cpp
+  SuitFrames.h SuitFrames.cpp
+  SuitEmulator.h SuitEmulator.cpp
+  SuitBody.h SuitBody.cpp
+  SuitTrack.h SuitTrack.cpp
+  SuitCalibration.h SuitCalibration.cpp
+  SuitSolver.h SuitSolver.cpp
   Version.h)
 target_include_directories(kinema_core PUBLIC ${PROJECT_SOURCE_DIR})
 find_package(Threads REQUIRED)
-target_link_libraries(kinema_core PUBLIC glm::glm Threads::Threads PRIVATE kinema_warnings)
+# Boost: header-only Boost.CRC for the suit protocol's checksum (core/SuitProtocol.cpp).
+target_link_libraries(kinema_core PUBLIC glm::glm Threads::Threads PRIVATE Boost::headers kinema_warnings)
 # The version is written once, in project() at the top level (core/Version.h).
 target_compile_definitions(kinema_core PUBLIC GLM_FORCE_XYZW_ONLY KINEMA_VERSION="${PROJECT_VERSION}")

@@ -14,9 +14,19 @@ add_library(kinema_io STATIC
   ImageFile.h ImageFile.cpp
   JointMappingFile.h JointMappingFile.cpp
   JsonText.h JsonText.cpp
-  NormSetFile.h NormSetFile.cpp)
+  NormSetFile.h NormSetFile.cpp
+  SuitTransport.h
+  SuitHid.cpp
+  SuitEmulatedTransport.cpp
+  SuitRawLog.h SuitRawLog.cpp
+  SuitReplay.cpp
+  SuitDemoTrack.h SuitDemoTrack.cpp
+  SuitAcquisition.h SuitAcquisition.cpp
+  SuitRecorder.h SuitRecorder.cpp
+  SuitSession.h SuitSession.cpp
+  SuitUhid.h SuitUhid.cpp)
 target_include_directories(kinema_io PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(kinema_io PUBLIC kinema_core nlohmann_json::nlohmann_json PRIVATE FastFloat::fast_float PkgConfig::OIIO kinema_warnings)
+target_link_libraries(kinema_io PUBLIC kinema_core nlohmann_json::nlohmann_json PRIVATE FastFloat::fast_float PkgConfig::OIIO PkgConfig::HIDAPI Boost::headers kinema_warnings)
 # Built-in data (norm sets, demo curve sets) is read at run time from this source tree's resources/ (or from
 # $KINEMA_NORMS_DIR and $KINEMA_DEMOS_DIR); it is not compiled in.
 target_compile_definitions(kinema_io PUBLIC KINEMA_RESOURCE_DIR="${PROJECT_SOURCE_DIR}/resources")

@@ -71,8 +71,13 @@ kinema_test_suite(io LIBS kinema_io PkgConfig::OIIO FILES
   BvhErrorTest.cpp BvhReaderTest.cpp BvhWriterTest.cpp ClinicalSignsTest.cpp CurveSetFileTest.cpp
   DemoGaitsTest.cpp GaitEventsFileTest.cpp ImageFileTest.cpp JsonTextTest.cpp NormSetFileTest.cpp
   GaitBandFileTest.cpp GaitSchwartzMappingTest.cpp)
+# The suit: protocol, emulator, calibration, solver, transports, acquisition thread, recording.
+kinema_test_suite(suit LIBS kinema_io FILES
+  SuitProtocolTest.cpp SuitAssemblerTest.cpp SuitEmulatorTest.cpp
+  SuitCalibrationTest.cpp SuitSolverTest.cpp SuitRoundTripTest.cpp
+  SuitTransportTest.cpp SuitAcquisitionTest.cpp SuitRecorderTest.cpp)
 kinema_test_suite(cli LIBS kinema_cli FILES
-  AnglesCliTest.cpp BakeFitCliTest.cpp FoundationCliTest.cpp GaitCliTest.cpp)
+  AnglesCliTest.cpp BakeFitCliTest.cpp FoundationCliTest.cpp GaitCliTest.cpp SuitCliTest.cpp SuitRecordCliTest.cpp)
 kinema_test_suite(realdata LIBS kinema_cli LABELS real-data FILES
   AnalyzeTextTest.cpp AngleInvarianceTest.cpp BlenderReferenceTest.cpp FitBakeRealTest.cpp
   FlavourEquivalenceTest.cpp GaitDemosTest.cpp GaitEventsRealTest.cpp GaitSyntheticTest.cpp RealFilesInfoTest.cpp ReparameteriseTest.cpp RoundTripTest.cpp
@@ -83,8 +88,19 @@ if(KINEMA_BUILD_UI)
   # kinema_cli: the program's table is checked against `kinema analyze` run in-process.
   # kinema_cli_render: the drawing commands (report, snapshot, animate) run in-process.
   kinema_test_suite(ui LIBS kinema_ui kinema_ui_scene_internals kinema_cli kinema_cli_render FILES
-    AnalysisUpdaterTest.cpp ChartMenuTest.cpp ChartViewTest.cpp ClinicalPipelineTest.cpp DeviationTableModelTest.cpp DocumentTest.cpp
+    AcquisitionPanelTest.cpp AnalysisUpdaterTest.cpp ChartMenuTest.cpp ChartViewTest.cpp ClinicalPipelineTest.cpp DeviationTableModelTest.cpp DocumentTest.cpp
     EditDuringAnalysisTest.cpp EditRangeTest.cpp FileLoaderTest.cpp GaitViewsTest.cpp GlImageExportTest.cpp ImageExportTest.cpp GlMainWindowTest.cpp GlReportTest.cpp GlSceneCameraTest.cpp
     GlSceneFramingTest.cpp GlSceneImageTest.cpp GlSceneMeshPartTest.cpp GlScreenshotTest.cpp ReactionTest.cpp
     SanitizerSupport.cpp UiTestSupport.cpp UiTestSupport.h ViewStateTest.cpp WindowFitTest.cpp)
+endif()
+
+# The suit's real hidapi code path without hardware (docs/suit-protocol.md): io/SuitHid.cpp over Debian's
+# libhidapi-hidraw, whose open(), ioctl() and udev_* calls bind to tests/hid/FakeHidraw.cpp's definitions
+# (symbol interposition in this executable only, hence its own suite; label "hid"). Not built under a
+# sanitizer: the sanitizers interpose open() and ioctl() themselves (tools/test.sh runs the sanitizer
+# suites by label, which leaves "hid" out anyway).
+if(KINEMA_SANITIZE STREQUAL "" OR KINEMA_SANITIZE STREQUAL "OFF")
+  # kinema_cli (over kinema_io): `kinema devices` with a suit plugged in.
+  kinema_test_suite(hid LIBS kinema_cli ${CMAKE_DL_LIBS} FILES
+    FakeHidraw.h FakeHidraw.cpp HidDevicesCliTest.cpp HidImportTest.cpp HidTransportTest.cpp)
 endif()

@@ -4,6 +4,7 @@
 #   panels    the Qt views of the document: deviation table, joint editor, file info, timeline
 #   chart     the joint-angle chart and its Bézier editing
 #   gait      the gait views: the Gait panel (parameters, scores), the cycle view (4x3 page), the event strip
+#   acquisition  the suit: device list, calibration, live traces, recording (io/SuitSession.h)
 #   report    the PDF report and the image exports (PNG/JPEG/TIFF, frame sequences, GIF): draws the other views
 #   app       the main window, menus as reactions, recent files, start-up: composes the rest
 # A room includes only the rooms listed before it that it links; tests/core/LayerRuleTest checks it.
@@ -73,13 +74,19 @@ kinema_ui_room(gait LIBS kinema_ui_document FILES
   GaitEventStrip.h GaitEventStrip.cpp
   GaitPanel.h GaitPanel.cpp)
 
+kinema_ui_room(acquisition LIBS kinema_ui_document FILES
+  AcquisitionModel.h AcquisitionModel.cpp
+  AcquisitionPanel.h AcquisitionPanel.cpp
+  LiveTraces.h LiveTraces.cpp)
+
 kinema_ui_room(report LIBS kinema_ui_scene kinema_ui_panels kinema_ui_chart kinema_ui_gait kinema_ui_document FILES
   ReportWriter.h ReportWriter.cpp
   ReportDialog.h ReportDialog.cpp
   ReportPages.h ReportPages.cpp ReportGaitPages.cpp ReportDrawing.h
   ImageExport.h ImageExport.cpp)
 
-kinema_ui_room(app LIBS kinema_ui_report kinema_ui_scene kinema_ui_panels kinema_ui_chart kinema_ui_gait kinema_ui_document FILES
+kinema_ui_room(app LIBS kinema_ui_report kinema_ui_acquisition kinema_ui_scene kinema_ui_panels kinema_ui_chart kinema_ui_gait kinema_ui_document FILES
+  AcquisitionReactions.h AcquisitionReactions.cpp
   AnalysisReactions.h AnalysisReactions.cpp
   ChartReactions.h ChartReactions.cpp
   DesktopApp.h DesktopApp.cpp

@@ -19,6 +19,9 @@ void registerAll(CLI::App& app, Commands& commands, const std::vector<Registrar>
     addAnalyzeCommand(app, commands);
     addGaitCommand(app, commands);
     addNormsCommand(app, commands);
+    addDevicesCommand(app, commands);
+    addRecordCommand(app, commands);
+    addEmulateCommand(app, commands);
     for (Registrar add : more) add(app, commands);
 }
 

@@ -50,5 +50,8 @@ void addAnglesCommand(CLI::App& app, Commands& commands);
 void addAnalyzeCommand(CLI::App& app, Commands& commands);
 void addNormsCommand(CLI::App& app, Commands& commands);
 void addGaitCommand(CLI::App& app, Commands& commands);
+void addDevicesCommand(CLI::App& app, Commands& commands);
+void addRecordCommand(CLI::App& app, Commands& commands);
+void addEmulateCommand(CLI::App& app, Commands& commands);
 
 }  // namespace kinema::cli

@@ -78,11 +78,13 @@ TEST(LayerRule, UiRoomsIncludeOnlyTheRoomsBelowThem) {
         return a;
     };
     const std::vector<Rule> rules = {
-        {"document", with({"ui/scene/", "ui/panels/", "ui/chart/", "ui/gait/", "ui/report/", "ui/app/"}, vtk)},
-        {"scene", {"ui/panels/", "ui/chart/", "ui/gait/", "ui/report/", "ui/app/"}},
-        {"panels", with({"ui/scene/", "ui/chart/", "ui/gait/", "ui/report/", "ui/app/"}, vtk)},
-        {"chart", with({"ui/scene/", "ui/panels/", "ui/gait/", "ui/report/", "ui/app/"}, vtk)},
-        {"gait", with({"ui/scene/", "ui/panels/", "ui/chart/", "ui/report/", "ui/app/"}, vtk)},
+        {"document", with({"ui/acquisition/", "ui/scene/", "ui/panels/", "ui/chart/", "ui/gait/", "ui/report/", "ui/app/"}, vtk)},
+        {"scene", {"ui/acquisition/", "ui/panels/", "ui/chart/", "ui/gait/", "ui/report/", "ui/app/"}},
+        {"panels", with({"ui/acquisition/", "ui/scene/", "ui/chart/", "ui/gait/", "ui/report/", "ui/app/"}, vtk)},
+        {"chart", with({"ui/acquisition/", "ui/scene/", "ui/panels/", "ui/gait/", "ui/report/", "ui/app/"}, vtk)},
+        {"gait", with({"ui/acquisition/", "ui/scene/", "ui/panels/", "ui/chart/", "ui/report/", "ui/app/"}, vtk)},
+        // The suit's live view and recording: only the document (the 3D view shows its live content).
+        {"acquisition", with({"ui/scene/", "ui/panels/", "ui/chart/", "ui/gait/", "ui/report/", "ui/app/"}, vtk)},
         // The report draws what the other views draw (the chart, the cycle page, the table, the 3D figure).
         {"report", with({"ui/app/"}, vtk)},
         {"app", vtk}};
@@ -120,13 +122,21 @@ TEST(LayerRule, CheckerFindsAForbiddenInclude) {
     EXPECT_EQ(forbiddenIncludes(dir, kCoreForbidden).size(), 2u);
 }
 
+// hidapi.h in io/SuitHid.cpp and nowhere else, tests and benchmarks included (tests/hid/ drives the real
+// library through io/SuitTransport.h).
 TEST(LayerRule, OnlyTheHidapiTransportIncludesHidapi) {
     const std::vector<std::string> hid = {"hidapi"};
-    std::size_t n = 0;
-    for (const char* layer : {"core", "io", "ui", "app"})
-        if (std::filesystem::exists(kinema::test::sourceDir() / layer))
-            n += forbiddenIncludes(kinema::test::sourceDir() / layer, hid).size();
-    EXPECT_LE(n, 1u);
+    std::vector<std::string> elsewhere;
+    bool transport = false;
+    for (const std::string dir : {"core", "io", "ui", "app", "tests", "bench"}) {
+        if (!std::filesystem::exists(kinema::test::sourceDir() / dir)) continue;
+        for (const std::string& h : forbiddenIncludes(kinema::test::sourceDir() / dir, hid)) {
+            if (dir == "io" && h.rfind("SuitHid.cpp:", 0) == 0) transport = true;
+            else elsewhere.push_back(dir + "/" + h);
+        }
+    }
+    EXPECT_TRUE(elsewhere.empty()) << "only io/SuitHid.cpp may include hidapi:\n" << ::testing::PrintToString(elsewhere);
+    EXPECT_TRUE(transport) << "io/SuitHid.cpp is expected to include hidapi.h";
 }
 
 }  // namespace

@@ -20,6 +20,9 @@
 
 #include "core/ClinicalAnalysis.h"
 #include "io/Bvh.h"
+#include "ui/acquisition/AcquisitionModel.h"
+#include "ui/acquisition/AcquisitionPanel.h"
+#include "ui/app/AcquisitionReactions.h"
 #include "ui/app/AnalysisReactions.h"
 #include "ui/document/AnalysisUpdater.h"
 #include "ui/panels/DeviationPanel.h"
@@ -66,6 +69,8 @@ MainWindow::MainWindow(QWidget* parent)
       m_cycles(new CycleView(m_gait, m_viewState, this)),
       m_events(new GaitEventStrip(m_gait, m_viewState, this)),
       m_info(new FileInfoPanel(this)),
+      m_acquisition(new AcquisitionModel(m_document, this)),
+      m_acquisitionPanel(new AcquisitionPanel(m_acquisition, m_viewState, this)),
       m_progress(new QProgressBar(this)),
       m_cancel(new QPushButton(tr("Cancel"), this)),
       m_statusLabel(new QLabel(this)) {
@@ -91,6 +96,13 @@ MainWindow::MainWindow(QWidget* parent)
     showLoadProgress(false);
 
     m_view->setGaitModel(m_gait);
+    // The suit's live view replaces the open document: unsaved edits are asked about first. A finished
+    // recording opens for review.
+    m_acquisition->setConfirmReplace([this] { return confirmDiscardEdits(*this); });
+    connect(m_acquisition, &AcquisitionModel::recordingFinished, this, [this](const QString& path) {
+        openFile(path);
+        if (auto* d = findChild<QDockWidget*>(QStringLiteral("dockDeviations"))) d->raise();
+    });
     m_chart->setGaitModel(m_gait);
     createDocks();
     createMenus();
@@ -158,9 +170,11 @@ void MainWindow::createDocks() {
     auto* info = dock(m_info, tr("File info"), QStringLiteral("dockInfo"), Qt::RightDockWidgetArea);
     auto* gait = dock(m_gaitPanel, tr("Gait"), QStringLiteral("dockGait"), Qt::BottomDockWidgetArea);
     auto* cycles = dock(m_cycles, tr("Gait cycles"), QStringLiteral("dockCycles"), Qt::BottomDockWidgetArea);
+    auto* suit = dock(m_acquisitionPanel, tr("Acquisition"), QStringLiteral("dockAcquisition"), Qt::BottomDockWidgetArea);
     tabifyDockWidget(table, chartDock);
     tabifyDockWidget(chartDock, cycles);
     tabifyDockWidget(cycles, gait);
+    tabifyDockWidget(gait, suit);
     table->raise();
     splitDockWidget(editor, info, Qt::Vertical);
     resizeDocks({table}, {330}, Qt::Vertical);
@@ -184,6 +198,7 @@ void MainWindow::createMenus() {
     populateAnalysisMenu(*menuBar()->addMenu(tr("&Analysis")), *m_viewState, this);
     populateGaitMenu(*menuBar()->addMenu(tr("&Gait")), *m_gait, *m_document, *m_cycles, this);
     populatePlaybackMenu(*menuBar()->addMenu(tr("&Playback")), *m_viewState);
+    populateSuitMenu(*menuBar()->addMenu(tr("&Suit")), *this);
     addReaction<AboutReaction>(menuBar()->addMenu(tr("&Help")), tr("&About Kinema"), this);
 }
 

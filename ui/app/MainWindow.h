@@ -14,6 +14,8 @@ class QPushButton;
 
 namespace kinema::ui {
 
+class AcquisitionModel;
+class AcquisitionPanel;
 class AnalysisUpdater;
 class ChartView;
 class CycleView;
@@ -63,6 +65,9 @@ public:
     CycleView& cycleView() { return *m_cycles; }
     GaitEventStrip& eventStrip() { return *m_events; }
     FileInfoPanel& fileInfo() { return *m_info; }
+    /// The suit session and its panel (ui/acquisition).
+    AcquisitionModel& acquisition() { return *m_acquisition; }
+    AcquisitionPanel& acquisitionPanel() { return *m_acquisitionPanel; }
     /// The last load or save error shown to the user (empty when none).
     QString lastError() const { return m_lastError; }
     /// The error dialog of the last failed load (null when none is shown).
@@ -103,6 +108,8 @@ private:
     CycleView* m_cycles;
     GaitEventStrip* m_events;
     FileInfoPanel* m_info;
+    AcquisitionModel* m_acquisition;
+    AcquisitionPanel* m_acquisitionPanel;
     RecentFiles* m_recent = nullptr;
     QProgressBar* m_progress;
     QPushButton* m_cancel;

@@ -1,5 +1,7 @@
 #include "ui/document/Document.h"
 
+#include <algorithm>
+
 #include <QCryptographicHash>
 #include <QFile>
 
@@ -27,6 +29,16 @@ void Document::setContent(std::unique_ptr<DocumentContent> content) {
     m_content = std::move(content);
     emit contentReset();
     emit modifiedChanged(false);
+}
+
+void Document::setLiveFrame(int frame, const std::vector<double>& row) {
+    if (!isLive() || frame < 0 || frame >= frameCount() || row.size() != m_content->bvh.motion.channelCount()) return;
+    emit aboutToEdit();  // a background analysis reading the motion in place finishes first
+    const auto f = static_cast<std::size_t>(frame);
+    std::copy(row.begin(), row.end(), m_content->bvh.motion.frame(f));
+    std::copy(row.begin(), row.end(), m_content->effective->frame(f));
+    m_content->poses->update(m_content->bvh.skeleton, *m_content->effective, f, f + 1);
+    emit framesChanged(frame, frame);
 }
 
 void Document::setGaitSet(std::shared_ptr<const core::CurveSet> set) {

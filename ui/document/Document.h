@@ -46,6 +46,8 @@ struct DocumentContent {
     QString path;                   ///< the file read; empty for the built-in demo
     QString displayName;            ///< file name or "Demo: Normal walking"
     bool isDemo = false;
+    /// The suit's live pose (ui/acquisition): one frame, rewritten by setLiveFrame, nothing to save or edit.
+    bool isLive = false;
 };
 
 /// One channel value to set: column in the frame row, value in file units or degrees.
@@ -77,6 +79,11 @@ public:
     QString filePath() const { return m_content ? m_content->path : QString(); }
     QString displayName() const { return m_content ? m_content->displayName : QString(); }
     bool isDemo() const { return m_content && m_content->isDemo; }
+    bool isLive() const { return m_content && m_content->isLive; }
+    /// Live content only: replaces frame `frame` of the captured and effective motion with `row` (one value
+    /// per channel) without an undo step, updates its poses and emits framesChanged for it (the 3D view,
+    /// the table and the editor follow). Ignored for other content or a row of the wrong size.
+    void setLiveFrame(int frame, const std::vector<double>& row);
 
     /// The analysis of the effective motion (null when the analysis is not available).
     std::shared_ptr<const MotionAnalysis> analysis() const { return m_content ? m_content->analysis : nullptr; }

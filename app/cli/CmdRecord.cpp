@@ -1,0 +1,164 @@
+// kinema record --device SERIAL|emulator|replay:FILE -o OUT.bvh --seconds N [--height CM] [--pose npose|tpose]
+//               [--calibration-seconds S] [--countdown S] [--rate HZ] [--fast]
+// Calibrates (countdown, stillness check), records N seconds of device time to BVH (io/SuitSession.h,
+// io/SuitRecorder.h: OUT.bvh, OUT.bvh.suitlog, OUT.bvh.recording.json), stops and prints a summary, with a
+// progress line about once a second. `--device emulator` plays the normal demo gait on the software suit.
+
+#include <CLI/CLI.hpp>
+#include <chrono>
+#include <cmath>
+#include <cstring>
+#include <iomanip>
+#include <memory>
+#include <sstream>
+#include <thread>
+
+#include "app/cli/Cli.h"
+#include "core/Error.h"
+#include "io/AtomicFile.h"
+#include "io/JsonText.h"
+#include "io/SuitDemoTrack.h"
+#include "io/SuitRawLog.h"
+#include "io/SuitSession.h"
+
+namespace kinema::cli {
+namespace {
+
+namespace is = io::suit;
+constexpr auto kPoll = std::chrono::milliseconds(20);
+constexpr auto kProgressEvery = std::chrono::seconds(1);
+constexpr double kStandingMarginSeconds = 1.0;  // the demo suit stands still this much longer than asked
+constexpr char kReplayPrefix[] = "replay:";
+
+std::string rangesText(const nlohmann::json& ranges) {
+    std::size_t frames = 0;
+    for (const auto& r : ranges) frames += r[1].get<std::size_t>() - r[0].get<std::size_t>() + 1;
+    return std::to_string(frames);
+}
+
+}  // namespace
+
+void addRecordCommand(CLI::App& app, Commands& commands) {
+    struct Options {
+        std::string device, output, pose = "npose";
+        double seconds = 0, height = 175.0, calibrationSeconds = 2.0, countdown = -1;
+        int rate = 120;
+        bool fast = false;
+    };
+    auto o = std::make_shared<Options>();
+    CLI::App* sub = app.add_subcommand("record", "Calibrate an inertial suit and record it to a BVH file");
+    sub->add_option("--device", o->device, "A suit's serial number (kinema devices), emulator, or replay:LOG.suitlog")
+        ->required();
+    sub->add_option("-o,--output", o->output, "BVH file to write (with .suitlog and .recording.json beside it)")->required();
+    sub->add_option("--seconds", o->seconds, "Seconds to record (device time) after the calibration")
+        ->required()
+        ->check(CLI::Range(0.01, 86400.0));
+    sub->add_option("--height", o->height, "Subject's height in cm (sizes the suit skeleton)")->check(CLI::Range(50.0, 250.0));
+    sub->add_option("--pose", o->pose, "Calibration pose: npose or tpose");
+    sub->add_option("--calibration-seconds", o->calibrationSeconds, "Seconds of standing still to calibrate on")
+        ->check(CLI::Range(0.1, 60.0));
+    sub->add_option("--countdown", o->countdown, "Seconds before collecting (default 3 for a suit, 0 otherwise)")
+        ->check(CLI::Range(0.0, 60.0));
+    sub->add_option("--rate", o->rate, "Frames per second asked of the suit")->check(CLI::Range(1, 1000));
+    sub->add_flag("--fast", o->fast, "Emulator and replay: as fast as the frames can be taken, not in real time");
+    commands.actions.emplace_back(sub, [o](std::ostream& out, std::ostream& err) {
+        const auto pose = core::suit::calibrationPoseFromString(o->pose);
+        if (!pose) {
+            err << "kinema record: --pose must be npose or tpose, not \"" << o->pose << "\"\n";
+            return kExitUsage;
+        }
+        const bool emulator = o->device == "emulator";
+        const bool replay = o->device.rfind(kReplayPrefix, 0) == 0;
+        const double countdown = o->countdown >= 0 ? o->countdown : (emulator || replay ? 0.0 : 3.0);
+        if (o->fast && !emulator && !replay) {
+            err << "kinema record: --fast is for --device emulator or replay:LOG; a suit streams in real time\n";
+            return kExitUsage;
+        }
+        is::SessionOptions options;
+        options.heightCm = o->height;
+        options.acquisition.rateHz = o->rate;
+        options.acquisition.waitWhenFull = o->fast;
+        options.deviceKind = emulator ? "emulator" : replay ? "replay" : "hid";
+        is::SuitAcquisition::Opener opener;
+        if (emulator) {
+            core::suit::MountingOptions mounting;
+            mounting.calibrationSeconds = countdown + o->calibrationSeconds + kStandingMarginSeconds;
+            mounting.pose = *pose;
+            auto track = std::make_shared<core::suit::SensorTrack>(is::demoSensorTrack(mounting));
+            core::suit::EmulatorOptions eo;
+            eo.rateHz = o->rate;
+            const bool realTime = !o->fast;
+            opener = [track, eo, realTime] { return is::openEmulatedSuit(core::suit::SuitEmulator(*track, eo), realTime); };
+        } else if (replay) {
+            const std::string log = o->device.substr(std::strlen(kReplayPrefix));
+            for (const std::string& w : is::readSuitRawLog(log).warnings) err << "kinema record: warning: " << w << "\n";
+            auto first = std::make_shared<std::unique_ptr<is::SuitTransport>>(is::openReplay(log, !o->fast));
+            opener = [first] { return std::move(*first); };  // a log plays once
+        } else {
+            std::string why;
+            auto first = std::make_shared<std::unique_ptr<is::SuitTransport>>(is::openHidSuit(o->device, &why));
+            if (!*first) {
+                err << "kinema record: no suit " << o->device << " is connected" << (why.empty() ? "" : " (" + why + ")")
+                    << "; 'kinema devices' lists the suits, '--device emulator' records from the software suit\n";
+                return kExitBadInput;
+            }
+            const std::string serial = o->device;
+            opener = [first, serial]() -> std::unique_ptr<is::SuitTransport> {
+                if (*first) return std::move(*first);
+                return is::openHidSuit(serial);  // after an unplug: the same suit again
+            };
+        }
+        const auto frames = static_cast<std::uint64_t>(std::llround(o->seconds * o->rate));
+        is::SuitSession session(std::move(opener), options);
+        session.calibrate({*pose, o->calibrationSeconds, countdown, 3.0});
+        session.startRecording({o->output, frames});
+        session.start();
+        out << "calibrating: stand still in the " << core::suit::toString(*pose) << " for " << o->calibrationSeconds
+            << " s" << (countdown > 0 ? " after a countdown of " + std::to_string(static_cast<int>(countdown)) + " s" : "")
+            << "\n";
+        auto nextProgress = std::chrono::steady_clock::now() + kProgressEvery;
+        std::string lastMessage;
+        is::SessionStatus st;
+        for (;;) {
+            std::this_thread::sleep_for(kPoll);
+            st = session.status();
+            if (st.recordingsFinished > 0 || !st.error.empty() || st.state == is::SessionState::Ended) break;
+            if (std::chrono::steady_clock::now() < nextProgress) continue;
+            nextProgress += kProgressEvery;
+            const is::AcquisitionCounters c = session.counters();
+            std::ostringstream line;
+            line << std::fixed << std::setprecision(1);
+            if (st.calibrated)
+                line << "recording " << static_cast<double>(st.recordedFrames) / o->rate << " s, " << st.recordedFrames
+                     << " frames, " << c.rateHz << " Hz, lost " << c.lostFrames;
+            else
+                line << toString(st.state) << ": " << st.message;
+            if (line.str() != lastMessage) out << line.str() << "\n" << std::flush;
+            lastMessage = line.str();
+        }
+        session.stop();
+        st = session.status();
+        if (!st.error.empty()) {
+            err << "kinema record: " << st.error << "\n";
+            return kExitBadInput;
+        }
+        if (!st.calibrated) {
+            err << "kinema record: the suit was never calibrated (" << st.message << "); nothing was recorded\n";
+            return kExitBadInput;
+        }
+        const std::string metaPath = o->output + ".recording.json";
+        const nlohmann::json meta = io::parseJsonText(io::readWholeFile(metaPath), metaPath);
+        const nlohmann::json& c = meta["counters"];
+        const auto rows = meta["frames"].get<std::uint64_t>();
+        out << "recorded " << o->output << ": " << rows << " frames (" << static_cast<double>(rows) / o->rate << " s at "
+            << o->rate << " Hz) from " << (meta["device"]["serial"].get<std::string>().empty() ? o->device : meta["device"]["serial"].get<std::string>())
+            << "; " << rangesText(meta["flagged"]["interpolated"]) << " interpolated, " << rangesText(meta["flagged"]["held"])
+            << " held, " << rangesText(meta["flagged"]["incomplete"]) << " incomplete; lost frames " << c["lost_frames"]
+            << ", CRC errors " << c["crc_errors"] << ", reconnects " << c["reconnects"] << "\n"
+            << "raw log " << o->output << ".suitlog, metadata " << metaPath << "\n";
+        if (rows < frames) out << "the stream ended after " << rows << " of the " << frames << " frames asked for\n";
+        return kExitOk;
+    });
+}
+
+}  // namespace kinema::cli
