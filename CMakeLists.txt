@@ -2,6 +2,13 @@ cmake_minimum_required(VERSION 3.22)
 # C is needed by VTK's MPI dependency (Debian's VTK 9.1 config asks for MPI::MPI_C).
 project(Kinema VERSION 0.1.0 LANGUAGES C CXX)
 
+# Installed in the usual places (bin, share/kinema, share/doc/kinema, ...): packaging/CMakeLists.txt.
+include(GNUInstallDirs)
+# The program's licence as Help > About, the Debian copyright file and the AppStream metainfo state it. The
+# authors have not chosen one yet (the repository has no licence file): until they do, no licence is granted.
+set(KINEMA_LICENCE "No licence has been chosen yet: all rights reserved by the Kinema authors.")
+set(KINEMA_LICENCE_SPDX "LicenseRef-proprietary")
+
 set(CMAKE_CXX_STANDARD 17)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
 set(CMAKE_CXX_EXTENSIONS OFF)
@@ -52,6 +59,12 @@ if(KINEMA_BUILD_UI)
   add_subdirectory(ui)
 endif()
 add_subdirectory(app)
+if(KINEMA_BUILD_UI)
+  # The translations (.ts to .qm, target kinema_translations) and their completeness test.
+  add_subdirectory(translations)
+endif()
+# Install rules, the Debian package (CPack), desktop integration and the man page.
+add_subdirectory(packaging)
 if(KINEMA_BUILD_TESTS)
   add_subdirectory(tests)
 endif()

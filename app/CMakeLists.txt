@@ -12,7 +12,8 @@ set(KINEMA_CLI_SOURCES
   CmdInfo.cpp
   CmdNorms.cpp
   CmdPositions.cpp
-  FrameSelection.h FrameSelection.cpp)
+  FrameSelection.h FrameSelection.cpp
+  Translate.h Translate.cpp)
 list(TRANSFORM KINEMA_CLI_SOURCES PREPEND cli/)
 add_library(kinema_cli STATIC ${KINEMA_CLI_SOURCES})
 target_include_directories(kinema_cli PUBLIC ${PROJECT_SOURCE_DIR})

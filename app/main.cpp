@@ -1,5 +1,6 @@
 // Kinema's entry point: a command (`kinema info FILE`, ...) runs the command line; anything else
-// opens the desktop program (when built) on the given file or on the built-in demo.
+// opens the desktop program (when built) on the given file or on the built-in demo (`--screenshot OUT.png`
+// first: draws the first frame into OUT.png and quits).
 
 #include <iostream>
 #include <string>
@@ -11,8 +12,21 @@
 #include <QApplication>
 
 #include "app/render/RenderCommands.h"
+#include "app/cli/Translate.h"
 #include "ui/app/DesktopApp.h"
+#include "ui/document/Language.h"
 #include "ui/scene/SceneView.h"
+#endif
+
+#ifdef KINEMA_HAVE_UI
+namespace {
+
+/// The command line's look-up (app/cli/Translate.h): the program's translation, loaded on first use.
+std::string translateForCli(const char* context, const char* text, const char* disambiguation, int n) {
+    return kinema::ui::programTranslations().translate(context, text, disambiguation, n).toStdString();
+}
+
+}  // namespace
 #endif
 
 int main(int argc, char** argv) {
@@ -22,11 +36,19 @@ int main(int argc, char** argv) {
     if (args.empty() || !kinema::cli::isCliCommand(args.front(), drawing)) {
         kinema::ui::useSceneSurfaceFormat();
         QApplication app(argc, argv);
-        const QStringList rest = QApplication::arguments().mid(1);
-        return kinema::ui::runDesktop(rest.isEmpty() ? QString() : rest.front());
+        kinema::ui::installProgramTranslations();  // the Settings' language, else the system's
+        QStringList rest = QApplication::arguments().mid(1);
+        // `kinema --screenshot OUT.png [FILE]`: draw the first frame into OUT.png and quit (the install test).
+        QString screenshot;
+        if (rest.size() >= 2 && rest.front() == QLatin1String("--screenshot")) {
+            screenshot = rest.at(1);
+            rest = rest.mid(2);
+        }
+        return kinema::ui::runDesktop(rest.isEmpty() ? QString() : rest.front(), screenshot);
     }
     // A drawing command without a display draws its 3D figures on an Xvfb of its own when it can.
     if (const auto code = kinema::cli::runUnderOwnXvfb(argc, argv)) return *code;
+    kinema::cli::setTranslateHook(&translateForCli);  // messages in the user's language; csv/json stay as they are
     return kinema::cli::runCli(args, std::cout, std::cerr, drawing);
 #else
     return kinema::cli::runCli(args, std::cout, std::cerr);

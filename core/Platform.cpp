@@ -105,4 +105,18 @@ void writeNewFileSynced(const std::filesystem::path& path, std::string_view cont
     }
 }
 
+std::filesystem::path executablePath() {
+    // PATH_MAX is only a hint on Linux: the buffer grows until the link's target fits.
+    std::string buffer(256, '\0');
+    for (;;) {
+        const ssize_t n = ::readlink("/proc/self/exe", buffer.data(), buffer.size());
+        if (n < 0) return {};
+        if (static_cast<std::size_t>(n) < buffer.size()) {
+            buffer.resize(static_cast<std::size_t>(n));
+            return buffer;
+        }
+        buffer.resize(buffer.size() * 2);
+    }
+}
+
 }  // namespace kinema::core::platform

@@ -1,5 +1,5 @@
 #pragma once
-// The only place with operating-system calls (POSIX: mmap, madvise, open/fsync): every other file is
+// The only place with operating-system calls (POSIX: mmap, madvise, open/fsync, readlink): every other file is
 // portable C++17. Ports to another system replace core/Platform.cpp alone.
 
 #include <cstddef>
@@ -46,5 +46,9 @@ private:
 /// closing. Removes the file and throws kinema::IoError naming `errorPath` on any failure.
 void writeNewFileSynced(const std::filesystem::path& path, std::string_view content,
                         const std::filesystem::path& errorPath);
+
+/// The running program's own file, absolute and with symbolic links resolved (Linux: /proc/self/exe), or
+/// an empty path when the system cannot tell. io/ResourcePaths finds the installed data beside it.
+std::filesystem::path executablePath();
 
 }  // namespace kinema::core::platform

@@ -8,6 +8,7 @@
 #include "core/Error.h"
 #include "core/GaitSynthesis.h"
 #include "io/CurveSetFile.h"
+#include "io/ResourcePaths.h"
 
 namespace kinema::io {
 namespace {
@@ -40,8 +41,7 @@ std::string memberString(const core::CurveSet& set, const char* name) {
 }  // namespace
 
 std::filesystem::path builtInDemoDir() {
-    if (const char* env = std::getenv("KINEMA_DEMOS_DIR"); env && *env) return env;
-    return std::filesystem::path(KINEMA_RESOURCE_DIR) / "demos";
+    return resourceSubdir("demos", "KINEMA_DEMOS_DIR");
 }
 
 std::vector<DemoGaitInfo> demoGaits() {

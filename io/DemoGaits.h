@@ -1,6 +1,6 @@
 #pragma once
 // The built-in demo gaits Kinema opens on: curve sets authored by Kinema (resources/demos/NAME.cset, read at
-// run time from KINEMA_RESOURCE_DIR/demos or $KINEMA_DEMOS_DIR), baked onto Kinema's own default skeleton
+// run time from io::resourceDir()/demos or $KINEMA_DEMOS_DIR), baked onto Kinema's own default skeleton
 // walking forward (no third-party data). See docs/curves.md, "Demo gaits".
 
 #include <filesystem>
@@ -23,7 +23,7 @@ struct DemoGaitInfo {
 /// Duration of one gait cycle when a set does not say (seconds).
 inline constexpr double kDefaultCycleSeconds = 1.1;
 
-/// $KINEMA_DEMOS_DIR when set, else KINEMA_RESOURCE_DIR/demos.
+/// $KINEMA_DEMOS_DIR when set, else io::resourceDir()/demos (io/ResourcePaths.h).
 std::filesystem::path builtInDemoDir();
 
 /// The built-in demos, "normal" first, then by name. Throws kinema::IoError naming the folder when it is

@@ -11,6 +11,7 @@
 #include "core/Error.h"
 #include "io/AtomicFile.h"
 #include "io/JsonText.h"
+#include "io/ResourcePaths.h"
 
 namespace kinema::io {
 namespace {
@@ -261,8 +262,7 @@ void writeGaitBandSet(const std::filesystem::path& path, const core::GaitBandSet
 }
 
 std::filesystem::path builtInGaitBandDir() {
-    if (const char* env = std::getenv("KINEMA_GAIT_DIR"); env && *env) return env;
-    return std::filesystem::path(KINEMA_RESOURCE_DIR) / "gait";
+    return resourceSubdir("gait", "KINEMA_GAIT_DIR");
 }
 
 std::vector<core::GaitBandSet> builtInGaitBandSets() {

@@ -30,7 +30,7 @@ std::string gaitBandSetToJson(const core::GaitBandSet& set);
 /// Writes gaitBandSetToJson atomically. Throws IoError.
 void writeGaitBandSet(const std::filesystem::path& path, const core::GaitBandSet& set);
 
-/// KINEMA_RESOURCE_DIR/gait (the shipped bands), or $KINEMA_GAIT_DIR when set.
+/// io::resourceDir()/gait (the shipped bands; io/ResourcePaths.h), or $KINEMA_GAIT_DIR when set.
 std::filesystem::path builtInGaitBandDir();
 /// The shipped band set's id ("schwartz2008").
 inline constexpr const char* kDefaultGaitBandSetId = "schwartz2008";

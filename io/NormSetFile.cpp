@@ -9,6 +9,7 @@
 #include "io/AtomicFile.h"
 #include "io/GaitBandFile.h"
 #include "io/JsonText.h"
+#include "io/ResourcePaths.h"
 
 namespace kinema::io {
 namespace {
@@ -134,8 +135,7 @@ std::string normSetToJson(const core::NormSet& n) {
 }
 
 std::filesystem::path builtInNormDir() {
-    if (const char* env = std::getenv("KINEMA_NORMS_DIR"); env && *env) return env;
-    return std::filesystem::path(KINEMA_RESOURCE_DIR) / "norms";
+    return resourceSubdir("norms", "KINEMA_NORMS_DIR");
 }
 
 std::vector<core::NormSet> builtInNormSets() {

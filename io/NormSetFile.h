@@ -18,7 +18,7 @@ core::NormSet readNormSetFile(const std::filesystem::path& path);
 /// The JSON text of a norm set (the format read above).
 std::string normSetToJson(const core::NormSet& norms);
 
-/// KINEMA_RESOURCE_DIR/norms (the built-in sets), or $KINEMA_NORMS_DIR when set.
+/// io::resourceDir()/norms (the built-in sets; io/ResourcePaths.h), or $KINEMA_NORMS_DIR when set.
 std::filesystem::path builtInNormDir();
 /// Every built-in norm set, sorted by id. Throws like readNormSetFile for a broken file.
 std::vector<core::NormSet> builtInNormSets();

@@ -70,7 +70,7 @@ kinema_test_suite(core LIBS kinema_core FILES
 kinema_test_suite(io LIBS kinema_io PkgConfig::OIIO FILES
   BvhErrorTest.cpp BvhReaderTest.cpp BvhWriterTest.cpp ClinicalSignsTest.cpp CurveSetFileTest.cpp
   DemoGaitsTest.cpp GaitEventsFileTest.cpp ImageFileTest.cpp JsonTextTest.cpp NormSetFileTest.cpp
-  GaitBandFileTest.cpp GaitSchwartzMappingTest.cpp)
+  GaitBandFileTest.cpp GaitSchwartzMappingTest.cpp ResourcePathsTest.cpp)
 kinema_test_suite(cli LIBS kinema_cli FILES
   AnglesCliTest.cpp BakeFitCliTest.cpp FoundationCliTest.cpp GaitCliTest.cpp)
 kinema_test_suite(realdata LIBS kinema_cli LABELS real-data FILES
@@ -85,6 +85,15 @@ if(KINEMA_BUILD_UI)
   kinema_test_suite(ui LIBS kinema_ui kinema_ui_scene_internals kinema_cli kinema_cli_render FILES
     AnalysisUpdaterTest.cpp ChartMenuTest.cpp ChartViewTest.cpp ClinicalPipelineTest.cpp DeviationTableModelTest.cpp DocumentTest.cpp
     EditDuringAnalysisTest.cpp EditRangeTest.cpp FileLoaderTest.cpp GaitViewsTest.cpp GlImageExportTest.cpp ImageExportTest.cpp GlMainWindowTest.cpp GlReportTest.cpp GlSceneCameraTest.cpp
-    GlSceneFramingTest.cpp GlSceneImageTest.cpp GlSceneMeshPartTest.cpp GlScreenshotTest.cpp ReactionTest.cpp
+    GlSceneFramingTest.cpp GlSceneImageTest.cpp GlSceneMeshPartTest.cpp GlScreenshotTest.cpp GlTranslationTest.cpp HelpReactionsTest.cpp ReactionTest.cpp
     SanitizerSupport.cpp UiTestSupport.cpp UiTestSupport.h ViewStateTest.cpp WindowFitTest.cpp)
+endif()
+
+# The install test (tests/install/install-test.sh): cmake --install into a temporary prefix, moved elsewhere,
+# the installed program run with the source and build trees hidden. The default build only: the sanitizer
+# builds test the code, not the install (and their binaries would need the sanitizer runtime's options).
+if(KINEMA_BUILD_UI AND NOT KINEMA_SANITIZE)
+  add_test(NAME install.relocatable
+    COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/install/install-test.sh ${CMAKE_COMMAND} ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR})
+  set_tests_properties(install.relocatable PROPERTIES LABELS install TIMEOUT 300)
 endif()

@@ -42,10 +42,12 @@ kinema_ui_room(document LIBS kinema_io Qt5::Widgets Qt5::Concurrent FILES
   SetDofCurveCommand.h SetDofCurveCommand.cpp
   SetGaitSetCommand.h SetGaitSetCommand.cpp
   GaitModel.h GaitModel.cpp
+  Language.h Language.cpp
   SetGaitEventsCommand.h SetGaitEventsCommand.cpp
   UndoCommandIds.h
   ViewState.h ViewState.cpp
-  ViewStyle.h)
+  ViewStyle.h
+  Vocabulary.h Vocabulary.cpp)
 
 kinema_ui_room(scene LIBS kinema_ui_document FILES
   Scene.h Scene.cpp SceneImpl.h SceneOffscreen.cpp
@@ -53,6 +55,7 @@ kinema_ui_room(scene LIBS kinema_ui_document FILES
   SceneBodies.h SceneBodies.cpp
   SceneDocument.h SceneDocument.cpp
   SceneMeshBody.cpp
+  SceneVersion.h SceneVersion.cpp
   SceneView.h SceneView.cpp)
 target_link_libraries(kinema_ui_scene PRIVATE ${VTK_LIBRARIES})
 vtk_module_autoinit(TARGETS kinema_ui_scene MODULES ${VTK_LIBRARIES})
@@ -83,15 +86,20 @@ kinema_ui_room(app LIBS kinema_ui_report kinema_ui_scene kinema_ui_panels kinema
   AnalysisReactions.h AnalysisReactions.cpp
   ChartReactions.h ChartReactions.cpp
   DesktopApp.h DesktopApp.cpp
+  DesktopScreenshot.h DesktopScreenshot.cpp
   ExportReactions.h ExportReactions.cpp
   GaitReactions.h GaitReactions.cpp
+  HelpReactions.h HelpReactions.cpp
   MainWindow.h MainWindow.cpp
   Reaction.h Reaction.cpp
   Reactions.h Reactions.cpp
   RecentFiles.h RecentFiles.cpp
   ReportReactions.h ReportReactions.cpp
+  SettingsDialog.h SettingsDialog.cpp
   ViewReactions.h ViewReactions.cpp)
 target_sources(kinema_ui_app PRIVATE ${PROJECT_SOURCE_DIR}/resources/ui/kinema_ui.qrc)
+# Help > About names the program's licence (the top-level CMakeLists.txt, KINEMA_LICENCE).
+set_property(SOURCE app/HelpReactions.cpp APPEND PROPERTY COMPILE_DEFINITIONS KINEMA_LICENCE="${KINEMA_LICENCE}")
 
 # The whole desktop program, for the executable, the tests and the benchmarks.
 add_library(kinema_ui INTERFACE)

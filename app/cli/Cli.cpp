@@ -2,8 +2,10 @@
 
 #include <CLI/CLI.hpp>
 
+#include "app/cli/Translate.h"
 #include "core/Error.h"
 #include "core/Version.h"
+#include "io/ResourcePaths.h"
 
 namespace kinema::cli {
 namespace {
@@ -20,6 +22,14 @@ void registerAll(CLI::App& app, Commands& commands, const std::vector<Registrar>
     addGaitCommand(app, commands);
     addNormsCommand(app, commands);
     for (Registrar add : more) add(app, commands);
+}
+
+/// `kinema --version`: the version, then where the built-in data is read from and which rule found it
+/// (io/ResourcePaths.h), so that an installed or relocated copy can be checked.
+std::string versionText() {
+    const io::ResourceLocation where = io::resourceLocation();
+    return std::string("kinema ") + core::kVersion + "\nResources: " + where.dir.string() + " (" +
+           std::string(io::toString(where.origin)) + ")\n";
 }
 
 }  // namespace
@@ -51,7 +61,7 @@ int runCli(const std::vector<std::string>& args, std::ostream& out, std::ostream
         out << app.help("", CLI::AppFormatMode::All);
         return kExitOk;
     } catch (const CLI::CallForVersion& e) {
-        out << "kinema " << core::kVersion << "\n";
+        out << versionText();
         return kExitOk;
     } catch (const CLI::ParseError& e) {
         // A --help on a subcommand arrives here with exit code 0 and the help in the app that asked.
@@ -67,10 +77,10 @@ int runCli(const std::vector<std::string>& args, std::ostream& out, std::ostream
         err << "kinema: " << e.what() << "\n";
         for (const auto& [sub, action] : commands.actions)
             if (sub->parsed()) {
-                err << "Run 'kinema " << sub->get_name() << " --help' for usage.\n";
+                err << format(translate("kinema::cli", "Run 'kinema %1 --help' for usage."), {sub->get_name()}) << "\n";
                 return kExitUsage;
             }
-        err << "Run 'kinema --help' for the list of commands.\n";
+        err << translate("kinema::cli", "Run 'kinema --help' for the list of commands.") << "\n";
         return kExitUsage;
     }
     for (const auto& [sub, action] : commands.actions) {
@@ -81,11 +91,12 @@ int runCli(const std::vector<std::string>& args, std::ostream& out, std::ostream
             err << "kinema " << sub->get_name() << ": " << e.what() << "\n";
             return kExitBadInput;
         } catch (const std::exception& e) {
-            err << "kinema " << sub->get_name() << ": internal error: " << e.what() << "\n";
+            err << "kinema " << sub->get_name() << ": "
+                << format(translate("kinema::cli", "internal error: %1"), {e.what()}) << "\n";
             return kExitBadInput;
         }
     }
-    err << "kinema: no command given\n";
+    err << "kinema: " << translate("kinema::cli", "no command given") << "\n";
     return kExitUsage;
 }
 

@@ -9,6 +9,7 @@
 
 #include "app/cli/AngleInput.h"
 #include "app/cli/Cli.h"
+#include "app/cli/Translate.h"
 #include "core/DeviationAnalysis.h"
 #include "core/Error.h"
 #include "core/Rounding.h"
@@ -214,9 +215,9 @@ void addAnalyzeCommand(CLI::App& app, Commands& commands) {
             return kExitOk;
         }
         char line[512];
-        out << "file:       " << o->file << "\n";
-        out << "norm set:   " << norms.name << " [" << norms.id << "]\n";
-        out << "citation:   " << norms.citation << "\n";
+        out << padded(translate("kinema::cli", "file:"), 12) << o->file << "\n";
+        out << padded(translate("kinema::cli", "norm set:"), 12) << norms.name << " [" << norms.id << "]\n";
+        out << padded(translate("kinema::cli", "citation:"), 12) << norms.citation << "\n";
         if (const auto& band = in.analysis.judgedBand) {
             const double v = in.analysis.walkingSpeedMetresPerSecond;
             char speed[96];
@@ -258,7 +259,7 @@ void addAnalyzeCommand(CLI::App& app, Commands& commands) {
                 r.normal.isZero() ? " (0,0 +- tolerance)" : "");
             out << line;
         }
-        out << "\nper joint (worst DOF):\n";
+        out << "\n" << translate("kinema::cli", "per joint (worst DOF):") << "\n";
         for (const auto& s : rep.summaries) {
             std::snprintf(
                 line, sizeof line, "  %-9s %-6s %-10s worst %-18s %6.1f deg beyond, %5.1f%% of frames\n",
@@ -268,7 +269,7 @@ void addAnalyzeCommand(CLI::App& app, Commands& commands) {
                 s.framesOutsidePct);
             out << line;
         }
-        out << "\nleft-right asymmetry (left minus right):\n";
+        out << "\n" << translate("kinema::cli", "left-right asymmetry (left minus right):") << "\n";
         for (const auto& a : rep.asymmetries) {
             std::snprintf(line, sizeof line,
                           "  %-9s %-18s range %6.1f vs %6.1f (%+6.1f)  peak %6.1f vs %6.1f (%+6.1f)\n",
@@ -280,11 +281,11 @@ void addAnalyzeCommand(CLI::App& app, Commands& commands) {
             out << line;
         }
         if (!rep.unassessed.empty()) {
-            out << "\nno norm in this set for:";
+            out << "\n" << translate("kinema::cli", "no norm in this set for:");
             for (const auto& r : rep.unassessed) out << " " << core::columnName(r.dof);
             out << "\n";
         }
-        for (const std::string& m : in.analysis.notes()) out << "note: " << m << "\n";
+        for (const std::string& m : in.analysis.notes()) out << translate("kinema::cli", "note: ") << m << "\n";
         return kExitOk;
     });
 }

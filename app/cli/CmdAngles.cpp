@@ -11,6 +11,7 @@
 
 #include "app/cli/AngleInput.h"
 #include "app/cli/Cli.h"
+#include "app/cli/Translate.h"
 #include "core/ClinicalAngles.h"
 #include "core/Error.h"
 #include "core/ShoulderIsb.h"
@@ -24,7 +25,7 @@ AngleInput loadAngleInput(const std::string& file, const std::string& mapping, l
                           const core::NormSet* norms, core::ClinicalAnalysisOptions options, std::ostream& err) {
     AngleInput in;
     in.doc = io::readBvhFile(file);
-    for (const std::string& w : in.doc.warnings) err << "warning: " << w << "\n";
+    for (const std::string& w : in.doc.warnings) err << translate("kinema::cli", "warning: ") << w << "\n";
     const core::Skeleton& s = in.doc.skeleton;
     const core::Motion& m = in.doc.motion;
     if (referenceFrame >= 0) {
@@ -37,7 +38,7 @@ AngleInput loadAngleInput(const std::string& file, const std::string& mapping, l
     core::JointRoleSearch roles = core::findRoles(s, in.poses);
     if (!mapping.empty()) io::applyJointMappingFile(mapping, s, roles.roles);
     in.analysis = core::analyseClinically(s, m, in.poses, roles, norms, options);
-    for (const std::string& note : in.analysis.notes()) err << "warning: " << note << "\n";
+    for (const std::string& note : in.analysis.notes()) err << translate("kinema::cli", "warning: ") << note << "\n";
     return in;
 }
 

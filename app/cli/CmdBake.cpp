@@ -5,6 +5,7 @@
 #include <memory>
 
 #include "app/cli/Cli.h"
+#include "app/cli/Translate.h"
 #include "core/CurveBake.h"
 #include "core/DefaultSkeleton.h"
 #include "core/Error.h"
@@ -54,7 +55,7 @@ void addBakeCommand(CLI::App& app, Commands& commands) {
             doc = io::readBvhFile(o->skeleton);
             for (const std::string& w : doc.warnings) warnings.push_back(w);
         }
-        for (const std::string& w : warnings) err << "warning: " << w << "\n";
+        for (const std::string& w : warnings) err << translate("kinema::cli", "warning: ") << w << "\n";
         const bool clip = set.timeBase() == core::TimeBase::ClipSeconds;
         const std::string base =
             !o->base.empty() ? o->base : (clip && !o->skeleton.empty() ? "motion" : "rest");
@@ -67,7 +68,7 @@ void addBakeCommand(CLI::App& app, Commands& commands) {
         core::JointRoleMap roles = core::findJointRoles(doc.skeleton);
         if (!o->mapping.empty()) io::applyJointMappingFile(o->mapping, doc.skeleton, roles);
         const core::SegmentCalibration cal = core::calibrateSegments(doc.skeleton, roles);
-        for (const std::string& m : cal.messages) err << "warning: " << m << "\n";
+        for (const std::string& m : cal.messages) err << translate("kinema::cli", "warning: ") << m << "\n";
         core::BakeOptions options;
         options.cycles = o->cycles;
         if (o->fps > 0.0) options.frameRate = o->fps;
@@ -76,7 +77,7 @@ void addBakeCommand(CLI::App& app, Commands& commands) {
                                    : io::cycleSecondsOf(set).value_or(io::kDefaultCycleSeconds);
         const core::CurveBaker baker(doc.skeleton, cal, set, options,
                                      base == "motion" ? &doc.motion : nullptr);
-        for (const std::string& m : baker.messages()) err << "warning: " << m << "\n";
+        for (const std::string& m : baker.messages()) err << translate("kinema::cli", "warning: ") << m << "\n";
         core::Motion motion = baker.motion();
         double speed = 0.0;
         if (o->walk) speed = core::applyWalkingRoot(doc.skeleton, cal, motion);

@@ -4,6 +4,7 @@
 #include <memory>
 
 #include "app/cli/Cli.h"
+#include "app/cli/Translate.h"
 #include "io/Bvh.h"
 
 namespace kinema::cli {
@@ -18,7 +19,7 @@ void addConvertCommand(CLI::App& app, Commands& commands) {
     sub->add_option("-o,--output", o->output, "BVH file to write (written atomically)")->required();
     commands.actions.emplace_back(sub, [o](std::ostream& out, std::ostream& err) {
         const io::BvhDocument doc = io::readBvhFile(o->input);
-        for (const std::string& w : doc.warnings) err << "warning: " << w << "\n";
+        for (const std::string& w : doc.warnings) err << translate("kinema::cli", "warning: ") << w << "\n";
         io::writeBvhFile(o->output, doc.skeleton, doc.motion);
         out << "wrote " << o->output << ": " << doc.skeleton.realJointCount() << " joints, " << doc.motion.frameCount()
             << " frames\n";

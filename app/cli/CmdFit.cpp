@@ -6,6 +6,7 @@
 #include <memory>
 
 #include "app/cli/Cli.h"
+#include "app/cli/Translate.h"
 #include "app/cli/FrameSelection.h"
 #include "core/ClinicalAngles.h"
 #include "core/Error.h"
@@ -84,7 +85,7 @@ void addFitCommand(CLI::App& app, Commands& commands) {
                     "Frame (0-based) taken as zero instead of the rest pose");
     commands.actions.emplace_back(sub, [o](std::ostream& out, std::ostream& err) {
         const io::BvhDocument doc = io::readBvhFile(o->file);
-        for (const std::string& w : doc.warnings) err << "warning: " << w << "\n";
+        for (const std::string& w : doc.warnings) err << translate("kinema::cli", "warning: ") << w << "\n";
         const core::Skeleton& s = doc.skeleton;
         const core::Motion& m = doc.motion;
         core::JointRoleMap roles = core::findJointRoles(s);
@@ -99,7 +100,7 @@ void addFitCommand(CLI::App& app, Commands& commands) {
         } else {
             cal = core::calibrateSegments(s, roles);
         }
-        for (const std::string& msg : cal.messages) err << "warning: " << msg << "\n";
+        for (const std::string& msg : cal.messages) err << translate("kinema::cli", "warning: ") << msg << "\n";
         const core::ClinicalAngleSeries series =
             core::computeClinicalAngleSeries(cal, core::PoseCache(s, m), m.frameTimeSeconds());
 

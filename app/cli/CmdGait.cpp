@@ -9,6 +9,7 @@
 #include <nlohmann/json.hpp>
 
 #include "app/cli/Cli.h"
+#include "app/cli/Translate.h"
 #include "core/Error.h"
 #include "core/GaitAnalysis.h"
 #include "core/Rounding.h"
@@ -48,7 +49,7 @@ io::GaitSession loadGait(const std::string& file, const GaitOptions& o, const co
     if (o.referenceFrame >= 0) options.referenceFrame = static_cast<std::size_t>(o.referenceFrame);
     if (o.speed != "auto") options.bandId = o.speed;
     io::GaitSession session = io::loadGaitSession(file, bands, options);
-    for (const std::string& w : session.warnings) err << "warning: " << w << "\n";
+    for (const std::string& w : session.warnings) err << translate("kinema::cli", "warning: ") << w << "\n";
     return session;
 }
 

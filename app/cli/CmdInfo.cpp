@@ -6,10 +6,19 @@
 #include <memory>
 
 #include "app/cli/Cli.h"
+#include "app/cli/Translate.h"
 #include "core/SkeletonMetrics.h"
 #include "io/Bvh.h"
 
 namespace kinema::cli {
+namespace {
+
+/// The width of the labels of `kinema info` ("file:", "joints:" ...), in terminal columns.
+constexpr std::size_t kLabelColumns = 16;
+
+std::string label(const std::string& text) { return padded(text, kLabelColumns); }
+
+}  // namespace
 
 void addInfoCommand(CLI::App& app, Commands& commands) {
     auto file = std::make_shared<std::string>();
@@ -34,33 +43,40 @@ void addInfoCommand(CLI::App& app, Commands& commands) {
             else if (j.rotationCount > 0) ++orders["partial"];
         }
         char buf[256];
-        out << "file:           " << *file << "\n";
-        out << "joints:         " << s.realJointCount() << " (+" << endSites << " End Sites, " << s.jointCount()
-            << " in all)\n";
-        out << "roots:          " << s.roots().size() << "\n";
-        out << "channels:       " << s.channelCount() << " per frame (";
+        out << label(translate("kinema::cli", "file:")) << *file << "\n";
+        out << label(translate("kinema::cli", "joints:"))
+            << format(translate("kinema::cli", "%1 (+%2 End Sites, %3 in all)"),
+                      {std::to_string(s.realJointCount()), std::to_string(endSites), std::to_string(s.jointCount())})
+            << "\n";
+        out << label(translate("kinema::cli", "roots:")) << s.roots().size() << "\n";
+        out << label(translate("kinema::cli", "channels:"))
+            << format(translate("kinema::cli", "%1 per frame"), {std::to_string(s.channelCount())}) << " (";
         bool first = true;
         for (const auto& [n, count] : channelCounts) {
-            out << (first ? "" : ", ") << count << " joints with " << n;
+            out << (first ? "" : ", ")
+                << format(translate("kinema::cli", "%1 joints with %2"), {std::to_string(count), std::to_string(n)});
             first = false;
         }
         out << ")\n";
-        out << "rotation order:";
+        out << translate("kinema::cli", "rotation order:");
         for (const auto& [name, count] : orders) out << " " << name << " x" << count;
         out << "\n";
-        out << "frames:         " << m.frameCount() << " present, " << doc.declaredFrames << " declared\n";
+        out << label(translate("kinema::cli", "frames:"))
+            << format(translate("kinema::cli", "%1 present, %2 declared"),
+                      {std::to_string(m.frameCount()), std::to_string(doc.declaredFrames)})
+            << "\n";
         const double rate = 1.0 / m.frameTimeSeconds();
-        std::snprintf(buf, sizeof buf, "frame time:     %.9g s (%.6g fps exact, nearest common rate %g fps)\n",
+        std::snprintf(buf, sizeof buf, "%.9g s (%.6g fps exact, nearest common rate %g fps)\n",
                       m.frameTimeSeconds(), rate, core::nearestCommonFrameRate(m.frameTimeSeconds()));
-        out << buf;
-        std::snprintf(buf, sizeof buf, "duration:       %.3f s\n", m.durationSeconds());
-        out << buf;
+        out << label(translate("kinema::cli", "frame time:")) << buf;
+        std::snprintf(buf, sizeof buf, "%.3f s\n", m.durationSeconds());
+        out << label(translate("kinema::cli", "duration:")) << buf;
         const core::HeightEstimate h = core::estimateHeight(s, m);
-        out << "units:          " << h.explanation << "\n";
-        out << "warnings:       " << doc.warnings.size() << "\n";
+        out << label(translate("kinema::cli", "units:")) << h.explanation << "\n";
+        out << label(translate("kinema::cli", "warnings:")) << doc.warnings.size() << "\n";
         for (const std::string& w : doc.warnings) out << "  " << w << "\n";
         if (*joints) {
-            out << "joint list (index parent name: channels):\n";
+            out << translate("kinema::cli", "joint list (index parent name: channels):") << "\n";
             for (int i = 0; i < s.jointCount(); ++i) {
                 const core::Joint& j = s.joint(i);
                 out << "  " << i << " " << j.parent << " " << j.name << (j.isEndSite ? " [End Site]" : "") << ":";

@@ -17,7 +17,7 @@ void addNormsCommand(CLI::App& app, Commands& commands) {
     };
     auto o = std::make_shared<Options>();
     CLI::App* sub =
-        app.add_subcommand("norms", "Norm sets: ranges of motion (KINEMA_RESOURCE_DIR/norms) and gait bands (KINEMA_RESOURCE_DIR/gait)");
+        app.add_subcommand("norms", "Norm sets: ranges of motion (norms/) and gait bands (gait/) of the resource folder that kinema --version names");
     sub->add_flag("--list", o->list, "List the built-in norm sets: id, name, citation");
     sub->add_option("--show", o->show,
                     "Print one norm set (id, name or JSON file) as JSON in Kinema's signs");

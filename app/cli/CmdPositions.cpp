@@ -6,6 +6,7 @@
 #include <nlohmann/json.hpp>
 
 #include "app/cli/Cli.h"
+#include "app/cli/Translate.h"
 #include "app/cli/FrameSelection.h"
 #include "core/ForwardKinematics.h"
 #include "core/SkeletonMetrics.h"
@@ -33,7 +34,7 @@ void addPositionsCommand(CLI::App& app, Commands& commands) {
     sub->add_option("--format", o->format, "csv (frame,joint,x,y,z) or json")->check(CLI::IsMember({"csv", "json"}));
     commands.actions.emplace_back(sub, [o](std::ostream& out, std::ostream& err) {
         const io::BvhDocument doc = io::readBvhFile(o->file);
-        for (const std::string& w : doc.warnings) err << "warning: " << w << "\n";
+        for (const std::string& w : doc.warnings) err << translate("kinema::cli", "warning: ") << w << "\n";
         const core::Skeleton& s = doc.skeleton;
         const std::vector<std::size_t> rows = parseFrameSelection(o->frames, doc.motion.frameCount());
         std::vector<glm::dvec3> pos(static_cast<std::size_t>(s.jointCount()));

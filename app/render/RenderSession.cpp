@@ -19,6 +19,7 @@
 #include "ui/document/SetGaitSetCommand.h"
 #include "ui/document/UndoCommandIds.h"
 #include "ui/scene/Scene.h"
+#include "ui/document/Language.h"
 
 namespace kinema::cli {
 namespace {
@@ -45,6 +46,7 @@ RenderSession::RenderSession() {
     // on the display when there is one.
     if (qEnvironmentVariableIsEmpty("QT_QPA_PLATFORM")) qputenv("QT_QPA_PLATFORM", "offscreen");
     m_app = std::make_unique<QApplication>(g_argc, g_argv);
+    ui::installProgramTranslations();  // the report in the program's language, as from its menu
 }
 
 RenderSession::~RenderSession() = default;

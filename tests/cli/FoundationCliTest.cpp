@@ -160,5 +160,7 @@ TEST(FoundationCli, VersionIsTheProjectVersion) {
     ASSERT_FALSE(version.empty());
     const auto r = kinema::test::runKinema({"--version"});
     EXPECT_EQ(r.code, 0);
-    EXPECT_EQ(r.out, "kinema " + version + "\n");
+    // Then where the built-in data comes from: a test program in the build tree reads the source tree's.
+    EXPECT_EQ(r.out, "kinema " + version + "\nResources: " + std::string(KINEMA_SOURCE_DIR) +
+                         "/resources (build tree)\n");
 }

@@ -6,7 +6,8 @@
 namespace kinema::ui {
 
 /// Shows the main window and runs the event loop (a QApplication must exist). `file` empty: the
-/// normal demo gait. Returns the exit code.
-int runDesktop(const QString& file);
+/// normal demo gait. `screenshot` not empty: writes the window to that PNG once the first frame shows,
+/// then quits (ui/app/DesktopScreenshot.h). Returns the exit code.
+int runDesktop(const QString& file, const QString& screenshot = QString());
 
 }  // namespace kinema::ui

@@ -5,6 +5,7 @@
 
 #include <QApplication>
 #include <QCheckBox>
+#include <QCoreApplication>
 #include <QComboBox>
 #include <QDesktopServices>
 #include <QDialog>
@@ -37,6 +38,7 @@
 #include "ui/document/ViewState.h"
 #include "ui/report/ImageExport.h"
 #include "ui/scene/SceneView.h"
+#include "ui/document/Vocabulary.h"
 
 namespace kinema::ui {
 namespace {
@@ -66,6 +68,8 @@ QSize parseSizeText(const QString& text) {
 
 /// A size chooser: presets, plus width and height fields for any other size.
 class SizeChooser : public QWidget {
+    Q_DECLARE_TR_FUNCTIONS(kinema::ui::SizeChooser)  // no Q_OBJECT here (no signals): tr() in its own context
+
 public:
     SizeChooser(const std::vector<std::pair<QString, QSize>>& presets, QSize initial, QWidget* parent)
         : QWidget(parent), m_presets(presets) {
@@ -117,6 +121,8 @@ private:
 
 /// A file field with a Browse button (a save dialog with `filters`).
 class FileField : public QWidget {
+    Q_DECLARE_TR_FUNCTIONS(kinema::ui::FileField)
+
 public:
     FileField(const QString& path, const QString& filters, QWidget* parent)
         : QWidget(parent), m_filters(filters) {
@@ -267,7 +273,7 @@ void ExportImageReaction::onTriggered() {
         } else {
             image = renderTable(doc, size->size());
             description = tr("%1, deviation table against %2")
-                              .arg(captureName(doc), QString::fromStdString(doc.analysis()->norms().name));
+                              .arg(captureName(doc), vocabulary(doc.analysis()->norms().name));
         }
         writeImage(path, image, description);
         QApplication::restoreOverrideCursor();

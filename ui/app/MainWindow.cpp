@@ -37,8 +37,10 @@
 #include "ui/app/ChartReactions.h"
 #include "ui/app/ExportReactions.h"
 #include "ui/app/GaitReactions.h"
+#include "ui/app/HelpReactions.h"
 #include "ui/app/RecentFiles.h"
 #include "ui/app/ReportReactions.h"
+#include "ui/app/SettingsDialog.h"
 #include "ui/chart/ChartView.h"
 #include "ui/scene/SceneView.h"
 #include "ui/panels/TimelineWidget.h"
@@ -174,7 +176,9 @@ void MainWindow::createMenus() {
     m_recent = populateFileMenu(*file, *tools, *this);
     addExportActions(*file, *this);  // Export image, Export frames / animation (ExportReactions.h)
     addReportAction(*file, *this);   // Export report, before them (ReportReactions.h)
-    populateEditMenu(*menuBar()->addMenu(tr("&Edit")), *tools, *this);
+    QMenu* edit = menuBar()->addMenu(tr("&Edit"));
+    populateEditMenu(*edit, *tools, *this);
+    addSettingsAction(*edit, *this);  // Settings… (SettingsDialog.h)
     tools->addSeparator();
     QMenu* view = menuBar()->addMenu(tr("&View"));
     populateViewMenu(*view, *tools, *m_view, *m_viewState);
@@ -184,7 +188,7 @@ void MainWindow::createMenus() {
     populateAnalysisMenu(*menuBar()->addMenu(tr("&Analysis")), *m_viewState, this);
     populateGaitMenu(*menuBar()->addMenu(tr("&Gait")), *m_gait, *m_document, *m_cycles, this);
     populatePlaybackMenu(*menuBar()->addMenu(tr("&Playback")), *m_viewState);
-    addReaction<AboutReaction>(menuBar()->addMenu(tr("&Help")), tr("&About Kinema"), this);
+    populateHelpMenu(*menuBar()->addMenu(tr("&Help")), *this);  // User guide, About (HelpReactions.h)
 }
 
 void MainWindow::fitOnScreen() {

@@ -18,6 +18,7 @@
 #include "ui/document/Document.h"
 #include "ui/app/MainWindow.h"
 #include "ui/app/RecentFiles.h"
+#include "ui/document/Vocabulary.h"
 
 namespace kinema::ui {
 
@@ -126,16 +127,6 @@ QuitReaction::QuitReaction(QAction* action, QWidget& window) : Reaction(action),
 
 void QuitReaction::onTriggered() { m_window.close(); }
 
-AboutReaction::AboutReaction(QAction* action, QWidget* dialogParent) : Reaction(action), m_parent(dialogParent) {
-    updateEnabledState();
-}
-
-void AboutReaction::onTriggered() {
-    QMessageBox::about(m_parent, tr("About Kinema"),
-                       tr("<b>Kinema 0.1</b><p>Clinical joint angles from BVH motion capture, compared "
-                          "with range-of-motion norms; edited demo gaits for teaching.</p>"));
-}
-
 RecentFiles* populateFileMenu(QMenu& menu, QToolBar& tools, MainWindow& window) {
     QAction* open = addReaction<OpenFileReaction>(&menu, QObject::tr("&Open…"), window);
     open->setObjectName(QStringLiteral("openFile"));
@@ -151,10 +142,10 @@ RecentFiles* populateFileMenu(QMenu& menu, QToolBar& tools, MainWindow& window) 
     demos->setToolTipsVisible(true);
     try {
         for (const io::DemoGaitInfo& d : io::demoGaits()) {
-            QAction* a = addReaction<OpenDemoReaction>(demos, QString::fromStdString(d.title), window,
+            QAction* a = addReaction<OpenDemoReaction>(demos, vocabulary(d.title), window,
                                                        QString::fromStdString(d.name));
-            a->setToolTip(QString::fromStdString(d.description));
-            a->setStatusTip(QString::fromStdString(d.description));
+            a->setToolTip(vocabulary(d.description));
+            a->setStatusTip(vocabulary(d.description));
             if (d.name == "normal") a->setObjectName(QStringLiteral("openDemo"));
         }
     } catch (const std::exception& e) {  // a broken resources folder: say so in the menu, open nothing

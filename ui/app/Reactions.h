@@ -1,7 +1,8 @@
 #pragma once
-// The File, Edit and Help menus' actions as reactions (ui/app/Reaction.h, ParaView's pqReaction): each asks
+// The File and Edit menus' actions as reactions (ui/app/Reaction.h, ParaView's pqReaction): each asks
 // the user (file dialogs, questions), calls the window's API, reports errors in dialogs and knows when it
-// is enabled. None throws. The View and Playback menus: ui/app/ViewReactions.h; Analysis: ui/app/AnalysisReactions.h.
+// is enabled. None throws. The View and Playback menus: ui/app/ViewReactions.h; Analysis:
+// ui/app/AnalysisReactions.h; Help: ui/app/HelpReactions.h.
 
 #include <QString>
 
@@ -117,19 +118,6 @@ protected:
 
 private:
     QWidget& m_window;
-};
-
-/// Help ▸ About. Always enabled.
-class AboutReaction : public Reaction {
-    Q_OBJECT
-public:
-    AboutReaction(QAction* action, QWidget* dialogParent);
-
-protected:
-    void onTriggered() override;
-
-private:
-    QWidget* m_parent;
 };
 
 /// Fills the File menu (Open, Open recent, Open demo gait, Save edited motion as, Quit) and puts Open and

@@ -26,6 +26,7 @@
 #include "ui/document/SetDofCurveCommand.h"
 #include "ui/document/SetGaitSetCommand.h"
 #include "ui/document/ViewState.h"
+#include "ui/document/Vocabulary.h"
 #include "ui/chart/ChartSupport.h"
 
 namespace kinema::ui {
@@ -153,7 +154,7 @@ bool ChartView::startEditing() {
     }
     const core::DofId dof = s.dof().value_or(core::DofId{s.clinical->joint, s.clinical->side, 0});
     if (!analysis->angles().available(dof.joint, dof.side)) {
-        setMessage(tr("The %1 has no clinical angles in this motion.").arg(QString::fromStdString(core::clinicalName(dof.joint, dof.side))));
+        setMessage(tr("The %1 has no clinical angles in this motion.").arg(shownJointSide(dof.joint, dof.side)));
         return false;
     }
     if (const auto set = m_document->gaitSet()) return startEditingSet(*set, dof);
@@ -202,8 +203,8 @@ bool ChartView::startEditing() {
         emit editingChanged();
         setMessage(tr("Editing the %1 %2: %3 keys fitted within %4° (RMS %5°). Drag keys; Shift locks the axis, "
                       "Ctrl moves finely, Ctrl-click adds a key, Delete removes, Esc cancels a drag.")
-                       .arg(QString::fromStdString(core::clinicalName(dof.joint, dof.side)),
-                            QString::fromStdString(core::dofLabel(dof.joint, dof.slot)))
+                       .arg(shownJointSide(dof.joint, dof.side),
+                            shownDofName(dof.joint, dof.slot))
                        .arg(fit.statistics.keyCount)
                        .arg(fit.statistics.maxErrorDeg, 0, 'f', 2)
                        .arg(fit.statistics.rmsDeg, 0, 'f', 2));
@@ -264,8 +265,8 @@ bool ChartView::startEditingSet(const core::CurveSet& set, const core::DofId& do
     setMessage(tr("Editing the %1 %2 of the gait's curve set: %3, %4 keys over the cycle, shown in every cycle. "
                   "Drag keys; Shift locks the axis, Ctrl moves finely, Ctrl-click adds a key, Delete removes, "
                   "Esc cancels a drag.")
-                   .arg(QString::fromStdString(core::clinicalName(dof.joint, dof.side)),
-                        QString::fromStdString(core::dofLabel(dof.joint, dof.slot)), origin)
+                   .arg(shownJointSide(dof.joint, dof.side),
+                        shownDofName(dof.joint, dof.slot), origin)
                    .arg(m_edit->curve.size()));
     update();
     return true;
@@ -423,7 +424,7 @@ void ChartView::setSelectedHandleType(core::HandleType type) {
     core::Curve curve = m_edit->curve;
     for (std::size_t i : m_selectedKeys)
         if (i < curve.size()) curve = core::setHandleType(curve, i, type);
-    applyCurve(curve, tr("Handle type %1").arg(QString::fromLatin1(core::toString(type))), 0);
+    applyCurve(curve, tr("Handle type %1").arg(vocabulary(core::toString(type))), 0);
 }
 
 bool ChartView::setSelectedKey(double time, double valueDeg) {

@@ -27,6 +27,7 @@
 #include "ui/document/SetDofCurveCommand.h"
 #include "ui/document/SetGaitSetCommand.h"
 #include "ui/document/ViewState.h"
+#include "ui/document/Vocabulary.h"
 #include "ui/chart/ChartSupport.h"
 
 namespace kinema::ui {
@@ -117,7 +118,7 @@ void ChartView::paintLegend(QPainter& p) const {
     item(tr("Left"), line(kLeftColour, Qt::SolidLine));
     item(tr("Right"), line(kRightColour, Qt::DashLine));
     const auto analysis = m_document->analysis();
-    item(tr("Normal range (%1)").arg(QString::fromStdString(analysis->norms().name)), box(QColor(0x00, 0x9E, 0x73, 50)));
+    item(tr("Normal range (%1)").arg(vocabulary(analysis->norms().name)), box(QColor(0x00, 0x9E, 0x73, 50)));
     QColor border = rangeStateColor(RangeState::Borderline);
     border.setAlpha(150);
     item(tr("%1 borderline").arg(rangeStateMark(RangeState::Borderline)), box(border));
@@ -162,8 +163,7 @@ void ChartView::paintLane(QPainter& p, int index, const Lane& lane) const {
 
     // Title: the DOF and, per side, "edited" when the edit layer changed its joint.
     auto edited = [&](core::Side side) { return !m_document->editedFramesOf(lane.joint, side).empty(); };
-    QString title = capitalised(core::toString(lane.joint)) + QLatin1Char(' ') +
-                    QString::fromStdString(core::dofLabel(lane.joint, lane.slot)) + QStringLiteral(" (°)");
+    QString title = tr("%1 %2 (°)", "a lane's title: joint, degree of freedom").arg(shownJointName(lane.joint), shownDofName(lane.joint, lane.slot));
     const core::NormLimit band = analysis->norms().effectiveLimit(lane.joint, lane.slot);
     if (!band.empty())
         title += QStringLiteral("   ") + tr("normal %1 … %2")

@@ -26,6 +26,7 @@
 #include "ui/document/SetDofCurveCommand.h"
 #include "ui/document/SetGaitSetCommand.h"
 #include "ui/document/ViewState.h"
+#include "ui/document/Vocabulary.h"
 #include "ui/chart/ChartSupport.h"
 
 namespace kinema::ui {
@@ -260,11 +261,11 @@ int ChartView::editedLane() const {
 QString ChartView::episodesText(const core::DofId& dof) const {
     const auto analysis = m_document->analysis();
     if (!analysis) return {};
-    QString name = capitalised(core::clinicalName(dof.joint, dof.side)) + QLatin1Char(' ') +
-                   QString::fromStdString(core::dofLabel(dof.joint, dof.slot));
+    QString name = tr("%1 %2", "joint-side, degree of freedom: Left hip flexion")
+                       .arg(capitalised(shownJointSide(dof.joint, dof.side).toStdString()), shownDofName(dof.joint, dof.slot));
     for (const core::DeviationRow& r : analysis->report().rows) {
         if (!(r.dof == dof)) continue;
-        QStringList lines{name + QStringLiteral(": %1 … %2, normal %3 … %4")
+        QStringList lines{name + tr(": %1 … %2, normal %3 … %4")
                                      .arg(degreesText(r.minDeg), degreesText(r.maxDeg),
                                           r.effective.minDeg ? degreesText(*r.effective.minDeg) : QStringLiteral("–"),
                                           r.effective.maxDeg ? degreesText(*r.effective.maxDeg) : QStringLiteral("–"))};
@@ -275,11 +276,11 @@ QString ChartView::episodesText(const core::DofId& dof) const {
             const bool above = r.effective.maxDeg && e.peakValueDeg > *r.effective.maxDeg;
             lines << tr("%1 normal %2–%3 s, %4%5 at %6 s")
                          .arg(above ? tr("above") : tr("below"))
-                         .arg(e.startFrame * dt, 0, 'f', 2)
-                         .arg(e.endFrame * dt, 0, 'f', 2)
+                         .arg(localNumber(static_cast<double>(e.startFrame) * dt, 2))
+                         .arg(localNumber(static_cast<double>(e.endFrame) * dt, 2))
                          .arg(above ? QStringLiteral("+") : QStringLiteral("-"))
                          .arg(degreesText(e.peakExceedanceDeg))
-                         .arg(e.peakFrame * dt, 0, 'f', 2);
+                         .arg(localNumber(static_cast<double>(e.peakFrame) * dt, 2));
         }
         if (r.episodes.size() > 12) lines << tr("… and %1 more").arg(r.episodes.size() - 12);
         return lines.join(QLatin1Char('\n'));
@@ -505,7 +506,7 @@ bool ChartView::event(QEvent* event) {
             if (const auto key = keyAt(help->pos())) {
                 const core::Key& k = m_edit->curve.keys()[*key];
                 text = tr("Key %1: %2 s, %3 (%4)").arg(*key + 1).arg(k.time, 0, 'f', 3).arg(degreesText(k.value),
-                                                                                          QString::fromLatin1(core::toString(k.handleType)));
+                                                                                          vocabulary(core::toString(k.handleType)));
             }
         }
         if (text.isEmpty())

@@ -1,5 +1,9 @@
 #include "ui/document/FileLoader.h"
 
+#include <QCoreApplication>
+
+#include "ui/document/Vocabulary.h"
+
 #include <QFileInfo>
 #include <QtConcurrent/QtConcurrentRun>
 
@@ -59,8 +63,8 @@ LoadOutcome FileLoader::loadNow(const QString& source, const std::atomic<bool>& 
             outcome.content->gaitFrameRate = kGaitFrameRate;
             QString title = QString::fromStdString(name);
             for (const auto& info : io::demoGaits())
-                if (info.name == name) title = QString::fromStdString(info.title);
-            outcome.content->displayName = QStringLiteral("Demo: %1").arg(title);
+                if (info.name == name) title = vocabulary(info.title);
+            outcome.content->displayName = QCoreApplication::translate("kinema::ui::FileLoader", "Demo: %1").arg(title);
         } else if (source.endsWith(QStringLiteral(".cset"), Qt::CaseInsensitive)) {
             // A gait curve set: baked like a demo, its curves editable in the chart.
             std::vector<std::string> warnings;

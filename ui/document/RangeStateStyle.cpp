@@ -1,5 +1,7 @@
 #include "ui/document/RangeStateStyle.h"
 
+#include <QCoreApplication>
+
 namespace kinema::ui {
 
 QColor rangeStateColor(RangeState state) {
@@ -14,7 +16,7 @@ QColor rangeStateColor(RangeState state) {
 
 QString rangeStateMark(RangeState state) {
     switch (state) {
-        case RangeState::Within: return QStringLiteral("ok");
+        case RangeState::Within: return QCoreApplication::translate("kinema::ui::RangeStateStyle", "ok");
         case RangeState::Borderline: return QStringLiteral("~");
         case RangeState::Outside: return QStringLiteral("!!");
         case RangeState::NotAnalysed: break;
@@ -24,12 +26,12 @@ QString rangeStateMark(RangeState state) {
 
 QString rangeStateName(RangeState state) {
     switch (state) {
-        case RangeState::Within: return QStringLiteral("within the norm");
-        case RangeState::Borderline: return QStringLiteral("borderline (outside by at most the margin)");
-        case RangeState::Outside: return QStringLiteral("outside the norm");
+        case RangeState::Within: return QCoreApplication::translate("kinema::ui::RangeStateStyle", "within the norm");
+        case RangeState::Borderline: return QCoreApplication::translate("kinema::ui::RangeStateStyle", "borderline (outside by at most the margin)");
+        case RangeState::Outside: return QCoreApplication::translate("kinema::ui::RangeStateStyle", "outside the norm");
         case RangeState::NotAnalysed: break;
     }
-    return QStringLiteral("not analysed");
+    return QCoreApplication::translate("kinema::ui::RangeStateStyle", "not analysed");
 }
 
 }  // namespace kinema::ui

@@ -8,6 +8,7 @@
 
 #include <QChar>
 #include <QColor>
+#include <QLocale>
 #include <QString>
 
 #include "core/JointRoles.h"
@@ -37,7 +38,7 @@ inline double niceStep(double span, double target) {
     return 10.0 * power;
 }
 
-/// "12.3°" (never "-0.0°").
-inline QString degreesText(double v) { return QString::number(core::withoutNegativeZero(v), 'f', 1) + QChar(0x00B0); }
+/// "12.3°" (never "-0.0°"), in the program's locale ("12,3°" in German).
+inline QString degreesText(double v) { return QLocale().toString(core::withoutNegativeZero(v), 'f', 1) + QChar(0x00B0); }
 
 }  // namespace kinema::ui

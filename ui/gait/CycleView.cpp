@@ -11,6 +11,7 @@
 #include "ui/document/GaitModel.h"
 #include "ui/document/ViewState.h"
 #include "ui/document/ViewStyle.h"
+#include "ui/document/Vocabulary.h"
 
 namespace kinema::ui {
 
@@ -30,15 +31,9 @@ constexpr std::optional<GaitVariable> kPage[kRows][kColumns] = {
 // The cells that carry the percent labels: the bottom row's, and the knee's frontal cell above the empty one.
 bool labelsPercent(int row, int column) { return !(row + 1 < kRows && kPage[row + 1][column]); }
 
-QString label(GaitVariable v) {
-    const std::string_view s = core::gaitVariableLabel(v);
-    return QString::fromUtf8(s.data(), static_cast<int>(s.size()));
-}
+QString label(GaitVariable v) { return shownGaitVariable(v); }
 
-QString positive(GaitVariable v) {
-    const std::string_view s = core::gaitVariablePositive(v);
-    return QStringLiteral("+ ") + QString::fromUtf8(s.data(), static_cast<int>(s.size()));
-}
+QString positive(GaitVariable v) { return QStringLiteral("+ ") + vocabulary(core::gaitVariablePositive(v)); }
 
 QPen sidePen(Side side, double width, bool mean) {
     QColor c = sideColour(side);
@@ -255,7 +250,7 @@ void CycleView::paintPage(QPainter& p, const QRectF& area) const {
     // The legend line.
     QString legend = tr("Left red, right blue dashed · thin: each cycle, thick: the side's mean · ticks at the top: toe off");
     if (a && a->band)
-        legend += tr(" · grey: %1 (mean ± 1 SD)").arg(QString::fromStdString(a->band->name));
+        legend += tr(" · grey: %1 (mean ± 1 SD)").arg(vocabulary(a->band->name));
     if (m_model->comparison()) legend += tr(" · dotted: %1").arg(m_model->comparisonName());
     p.setPen(palette().color(QPalette::WindowText));
     p.drawText(QRectF(area.left() + 6.0, area.top(), area.width() - 12.0, fm.height() * 1.5),

@@ -15,6 +15,7 @@
 #include "ui/document/GaitModel.h"
 #include "ui/document/ViewState.h"
 #include "ui/document/ViewStyle.h"
+#include "ui/document/Vocabulary.h"
 
 namespace kinema::ui {
 
@@ -46,7 +47,9 @@ GaitEventStrip::GaitEventStrip(GaitModel* model, ViewState* viewState, QWidget* 
 QSize GaitEventStrip::sizeHint() const { return {400, static_cast<int>(fontMetrics().height() * 2.6)}; }
 
 QRectF GaitEventStrip::track() const {
-    const double label = fontMetrics().horizontalAdvance(QStringLiteral("R ")) + 8.0;
+    const QString space(QLatin1Char(' '));
+    const double label = std::max(fontMetrics().horizontalAdvance(tr("L", "left side, one letter") + space),
+                                  fontMetrics().horizontalAdvance(tr("R", "right side, one letter") + space)) + 8.0;
     return QRectF(rect()).adjusted(label, 1.0, -8.0, -1.0);
 }
 
@@ -88,7 +91,7 @@ void GaitEventStrip::paintEvent(QPaintEvent*) {
     p.setPen(palette().color(QPalette::WindowText));
     for (Side side : core::kBothSides)
         p.drawText(QRectF(2.0, rowCentre(side) - rowHeight / 2, t.left() - 4.0, rowHeight), Qt::AlignRight | Qt::AlignVCenter,
-                   side == Side::Left ? QStringLiteral("L") : QStringLiteral("R"));
+                   side == Side::Left ? tr("L", "left side, one letter") : tr("R", "right side, one letter"));
     if (const auto a = m_model->analysis())
         for (const core::GaitSpan& s : a->detection.excluded) {
             const QRectF span(xOfFrame(static_cast<double>(s.first)), t.top(),

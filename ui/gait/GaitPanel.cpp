@@ -15,6 +15,7 @@
 #include "core/GaitAnalysis.h"
 #include "ui/document/GaitModel.h"
 #include "ui/document/ViewStyle.h"
+#include "ui/document/Vocabulary.h"
 
 namespace kinema::ui {
 
@@ -22,7 +23,7 @@ namespace {
 
 QString number(double v, int decimals) {
     if (!std::isfinite(v)) return QStringLiteral("–");
-    return QString::number(core::withoutNegativeZero(v), 'f', decimals);
+    return localNumber(v, decimals);
 }
 
 int decimalsFor(const std::string& unit) {
@@ -30,7 +31,6 @@ int decimalsFor(const std::string& unit) {
     return 1;
 }
 
-QString q(std::string_view s) { return QString::fromUtf8(s.data(), static_cast<int>(s.size())); }
 
 }  // namespace
 
@@ -84,7 +84,7 @@ void GaitPanel::fillBands() {
     m_band->clear();
     m_band->addItem(tr("By walking speed (automatic)"), QString());
     if (const auto bands = m_model->bands())
-        for (const core::GaitBand& b : bands->bands) m_band->addItem(QString::fromStdString(b.name), QString::fromStdString(b.id));
+        for (const core::GaitBand& b : bands->bands) m_band->addItem(vocabulary(b.name), QString::fromStdString(b.id));
 }
 
 void GaitPanel::refresh() {
@@ -99,7 +99,7 @@ void GaitPanel::refresh() {
     }
     QStringList lines;
     lines << tr("<b>%1</b>: %2 cycles (%3 left, %4 right); events %5.")
-                 .arg(q(core::toString(a->detection.locomotion)).toHtmlEscaped())
+                 .arg(vocabulary(core::toString(a->detection.locomotion)).toHtmlEscaped())
                  .arg(a->cycles.size())
                  .arg(a->cycleCount(core::Side::Left))
                  .arg(a->cycleCount(core::Side::Right))
@@ -108,7 +108,7 @@ void GaitPanel::refresh() {
         lines << tr("Left out: frames %1–%2, %3.").arg(s.first).arg(s.last > s.first ? s.last - 1 : s.first).arg(QString::fromStdString(s.reason).toHtmlEscaped());
     lines << QString::fromStdString(a->scaling).toHtmlEscaped();
     if (a->band)
-        lines << tr("Band: %1, %2.").arg(QString::fromStdString(a->band->name).toHtmlEscaped(), QString::fromStdString(a->bandChoice).toHtmlEscaped());
+        lines << tr("Band: %1, %2.").arg(vocabulary(a->band->name).toHtmlEscaped(), QString::fromStdString(a->bandChoice).toHtmlEscaped());
     for (const std::string& m : a->messages) lines << QStringLiteral("<i>%1</i>").arg(QString::fromStdString(m).toHtmlEscaped());
     if (!m_model->lastSaveError().isEmpty()) lines << QStringLiteral("<i>%1</i>").arg(m_model->lastSaveError().toHtmlEscaped());
     if (other) lines << tr("Compared with %1 (its values in the last columns; change = this minus that).").arg(m_model->comparisonName().toHtmlEscaped());
@@ -123,7 +123,7 @@ void GaitPanel::refresh() {
     std::vector<bool> flagged;
     for (const core::GaitParameter& p : a->parameters) {
         const int d = decimalsFor(p.unit);
-        std::vector<QString> row{QString::fromStdString(p.label), QString::fromStdString(p.unit), number(p.left, d),
+        std::vector<QString> row{vocabulary(p.label), vocabulary(p.unit), number(p.left, d),
                                  number(p.right, d), number(p.both, d), number(p.symmetryIndexPct(), 1)};
         if (other) {
             const core::GaitParameter* o = other->parameter(p.id);
@@ -156,7 +156,7 @@ void GaitPanel::refresh() {
                                          ? std::sqrt(0.5 * (other->scores.sides[0].meanGvs[i] * other->scores.sides[0].meanGvs[i] +
                                                             other->scores.sides[1].meanGvs[i] * other->scores.sides[1].meanGvs[i]))
                                          : NAN;
-            scoreRow(tr("GVS %1").arg(q(core::gaitVariableLabel(core::kGpsVariables[i]))), l, r,
+            scoreRow(tr("GVS %1").arg(shownGaitVariable(core::kGpsVariables[i])), l, r,
                      std::sqrt(0.5 * (l * l + r * r)), otherBoth);
         }
     }
@@ -244,7 +244,7 @@ void MapChart::paintEvent(QPaintEvent*) {
                 p.drawRect(QRectF(bx + bar, y(ov), bar, plot.bottom() - y(ov)));
             }
         }
-        const QString name = g < groups - 1 ? q(core::gaitVariableLabel(core::kGpsVariables[static_cast<std::size_t>(g)]))
+        const QString name = g < groups - 1 ? shownGaitVariable(core::kGpsVariables[static_cast<std::size_t>(g)])
                                             : tr("GPS");
         p.setPen(QColor(0x30, 0x30, 0x30));
         p.save();

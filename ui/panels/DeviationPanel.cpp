@@ -20,16 +20,15 @@
 #include "ui/document/MotionAnalysis.h"
 #include "ui/document/NormLibrary.h"
 #include "ui/document/ViewState.h"
+#include "ui/document/Vocabulary.h"
 
 namespace kinema::ui {
 namespace {
 
 QString html(const std::string& text) { return QString::fromStdString(text).toHtmlEscaped(); }
 
-/// "1 frame", "36 frames" (no translation is loaded, so %n's plural forms are not used).
-QString framesText(std::size_t n) {
-    return n == 1 ? QObject::tr("1 frame") : QObject::tr("%1 frames").arg(n);
-}
+/// "1 frame", "36 frames" (plural forms from the translation; English's from translations/kinema_en.ts).
+QString framesText(std::size_t n) { return QObject::tr("%n frame(s)", "", static_cast<int>(n)); }
 
 /// "zero at frame 13 of the timeline (--reference-frame 12) · joint mapping legs.json (--mapping)".
 QString choicesText(const AnalysisChoices& c) {
@@ -65,7 +64,7 @@ QString deviationCaption(const MotionAnalysis& a, int shownNotes) {
     for (core::ClinicalJoint j : core::kAllClinicalJoints)
         for (core::Side side : core::kBothSides)
             if (const std::size_t n = a.angles().singularFrames(j, side))
-                locked << QStringLiteral("%1 %2").arg(QString::fromStdString(clinicalName(j, side)), framesText(n));
+                locked << QStringLiteral("%1 %2").arg(shownJointSide(j, side), framesText(n));
     if (!locked.isEmpty())
         lines << QObject::tr("• within %1° of the Z-X-Y gimbal lock (abduction near ±90°, flexion and rotation "
                              "unreliable there): %2")
@@ -78,7 +77,7 @@ QString deviationCaption(const MotionAnalysis& a, int shownNotes) {
         range += r.firstFrame == 1 ? QObject::tr(" (the first, a held reference pose, left out)")
                                    : QObject::tr(" (the first %1, a held reference pose, left out)").arg(r.firstFrame);
     QString normsLine = QObject::tr("<b>%1</b>: %2; borderline within %3°, (0, 0) entries ±%4°. Click a cell: its worst frame.")
-                            .arg(html(a.norms().name), range)
+                            .arg(vocabulary(a.norms().name).toHtmlEscaped(), range)
                             .arg(r.borderlineMarginDeg)
                             .arg(r.zeroToleranceDeg);
     const QString caveat = normSetCaveat(a.norms());
@@ -119,7 +118,7 @@ DeviationPanel::DeviationPanel(ViewState* viewState, QWidget* parent)
     m_norms->setObjectName(QStringLiteral("normChooser"));
     QString error;
     for (const auto& n : normLibrary(&error)) {
-        m_norms->addItem(QString::fromStdString(n->name), QString::fromStdString(n->id));
+        m_norms->addItem(vocabulary(n->name), QString::fromStdString(n->id));
         QString tip = QString::fromStdString(n->citation);
         const QString caveat = normSetCaveat(*n);
         if (!caveat.isEmpty())
@@ -201,7 +200,7 @@ void DeviationPanel::setAnalysis(std::shared_ptr<const MotionAnalysis> analysis,
     } else {
         const QString why = failure.isEmpty() ? tr("No clinical joints found in this skeleton (or no norm set).") : failure;
         QString text = QStringLiteral("<b>%1</b>").arg(why.toHtmlEscaped().replace(QLatin1Char('\n'), QStringLiteral("<br>")));
-        if (why.contains(QStringLiteral("not found")))
+        if (why.contains(QStringLiteral("not found")) || why.contains(tr("not found", "as in the analysis's message 'its joints were not found'")))
             text += tr("<br>Analysis ▸ Load joint mapping… names them (docs/file-formats.md, \"Joint mapping JSON\").");
         m_status->setText(text);
         m_status->setToolTip(QString());

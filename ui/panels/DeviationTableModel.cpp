@@ -7,13 +7,19 @@
 
 #include "core/Rounding.h"
 #include "ui/document/MotionAnalysis.h"
+#include "ui/document/Vocabulary.h"
 
 namespace kinema::ui {
 namespace {
 
+/// A normal bound as the file has it (C locale), for the copied text.
 QString bound(const std::optional<double>& v) { return v ? QString::number(*v, 'f', 0) : QStringLiteral("–"); }
+/// A normal bound on screen (the user's locale).
+QString shownBound(const std::optional<double>& v) { return v ? localNumber(*v, 0) : QStringLiteral("–"); }
 
-const char* kPlaneNames[3] = {"Sagittal", "Frontal", "Transverse"};
+const char* kPlaneNames[3] = {QT_TRANSLATE_NOOP("kinema::ui::DeviationTableModel", "Sagittal"),
+                              QT_TRANSLATE_NOOP("kinema::ui::DeviationTableModel", "Frontal"),
+                              QT_TRANSLATE_NOOP("kinema::ui::DeviationTableModel", "Transverse")};
 
 }  // namespace
 
@@ -90,12 +96,11 @@ RangeState DeviationTableModel::stateAt(const QModelIndex& index) const {
 
 QString DeviationTableModel::cellText(const core::DeviationRow& r) const {
     QString text = QStringLiteral("%1 … %2   [%3 … %4]")
-                       .arg(core::withoutNegativeZero(r.minDeg), 0, 'f', 1)
-                       .arg(core::withoutNegativeZero(r.maxDeg), 0, 'f', 1)
-                       .arg(bound(r.effective.minDeg), bound(r.effective.maxDeg));
+                       .arg(localNumber(r.minDeg, 1), localNumber(r.maxDeg, 1), shownBound(r.effective.minDeg),
+                            shownBound(r.effective.maxDeg));
     const RangeState s = core::toRangeState(r.severity);
-    if (r.worstExceedanceDeg > 0.0) text += QStringLiteral("   %1 +%2°").arg(rangeStateMark(s)).arg(r.worstExceedanceDeg, 0, 'f', 1);
-    else text += QStringLiteral("   ok");
+    if (r.worstExceedanceDeg > 0.0) text += QStringLiteral("   %1 +%2°").arg(rangeStateMark(s), localNumber(r.worstExceedanceDeg, 1));
+    else text += QStringLiteral("   ") + rangeStateMark(RangeState::Within);
     return text;
 }
 
@@ -106,9 +111,9 @@ QVariant DeviationTableModel::data(const QModelIndex& index, int role) const {
     const bool dofColumn = index.column() >= kFirstDofColumn;
     switch (role) {
         case Qt::DisplayRole:
-            if (index.column() == kJointColumn) return QString::fromStdString(std::string(core::toString(row.joint)));
-            if (index.column() == kSideColumn) return QString::fromStdString(std::string(core::toString(row.side)));
-            return r ? cellText(*r) : QStringLiteral("no norm");
+            if (index.column() == kJointColumn) return vocabulary(core::toString(row.joint));
+            if (index.column() == kSideColumn) return shownSideName(row.side);
+            return r ? cellText(*r) : tr("no norm");
         case kSortRole:
             if (!dofColumn) return data(index, Qt::DisplayRole);
             return r ? r->worstExceedanceDeg : -1.0;
@@ -130,30 +135,34 @@ QVariant DeviationTableModel::data(const QModelIndex& index, int role) const {
         case Qt::ToolTipRole: {
             if (!r) return {};
             const double ft = m_analysis->report().frameTimeSeconds;
-            QString tip = QStringLiteral("<b>%1 %2</b> — %3<br>observed %4° (frame %5) … %6° (frame %7)<br>normal %8 … %9° (%10)")
-                              .arg(QString::fromStdString(clinicalName(row.joint, row.side)))
-                              .arg(QString::fromStdString(dofLabel(row.joint, r->dof.slot)))
-                              .arg(rangeStateName(core::toRangeState(r->severity)))
-                              .arg(core::withoutNegativeZero(r->minDeg), 0, 'f', 1).arg(r->minFrame + 1)
-                              .arg(core::withoutNegativeZero(r->maxDeg), 0, 'f', 1).arg(r->maxFrame + 1)
-                              .arg(bound(r->effective.minDeg), bound(r->effective.maxDeg))
-                              .arg(QString::fromStdString(m_analysis->norms().name).toHtmlEscaped());
+            QString tip = tr("<b>%1 %2</b> — %3<br>observed %4° (frame %5) … %6° (frame %7)<br>normal %8 … %9° (%10)")
+                              .arg(shownJointSide(row.joint, row.side), shownDofName(row.joint, r->dof.slot),
+                                   rangeStateName(core::toRangeState(r->severity)), localNumber(r->minDeg, 1))
+                              .arg(r->minFrame + 1)
+                              .arg(localNumber(r->maxDeg, 1))
+                              .arg(r->maxFrame + 1)
+                              .arg(shownBound(r->effective.minDeg), shownBound(r->effective.maxDeg),
+                                   vocabulary(m_analysis->norms().name).toHtmlEscaped());
             if (r->episodes.empty()) {
-                tip += QStringLiteral("<br>no episode outside the normal range");
+                tip += tr("<br>no episode outside the normal range");
             } else {
-                tip += QStringLiteral("<br>%1 frames outside (%2 %), %3 episodes:").arg(r->framesOutside).arg(r->framesOutsidePct, 0, 'f', 1).arg(r->episodes.size());
+                tip += tr("<br>%n frame(s) outside (%1 %), ", "", static_cast<int>(r->framesOutside))
+                           .arg(localNumber(r->framesOutsidePct, 1)) +
+                       tr("%n episode(s):", "", static_cast<int>(r->episodes.size()));
                 int shown = 0;
                 for (const auto& e : r->episodes) {
                     if (++shown > 12) {
                         tip += QStringLiteral("<br>…");
                         break;
                     }
-                    tip += QStringLiteral("<br>&nbsp;%1–%2 s: peak %3° (+%4°) at frame %5")
-                               .arg(e.startFrame * ft, 0, 'f', 2).arg((e.endFrame + 1) * ft, 0, 'f', 2)
-                               .arg(core::withoutNegativeZero(e.peakValueDeg), 0, 'f', 1).arg(e.peakExceedanceDeg, 0, 'f', 1).arg(e.peakFrame + 1);
+                    tip += tr("<br>&nbsp;%1–%2 s: peak %3° (+%4°) at frame %5")
+                               .arg(localNumber(static_cast<double>(e.startFrame) * ft, 2),
+                                    localNumber(static_cast<double>(e.endFrame + 1) * ft, 2),
+                                    localNumber(e.peakValueDeg, 1), localNumber(e.peakExceedanceDeg, 1))
+                               .arg(e.peakFrame + 1);
                 }
             }
-            tip += QStringLiteral("<br><i>Click to go to the worst frame.</i>");
+            tip += tr("<br><i>Click to go to the worst frame.</i>");
             return tip;
         }
         case Qt::AccessibleTextRole:

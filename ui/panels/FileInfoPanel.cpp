@@ -1,7 +1,10 @@
 #include "ui/panels/FileInfoPanel.h"
 
+#include <QLocale>
+
 #include "core/SkeletonMetrics.h"
 #include "ui/document/Document.h"
+#include "ui/document/Vocabulary.h"
 
 namespace kinema::ui {
 
@@ -29,8 +32,8 @@ void FileInfoPanel::showDocument(const Document& doc) {
     row(tr("Frames"), doc.declaredFrames() == static_cast<std::size_t>(doc.frameCount())
                           ? QString::number(doc.frameCount())
                           : tr("%1 (file declares %2)").arg(doc.frameCount()).arg(doc.declaredFrames()));
-    row(tr("Frame rate"), tr("%1 fps (frame time %2 s)").arg(rate, 0, 'g', 6).arg(doc.frameTimeSeconds(), 0, 'g', 8));
-    row(tr("Duration"), tr("%1 s").arg(doc.capturedMotion().durationSeconds(), 0, 'f', 2));
+    row(tr("Frame rate"), tr("%1 fps (frame time %2 s)").arg(QLocale().toString(rate, 'g', 6), QLocale().toString(doc.frameTimeSeconds(), 'g', 8)));
+    row(tr("Duration"), tr("%1 s").arg(localNumber(doc.capturedMotion().durationSeconds(), 2)));
     row(tr("Units"), QString::fromStdString(h.explanation));
     row(tr("Edits"), doc.edits().empty() ? tr("none (captured data as read)")
                                          : tr("%1 values on %2 frames").arg(doc.edits().size()).arg(doc.edits().editedFrameCount()));

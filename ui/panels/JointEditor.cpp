@@ -17,6 +17,7 @@
 #include "ui/document/MotionAnalysis.h"
 #include "ui/document/SetChannelValuesCommand.h"
 #include "ui/document/ViewState.h"
+#include "ui/document/Vocabulary.h"
 
 namespace kinema::ui {
 
@@ -88,16 +89,16 @@ void JointEditor::rebuild() {
         m_channelJoint = m_joint;
         m_title->setText(tr("<b>%1</b> — %2, clinical angles (degrees)")
                              .arg(QString::fromStdString(s.joint(m_joint).name).toHtmlEscaped(),
-                                  QString::fromStdString(clinicalName(target->joint, target->side))));
+                                  shownJointSide(target->joint, target->side)));
         for (int slot = 0; slot < 3; ++slot) {
             Field f;
             f.slotOrColumn = slot;
             const core::NormLimit lim = analysis->norms().effectiveLimit(target->joint, slot);
             f.minDeg = lim.minDeg.value_or(-180.0);
             f.maxDeg = lim.maxDeg.value_or(180.0);
-            f.label = new QLabel(QString::fromStdString(dofLabel(target->joint, slot)), this);
+            f.label = new QLabel(shownDofName(target->joint, slot), this);
             f.label->setToolTip(tr("Normal range %1 … %2° (%3)")
-                                    .arg(f.minDeg).arg(f.maxDeg).arg(QString::fromStdString(analysis->norms().name)));
+                                    .arg(localNumber(f.minDeg, 0), localNumber(f.maxDeg, 0), vocabulary(analysis->norms().name)));
             m_fields.push_back(f);
         }
     } else {
@@ -108,7 +109,7 @@ void JointEditor::rebuild() {
         for (int k = 0; k < j.rotationCount; ++k) {
             Field f;
             f.slotOrColumn = j.rotationColumn[static_cast<std::size_t>(k)];
-            f.label = new QLabel(QString::fromLatin1("%1rotation").arg(QChar('X' + static_cast<int>(j.rotationAxes[static_cast<std::size_t>(k)]))), this);
+            f.label = new QLabel(tr("%1rotation", "a BVH rotation channel: Xrotation").arg(QChar('X' + static_cast<int>(j.rotationAxes[static_cast<std::size_t>(k)]))), this);
             m_fields.push_back(f);
         }
     }

@@ -14,6 +14,7 @@
 
 #include "ui/document/Document.h"
 #include "ui/document/ViewState.h"
+#include "ui/document/Vocabulary.h"
 
 namespace kinema::ui {
 
@@ -55,7 +56,7 @@ TimelineWidget::TimelineWidget(ViewState* viewState, QWidget* parent) : QWidget(
     m_speed = new QComboBox(this);
     m_speed->setObjectName(QStringLiteral("speed"));
     m_speed->setToolTip(tr("Playback speed"));
-    for (double s : {0.1, 0.25, 0.5, 1.0, 1.5, 2.0, 4.0}) m_speed->addItem(QStringLiteral("%1×").arg(s), s);
+    for (double s : {0.1, 0.25, 0.5, 1.0, 1.5, 2.0, 4.0}) m_speed->addItem(QStringLiteral("%1×").arg(QLocale().toString(s)), s);
     row->addWidget(m_speed);
     connect(m_speed, qOverload<int>(&QComboBox::currentIndexChanged), this,
             [this](int i) { m_viewState->setSpeed(m_speed->itemData(i).toDouble()); });
@@ -89,8 +90,7 @@ QString TimelineWidget::frameText() const {
     return tr("frame %1 / %2   %3 s / %4 s")
         .arg(m_viewState->frame() + 1)
         .arg(doc.frameCount())
-        .arg(m_viewState->frame() * frameTime, 0, 'f', 3)
-        .arg(doc.frameCount() * frameTime, 0, 'f', 2);
+        .arg(localNumber(m_viewState->frame() * frameTime, 3), localNumber(doc.frameCount() * frameTime, 2));
 }
 
 void TimelineWidget::showPlayback() {

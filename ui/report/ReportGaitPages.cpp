@@ -10,6 +10,7 @@
 #include "ui/gait/GaitPanel.h"
 #include "ui/report/ReportDrawing.h"
 #include "ui/report/ReportPages.h"
+#include "ui/document/Vocabulary.h"
 
 namespace kinema::ui::report {
 
@@ -21,7 +22,7 @@ void paintGaitParameters(QPainter& p, const Context& ctx, const Page& page, cons
     about << QObject::tr("%1 cycles left, %2 right; events %3.").arg(g.cycleCount(core::Side::Left)).arg(g.cycleCount(core::Side::Right))
                  .arg(ctx.gait->eventsSource());
     if (!g.scaling.empty()) about << capitalised(g.scaling) + QLatin1Char('.');
-    if (g.band) about << QObject::tr("Normative band: %1 (%2).").arg(QString::fromStdString(g.band->name), QString::fromStdString(g.bandChoice));
+    if (g.band) about << QObject::tr("Normative band: %1 (%2).").arg(vocabulary(g.band->name), QString::fromStdString(g.bandChoice));
     y += paragraph(p, body.left(), y, body.width(), about.join(QLatin1Char(' ')), font(8.5)) + 6.0;
     y += paintEdits(p, page, body.left(), y, body.width());
 
@@ -45,7 +46,7 @@ void paintGaitParameters(QPainter& p, const Context& ctx, const Page& page, cons
                              "cycle, against %5; a change of more than %6° is clinically meaningful (Baker 2009).")
                      .arg(number(g.scores.overallGps, 1), number(g.scores.sides[0].meanGps, 1), number(g.scores.sides[1].meanGps, 1))
                      .arg(g.scores.points)
-                     .arg(QString::fromStdString(g.band->name))
+                     .arg(vocabulary(g.band->name))
                      .arg(core::kGpsMcidDeg, 0, 'f', 1);
     } else {
         scores = QObject::tr("No scores: no normative band.");
@@ -74,7 +75,7 @@ void paintGaitCycles(QPainter& p, const Context& ctx, const Page& page, const QR
     const core::GaitAnalysis& g = *ctx.gait->analysis();
     y += paragraph(p, body.left(), y, body.width(),
                    QObject::tr("Degrees in Plug-in Gait signs over 0–100 % of the cycle, from foot strike to the next; band: %1.")
-                       .arg(g.band ? QString::fromStdString(g.band->name) : QObject::tr("none")),
+                       .arg(g.band ? vocabulary(g.band->name) : QObject::tr("none")),
                    font(8.0), kMuted) + 4.0;
     ViewState view(ctx.document);
     CycleView cycles(ctx.gait, &view);

@@ -8,6 +8,7 @@
 #include <cmath>
 
 #include <QFontMetricsF>
+#include <QLocale>
 #include <QPainter>
 #include <QPalette>
 
@@ -25,6 +26,7 @@
 #include "ui/gait/CycleView.h"
 #include "ui/gait/GaitPanel.h"
 #include "ui/panels/DeviationTableModel.h"
+#include "ui/document/Vocabulary.h"
 
 namespace kinema::ui::report {
 namespace {
@@ -39,7 +41,17 @@ constexpr double kWindowSeconds = 10.0;
 }  // namespace
 
 QFont font(double points, bool bold, bool mono) {
-    QFont f(mono ? QStringLiteral("DejaVu Sans Mono") : QStringLiteral("DejaVu Sans"));
+    const QString family = mono ? QStringLiteral("DejaVu Sans Mono") : QStringLiteral("DejaVu Sans");
+    QFont f(family);
+    // A report in Chinese (Japanese, Korean: the scripts DejaVu lacks): the fonts with its glyphs named after DejaVu, so the
+    // PDF embeds one of Debian's (fonts-wqy-microhei in tools/packages.txt) rather than whatever the
+    // system's fallback happens to be. Latin reports keep DejaVu alone (the page baselines).
+    const QLocale::Script script = QLocale().script();
+    if (script == QLocale::SimplifiedHanScript || script == QLocale::TraditionalHanScript ||
+        script == QLocale::HanScript || script == QLocale::JapaneseScript || script == QLocale::KoreanScript ||
+        script == QLocale::HangulScript)
+        f.setFamilies({family, QStringLiteral("WenQuanYi Micro Hei"), QStringLiteral("Noto Sans CJK SC"),
+                       QStringLiteral("Droid Sans Fallback")});
     f.setPointSizeF(points);
     f.setBold(bold);
     return f;
@@ -137,12 +149,12 @@ double paintEdits(QPainter& p, const Page& page, double left, double top, double
     return h;
 }
 
-QString seconds(double s) { return QStringLiteral("%1 s").arg(s, 0, 'f', 2); }
+QString seconds(double s) { return QObject::tr("%1 s").arg(QLocale().toString(s, 'f', 2)); }
 
 QString sideName(core::Side side) { return side == core::Side::Left ? QObject::tr("left") : QObject::tr("right"); }
 
 QString number(double v, int decimals) {
-    return std::isfinite(v) ? QString::number(core::withoutNegativeZero(v, decimals), 'f', decimals) : QStringLiteral("–");
+    return std::isfinite(v) ? localNumber(v, decimals) : QStringLiteral("–");
 }
 
 const MotionAnalysis& Context::analysis() const { return *document->analysis(); }
@@ -168,7 +180,7 @@ std::vector<Page> planPages(const Context& ctx) {
     for (core::ClinicalJoint joint : core::kAllClinicalJoints) {
         if (a.jointOf(joint, core::Side::Left) < 0 && a.jointOf(joint, core::Side::Right) < 0) continue;
         if (!worstFrameOf(a, joint)) continue;  // no DOF of it judged: nothing to draw
-        Page page{PageKind::Joint, joint, capitalised(core::toString(joint)), {}};
+        Page page{PageKind::Joint, joint, shownJointName(joint), {}};
         for (core::Side side : {core::Side::Left, core::Side::Right}) {
             const core::FrameRanges frames = doc.editedFramesOf(joint, side);
             for (const core::FrameRange& r : frames.ranges())
@@ -242,7 +254,7 @@ QRectF paintFrame(QPainter& p, const Context& ctx, int pageIndex) {
     const MotionAnalysis& a = ctx.analysis();
     const double titleWidth = ff.horizontalAdvance(page.title);
     const QString made = QObject::tr("Kinema %1 · made %2 · norm set: %3 [%4]")
-                             .arg(QString::fromLatin1(core::kVersion), ctx.generated, QString::fromStdString(a.norms().name),
+                             .arg(QString::fromLatin1(core::kVersion), ctx.generated, vocabulary(a.norms().name),
                                   QString::fromStdString(a.norms().id));
     p.drawText(QRectF(kMargin, fy, right - kMargin, ff.height()), Qt::AlignLeft | Qt::AlignVCenter,
                ff.elidedText(made, Qt::ElideMiddle, right - kMargin - titleWidth - 16.0));
@@ -263,7 +275,7 @@ void paintSummary(QPainter& p, const Context& ctx, const QRectF& body) {
     for (core::ClinicalJoint joint : core::kAllClinicalJoints) {
         const bool l = a.jointOf(joint, core::Side::Left) >= 0, r = a.jointOf(joint, core::Side::Right) >= 0;
         if (!l && !r) continue;
-        const QString name = QString::fromStdString(std::string(core::toString(joint)));
+        const QString name = vocabulary(core::toString(joint));
         joints << (l && r ? name : QObject::tr("%1 (%2 only)").arg(name, l ? sideName(core::Side::Left) : sideName(core::Side::Right)));
     }
     QString recording = QObject::tr("%1 s, %2 frames at %3 Hz; frames %4–%5 analysed")
@@ -286,7 +298,7 @@ void paintSummary(QPainter& p, const Context& ctx, const QRectF& body) {
             if (const core::GaitParameter* speed = g.parameter("walking_speed"); speed && std::isfinite(speed->both))
                 gaitText += QObject::tr("; walking speed %1 m/s").arg(speed->both, 0, 'f', 2);
             if (!g.scores.refused && g.band && std::isfinite(g.scores.overallGps))
-                gaitText += QObject::tr("; GPS %1° against %2").arg(g.scores.overallGps, 0, 'f', 1).arg(QString::fromStdString(g.band->name));
+                gaitText += QObject::tr("; GPS %1° against %2").arg(g.scores.overallGps, 0, 'f', 1).arg(vocabulary(g.band->name));
         } else {
             gaitText = QObject::tr("no gait cycles: %1")
                            .arg(g.messages.empty() ? QObject::tr("the motion does not walk")
@@ -300,7 +312,7 @@ void paintSummary(QPainter& p, const Context& ctx, const QRectF& body) {
     std::vector<QStringList> rows = {
         {QObject::tr("Recording"), recording},
         {QObject::tr("Joints analysed"), joints.join(QStringLiteral(", ")) + QObject::tr(" (left and right unless said)")},
-        {QObject::tr("Norm set"), QStringLiteral("%1 [%2]. %3").arg(QString::fromStdString(norms.name),
+        {QObject::tr("Norm set"), QStringLiteral("%1 [%2]. %3").arg(vocabulary(norms.name),
                                                                       QString::fromStdString(norms.id),
                                                                       QString::fromStdString(norms.citation))},
         {QObject::tr("Angle convention"),
@@ -330,7 +342,7 @@ void paintSummary(QPainter& p, const Context& ctx, const QRectF& body) {
 
     // The deviation table, as in the program, with the severity in words too.
     y += heading(p, body.left(), y, body.width(),
-                 QObject::tr("Deviations from the normal range (%1)").arg(QString::fromStdString(norms.name)), 11.0);
+                 QObject::tr("Deviations from the normal range (%1)").arg(vocabulary(norms.name)), 11.0);
     DeviationTableModel model;
     model.setAnalysis(ctx.document->analysis());
     std::vector<QStringList> cells;
@@ -403,7 +415,7 @@ void paintJoint(QPainter& p, const Context& ctx, const Page& page, const QRectF&
         QString v = QStringLiteral("%1: %2").arg(sideName(s.side), rangeStateName(core::toRangeState(s.severity)));
         if (s.worstExceedanceDeg > 0.0)
             v += QObject::tr(" (%1 beyond the range by %2°, %3 % of frames)")
-                     .arg(QString::fromStdString(core::dofLabel(page.joint, s.worstSlot)))
+                     .arg(shownDofName(page.joint, s.worstSlot))
                      .arg(s.worstExceedanceDeg, 0, 'f', 1)
                      .arg(s.framesOutsidePct, 0, 'f', 0);
         verdicts << v;
@@ -481,7 +493,7 @@ void paintJoint(QPainter& p, const Context& ctx, const Page& page, const QRectF&
         const core::DeviationRow* r = rowOf(core::Side::Right, slot);
         if (!l || !r) continue;
         const core::Asymmetry s = core::asymmetryOf(*l, *r);
-        asym.push_back({QString::fromStdString(core::dofLabel(page.joint, slot)), number(s.rangeLeftDeg, 1),
+        asym.push_back({shownDofName(page.joint, slot), number(s.rangeLeftDeg, 1),
                         number(s.rangeRightDeg, 1), number(s.rangeDiffDeg, 1), number(s.peakDiffDeg, 1)});
     }
     ry += heading(p, x, ry, half, QObject::tr("Left/right asymmetry (°)"), 9.5);
@@ -509,7 +521,7 @@ void paintJoint(QPainter& p, const Context& ctx, const Page& page, const QRectF&
                              .arg(e.peakValueDeg, 0, 'f', 1)
                              .arg(e.peakExceedanceDeg, 0, 'f', 1);
             }
-            QString line = QObject::tr("%1 %2 (%3): %4 s").arg(sideName(s), QString::fromStdString(core::dofLabel(page.joint, slot)),
+            QString line = QObject::tr("%1 %2 (%3): %4 s").arg(sideName(s), shownDofName(page.joint, slot),
                                                                rangeStateName(core::toRangeState(r->severity)), spans.join(QStringLiteral("; ")));
             if (r->episodes.size() > shown) line += QObject::tr("; and %1 more").arg(r->episodes.size() - shown);
             lines << line;

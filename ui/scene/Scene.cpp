@@ -1,9 +1,37 @@
 #include "ui/scene/Scene.h"
 
+#include <QFileInfo>
+#include <QString>
+
 #include "ui/scene/SceneAccess.h"
 #include "ui/scene/SceneImpl.h"
 
 namespace kinema::ui {
+namespace {
+
+/// A font file with the Chinese, Japanese and Korean glyphs that VTK's own (embedded) fonts lack, for the
+/// caption when a joint or a word of the program's language needs them; empty when none is installed. The
+/// Debian packages' files, in order: WenQuanYi Micro Hei (fonts-wqy-microhei, tools/packages.txt), Noto
+/// Sans CJK (fonts-noto-cjk), Droid Sans Fallback (fonts-droid-fallback).
+const std::string& wideScriptFontFile() {
+    static const std::string file = [] {
+        for (const char* f : {"/usr/share/fonts/truetype/wqy/wqy-microhei.ttc",
+                              "/usr/share/fonts/opentype/noto/NotoSansCJK-Regular.ttc",
+                              "/usr/share/fonts/truetype/droid/DroidSansFallbackFull.ttf"})
+            if (QFileInfo::exists(QString::fromLatin1(f))) return std::string(f);
+        return std::string();
+    }();
+    return file;
+}
+
+/// True when `utf8` has a character beyond Latin-1 (VTK's embedded fonts stop there).
+bool needsWideScriptFont(const std::string& utf8) {
+    for (const QChar c : QString::fromStdString(utf8))
+        if (c.unicode() > 0xFF) return true;
+    return false;
+}
+
+}  // namespace
 
 Scene::Impl::Impl() {
     // A plain background: a gradient is one more full-window pass, 2.5-3 ms a frame on llvmpipe at
@@ -352,6 +380,14 @@ void Scene::setTrailJoints(const std::vector<int>& joints, double seconds, doubl
 }
 
 void Scene::setCaption(const std::string& text) {
+    // Courier (VTK's own) for Latin text; a font file with the glyphs for joint names or words in Chinese.
+    vtkTextProperty* font = m_impl->caption->GetTextProperty();
+    if (needsWideScriptFont(text) && !wideScriptFontFile().empty()) {
+        font->SetFontFamily(VTK_FONT_FILE);
+        font->SetFontFile(wideScriptFontFile().c_str());
+    } else {
+        font->SetFontFamilyToCourier();
+    }
     m_impl->caption->SetInput(text.c_str());
     m_impl->caption->SetVisibility(!text.empty());
 }

@@ -1,0 +1,2677 @@
+<?xml version="1.0" encoding="utf-8"?>
+<!DOCTYPE TS>
+<TS version="2.1" language="zh_CN">
+    <context>
+        <name>QObject</name>
+        <message>
+            <source>No motion is open.</source>
+            <translation>没有打开的运动数据。</translation>
+        </message>
+        <message>
+            <source>%1: cannot read the file</source>
+            <translation>%1：无法读取该文件</translation>
+        </message>
+        <message>
+            <source>Joint mapping not loaded</source>
+            <translation>未加载关节映射</translation>
+        </message>
+        <message>
+            <source>The analysis is unchanged. The format: docs/file-formats.md, "Joint mapping JSON".</source>
+            <translation>分析保持不变。格式见 docs/file-formats.md 的“Joint mapping JSON”一节。</translation>
+        </message>
+        <message>
+            <source>Load joint mapping</source>
+            <translation>加载关节映射</translation>
+        </message>
+        <message>
+            <source>Joint mapping (*.json);;All files (*)</source>
+            <translation>关节映射 (*.json);;所有文件 (*)</translation>
+        </message>
+        <message>
+            <source>Use current frame as &amp;zero</source>
+            <translation>以当前帧为零位(&amp;Z)</translation>
+        </message>
+        <message>
+            <source>Every joint reads zero at the frame shown, except the shoulder's elevation (kinema analyze --reference-frame N)</source>
+            <translation>除肩关节上举外，所有关节在当前帧读数为零（kinema analyze --reference-frame N）</translation>
+        </message>
+        <message>
+            <source>&amp;Neutral from the motion</source>
+            <translation>由运动求中立位(&amp;N)</translation>
+        </message>
+        <message>
+            <source>The default: the zero found from the motion itself (knee and elbow axes from the frames where they bend, feet levelled where they stand flat)</source>
+            <translation>默认方式：由运动本身确定零位（膝、肘的轴取自其屈曲的帧，足在平放时取水平）</translation>
+        </message>
+        <message>
+            <source>Load joint &amp;mapping…</source>
+            <translation>加载关节映射(&amp;M)…</translation>
+        </message>
+        <message>
+            <source>A JSON file naming which joint is the pelvis, each hip, knee, ... when the names do not say (kinema analyze --mapping FILE)</source>
+            <translation>当关节名称无法识别时，用 JSON 文件指明哪个关节是骨盆、各侧髋、膝……（kinema analyze --mapping FILE）</translation>
+        </message>
+        <message>
+            <source>&amp;Clear joint mapping</source>
+            <translation>清除关节映射(&amp;C)</translation>
+        </message>
+        <message>
+            <source>Frame &amp;all</source>
+            <translation>显示全部(&amp;A)</translation>
+        </message>
+        <message>
+            <source>Show the whole clip and every lane's whole angle range</source>
+            <translation>显示整段数据及每条曲线的全部角度范围</translation>
+        </message>
+        <message>
+            <source>&amp;Frame chosen range</source>
+            <translation>显示所选范围(&amp;F)</translation>
+        </message>
+        <message>
+            <source>Show the range of frames chosen on the timeline</source>
+            <translation>显示在时间轴上选定的帧范围</translation>
+        </message>
+        <message>
+            <source>Zoom &amp;in</source>
+            <translation>放大(&amp;I)</translation>
+        </message>
+        <message>
+            <source>Show a shorter time span</source>
+            <translation>显示更短的时间段</translation>
+        </message>
+        <message>
+            <source>Zoom &amp;out</source>
+            <translation>缩小(&amp;O)</translation>
+        </message>
+        <message>
+            <source>Show a longer time span</source>
+            <translation>显示更长的时间段</translation>
+        </message>
+        <message>
+            <source>&amp;Edit curve</source>
+            <translation>编辑曲线(&amp;E)</translation>
+        </message>
+        <message>
+            <source>Fit Bézier keys to the selected joint's curve over the frames in view and edit them</source>
+            <translation>对所选关节在可见帧内的曲线拟合贝塞尔关键点并编辑</translation>
+        </message>
+        <message>
+            <source>&amp;Delete selected keys</source>
+            <translation>删除所选关键点(&amp;D)</translation>
+        </message>
+        <message>
+            <source>Remove the selected keys of the edited curve</source>
+            <translation>删除所编辑曲线中选中的关键点</translation>
+        </message>
+        <message>
+            <source>&amp;Copy chart as image</source>
+            <translation>将图表复制为图像(&amp;C)</translation>
+        </message>
+        <message>
+            <source>Put the chart as it is shown on the clipboard</source>
+            <translation>将当前显示的图表放到剪贴板</translation>
+        </message>
+        <message>
+            <source>&amp;Key time and value…</source>
+            <translation>关键点时间和数值(&amp;K)…</translation>
+        </message>
+        <message>
+            <source>Type the selected key's time and angle</source>
+            <translation>输入所选关键点的时间和角度</translation>
+        </message>
+        <message>
+            <source>Key time</source>
+            <translation>关键点时间</translation>
+        </message>
+        <message>
+            <source>Time (% of the gait cycle):</source>
+            <translation>时间（步态周期的 %）：</translation>
+        </message>
+        <message>
+            <source>Time (s):</source>
+            <translation>时间（秒）：</translation>
+        </message>
+        <message>
+            <source>Key value</source>
+            <translation>关键点数值</translation>
+        </message>
+        <message>
+            <source>Angle (°):</source>
+            <translation>角度（°）：</translation>
+        </message>
+        <message>
+            <source>Copy left to &amp;right (half a cycle later)</source>
+            <translation>左侧复制到右侧(&amp;R)（延后半个周期）</translation>
+        </message>
+        <message>
+            <source>The right side's curve becomes the left's, shifted by 50 % of the gait cycle</source>
+            <translation>右侧曲线改为左侧曲线，并平移步态周期的 50 %</translation>
+        </message>
+        <message>
+            <source>Key &amp;handle type</source>
+            <translation>关键点控制柄类型(&amp;H)</translation>
+        </message>
+        <message>
+            <source>Auto-clamped (no overshoot)</source>
+            <translation>自动限幅（无过冲）</translation>
+        </message>
+        <message>
+            <source>Auto</source>
+            <translation>自动</translation>
+        </message>
+        <message>
+            <source>Aligned</source>
+            <translation>对齐</translation>
+        </message>
+        <message>
+            <source>Free (broken tangent)</source>
+            <translation>自由（切线断开）</translation>
+        </message>
+        <message>
+            <source>Vector (towards the neighbours)</source>
+            <translation>矢量（指向相邻点）</translation>
+        </message>
+        <message>
+            <source>Flat</source>
+            <translation>水平</translation>
+        </message>
+        <message>
+            <source>&amp;Large text and lines</source>
+            <translation>大号文字和线条(&amp;L)</translation>
+        </message>
+        <message>
+            <source>For a classroom projector</source>
+            <translation>用于教室投影仪</translation>
+        </message>
+        <message>
+            <source>Replace the file?</source>
+            <translation>替换该文件？</translation>
+        </message>
+        <message>
+            <source>%1 exists. Replace it?</source>
+            <translation>%1 已存在。是否替换？</translation>
+        </message>
+        <message>
+            <source>Exported %1.</source>
+            <translation>已导出 %1。</translation>
+        </message>
+        <message>
+            <source>Open when done</source>
+            <translation>完成后打开</translation>
+        </message>
+        <message>
+            <source>Export</source>
+            <translation>导出</translation>
+        </message>
+        <message>
+            <source>Export &amp;image…</source>
+            <translation>导出图像(&amp;I)…</translation>
+        </message>
+        <message>
+            <source>Save the 3D view (larger than the screen), the chart or the table as PNG, JPEG or TIFF</source>
+            <translation>将三维视图（可大于屏幕）、图表或表格保存为 PNG、JPEG 或 TIFF</translation>
+        </message>
+        <message>
+            <source>Export &amp;frames / animation…</source>
+            <translation>导出帧序列/动画(&amp;F)…</translation>
+        </message>
+        <message>
+            <source>Save the 3D figure over a range or a gait cycle as an animated GIF or PNG frames</source>
+            <translation>将一段范围或一个步态周期内的三维人体保存为 GIF 动画或 PNG 帧序列</translation>
+        </message>
+        <message>
+            <source>Could not compare</source>
+            <translation>无法比较</translation>
+        </message>
+        <message>
+            <source>&amp;Compare with another session…</source>
+            <translation>与另一次检查比较(&amp;C)…</translation>
+        </message>
+        <message>
+            <source>Open another capture of the same patient (before or after therapy) and compare its cycles, parameters and scores with this one</source>
+            <translation>打开同一患者的另一次采集（治疗前或治疗后），将其步态周期、参数和评分与本次比较</translation>
+        </message>
+        <message>
+            <source>Compare with another session</source>
+            <translation>与另一次检查比较</translation>
+        </message>
+        <message>
+            <source>BVH motion (*.bvh);;All files (*)</source>
+            <translation>BVH 运动数据 (*.bvh);;所有文件 (*)</translation>
+        </message>
+        <message>
+            <source>C&amp;lear the comparison</source>
+            <translation>清除比较(&amp;L)</translation>
+        </message>
+        <message>
+            <source>Show this session alone again</source>
+            <translation>重新只显示本次检查</translation>
+        </message>
+        <message>
+            <source>&amp;Detect events again</source>
+            <translation>重新检测事件(&amp;D)</translation>
+        </message>
+        <message>
+            <source>Replace the edited gait events by those found from the motion (undoable)</source>
+            <translation>用从运动中检测到的事件替换已编辑的步态事件（可撤销）</translation>
+        </message>
+        <message>
+            <source>Detect gait events again</source>
+            <translation>重新检测步态事件</translation>
+        </message>
+        <message>
+            <source>Load &amp;normal bands…</source>
+            <translation>加载正常范围带(&amp;N)…</translation>
+        </message>
+        <message>
+            <source>Compare with a lab's own normative bands (gait band JSON, docs/gait-bands.md)</source>
+            <translation>与本实验室自己的常模范围带比较（步态范围带 JSON，见 docs/gait-bands.md）</translation>
+        </message>
+        <message>
+            <source>Load normal bands</source>
+            <translation>加载正常范围带</translation>
+        </message>
+        <message>
+            <source>Gait bands (*.json);;All files (*)</source>
+            <translation>步态范围带 (*.json);;所有文件 (*)</translation>
+        </message>
+        <message>
+            <source>Could not load the bands</source>
+            <translation>无法加载范围带</translation>
+        </message>
+        <message>
+            <source>Use the &amp;shipped bands (Schwartz 2008)</source>
+            <translation>使用内置范围带(&amp;S)（Schwartz 2008）</translation>
+        </message>
+        <message>
+            <source>Typically developing children at five walking speeds (Schwartz et al. 2008)</source>
+            <translation>正常发育儿童在五种步行速度下的数据（Schwartz 等，2008）</translation>
+        </message>
+        <message>
+            <source>Copy cycle view as &amp;image</source>
+            <translation>将周期视图复制为图像(&amp;I)</translation>
+        </message>
+        <message>
+            <source>Put the gait cycle page on the clipboard</source>
+            <translation>将步态周期页面放到剪贴板</translation>
+        </message>
+        <message>
+            <source>&amp;Save cycle view as PNG…</source>
+            <translation>将周期视图保存为 PNG(&amp;S)…</translation>
+        </message>
+        <message>
+            <source>Save the gait cycle page as a PNG image</source>
+            <translation>将步态周期页面保存为 PNG 图像</translation>
+        </message>
+        <message>
+            <source>Save cycle view</source>
+            <translation>保存周期视图</translation>
+        </message>
+        <message>
+            <source>PNG image (*.png)</source>
+            <translation>PNG 图像 (*.png)</translation>
+        </message>
+        <message>
+            <source>Could not save</source>
+            <translation>无法保存</translation>
+        </message>
+        <message>
+            <source>Could not write %1</source>
+            <translation>无法写入 %1</translation>
+        </message>
+        <message>
+            <source>%1 (built with %2)</source>
+            <translation>%1（构建时为 %2）</translation>
+        </message>
+        <message>
+            <source>windows, charts, reports</source>
+            <translation>窗口、图表、报告</translation>
+        </message>
+        <message>
+            <source>the 3D view</source>
+            <translation>三维视图</translation>
+        </message>
+        <message>
+            <source>Library</source>
+            <translation>库</translation>
+        </message>
+        <message>
+            <source>Version</source>
+            <translation>版本</translation>
+        </message>
+        <message>
+            <source>Used for</source>
+            <translation>用途</translation>
+        </message>
+        <message>
+            <source>Licence: %1.</source>
+            <translation>许可：%1。</translation>
+        </message>
+        <message>
+            <source>The built-in norm sets cannot be read: %1</source>
+            <translation>无法读取内置常模集：%1</translation>
+        </message>
+        <message>
+            <source>Clinical joint angles from BVH motion capture, compared with range-of-motion norms and the normal gait band; edited demo gaits for teaching.</source>
+            <translation>由 BVH 动作捕捉计算临床关节角度，并与关节活动度常模和正常步态范围带比较；附带可编辑的教学示例步态。</translation>
+        </message>
+        <message>
+            <source>Licence:</source>
+            <translation>许可：</translation>
+        </message>
+        <message>
+            <source>Libraries</source>
+            <translation>库</translation>
+        </message>
+        <message>
+            <source>Norm sets and their sources</source>
+            <translation>常模集及其来源</translation>
+        </message>
+        <message>
+            <source>Data</source>
+            <translation>数据</translation>
+        </message>
+        <message>
+            <source>Built-in data from %1 (%2).</source>
+            <translation>内置数据来自 %1（%2）。</translation>
+        </message>
+        <message>
+            <source>&amp;User guide</source>
+            <translation>用户指南(&amp;U)</translation>
+        </message>
+        <message>
+            <source>&amp;About Kinema</source>
+            <translation>关于 Kinema(&amp;A)</translation>
+        </message>
+        <message>
+            <source>&amp;Open…</source>
+            <translation>打开(&amp;O)…</translation>
+        </message>
+        <message>
+            <source>Open &amp;recent</source>
+            <translation>最近打开(&amp;R)</translation>
+        </message>
+        <message>
+            <source>&amp;Demo gaits</source>
+            <translation>示例步态(&amp;D)</translation>
+        </message>
+        <message>
+            <source>(demos unavailable: %1)</source>
+            <translation>（示例不可用：%1）</translation>
+        </message>
+        <message>
+            <source>&amp;Save edited motion as…</source>
+            <translation>将编辑后的运动另存为(&amp;S)…</translation>
+        </message>
+        <message>
+            <source>Save gait &amp;curve set as…</source>
+            <translation>将步态曲线集另存为(&amp;C)…</translation>
+        </message>
+        <message>
+            <source>&amp;Quit</source>
+            <translation>退出(&amp;Q)</translation>
+        </message>
+        <message>
+            <source>&amp;Undo</source>
+            <translation>撤销(&amp;U)</translation>
+        </message>
+        <message>
+            <source>&amp;Redo</source>
+            <translation>重做(&amp;R)</translation>
+        </message>
+        <message>
+            <source>&amp;Copy deviation table</source>
+            <translation>复制偏差表(&amp;C)</translation>
+        </message>
+        <message>
+            <source>Save edited motion as</source>
+            <translation>将编辑后的运动另存为</translation>
+        </message>
+        <message>
+            <source>BVH motion (*.bvh)</source>
+            <translation>BVH 运动数据 (*.bvh)</translation>
+        </message>
+        <message>
+            <source>Replace the captured file?</source>
+            <translation>替换原始采集文件？</translation>
+        </message>
+        <message>
+            <source>%1 is the captured file. Replacing it loses the measured data; the edits are normally saved to a new file.</source>
+            <translation>%1 是原始采集文件。替换它会丢失测量数据；编辑结果通常保存到新文件。</translation>
+        </message>
+        <message>
+            <source>Unsaved edits</source>
+            <translation>未保存的编辑</translation>
+        </message>
+        <message>
+            <source>The edits of %1 are not saved. Save the edited motion first?</source>
+            <translation>%1 的编辑尚未保存。是否先保存编辑后的运动？</translation>
+        </message>
+        <message>
+            <source>Export &amp;report…</source>
+            <translation>导出报告(&amp;R)…</translation>
+        </message>
+        <message>
+            <source>Write a PDF report of this motion: the patient and session, the deviation table, a page per joint with its curves and the 3D figure, the gait pages</source>
+            <translation>为本运动生成 PDF 报告：患者和检查信息、偏差表、每个关节一页（含曲线和三维人体）、步态页</translation>
+        </message>
+        <message>
+            <source>&amp;Settings…</source>
+            <translation>设置(&amp;S)…</translation>
+        </message>
+        <message>
+            <source>&amp;Lines (stick figure)</source>
+            <translation>线条(&amp;L)（火柴人）</translation>
+        </message>
+        <message>
+            <source>&amp;Surfaces (capsules)</source>
+            <translation>曲面(&amp;S)（胶囊体）</translation>
+        </message>
+        <message>
+            <source>&amp;Mesh body</source>
+            <translation>网格人体(&amp;M)</translation>
+        </message>
+        <message>
+            <source>Load body &amp;part for the selected joint…</source>
+            <translation>为所选关节加载身体部件(&amp;P)…</translation>
+        </message>
+        <message>
+            <source>&amp;Front view</source>
+            <translation>前视图(&amp;F)</translation>
+        </message>
+        <message>
+            <source>Si&amp;de view</source>
+            <translation>侧视图(&amp;D)</translation>
+        </message>
+        <message>
+            <source>&amp;Top view</source>
+            <translation>俯视图(&amp;T)</translation>
+        </message>
+        <message>
+            <source>F&amp;ollow the pelvis</source>
+            <translation>跟随骨盆(&amp;O)</translation>
+        </message>
+        <message>
+            <source>&amp;Reset camera</source>
+            <translation>重置相机(&amp;R)</translation>
+        </message>
+        <message>
+            <source>Floor &amp;shadow</source>
+            <translation>地面阴影(&amp;S)</translation>
+        </message>
+        <message>
+            <source>&amp;Trail of the selected joint</source>
+            <translation>所选关节的轨迹(&amp;T)</translation>
+        </message>
+        <message>
+            <source>&amp;Play / pause</source>
+            <translation>播放/暂停(&amp;P)</translation>
+        </message>
+        <message>
+            <source>Step &amp;forward</source>
+            <translation>前进一帧(&amp;F)</translation>
+        </message>
+        <message>
+            <source>Step &amp;back</source>
+            <translation>后退一帧(&amp;B)</translation>
+        </message>
+        <message>
+            <source>Known flaws of this table: too permissive for hip flexion (145° against 120–125° in AAOS, Merck and VA), too strict for hip and shoulder external rotation (30° against 45–90°).</source>
+            <translation>此表的已知缺陷：髋屈曲过宽（145°，而 AAOS、Merck 和 VA 为 120–125°），髋和肩外旋过严（30°，而其他为 45–90°）。</translation>
+        </message>
+        <message numerus="yes">
+            <source>%n frame(s)</source>
+            <translation>
+                <numerusform>%n 帧</numerusform>
+            </translation>
+        </message>
+        <message>
+            <source>zero at frame %1 of the timeline (kinema analyze --reference-frame %2)</source>
+            <translation>零位取时间轴第 %1 帧（kinema analyze --reference-frame %2）</translation>
+        </message>
+        <message>
+            <source>joint mapping %1 (--mapping)</source>
+            <translation>关节映射 %1（--mapping）</translation>
+        </message>
+        <message>
+            <source>&lt;b&gt;Neutral:&lt;/b&gt; %1</source>
+            <translation>&lt;b&gt;中立位：&lt;/b&gt;%1</translation>
+        </message>
+        <message>
+            <source>&lt;b&gt;Chosen:&lt;/b&gt; %1</source>
+            <translation>&lt;b&gt;已选择：&lt;/b&gt;%1</translation>
+        </message>
+        <message>
+            <source>• … %1 more: hover here to read every note</source>
+            <translation>• ……另有 %1 条：鼠标悬停此处可阅读全部说明</translation>
+        </message>
+        <message>
+            <source>• within %1° of the Z-X-Y gimbal lock (abduction near ±90°, flexion and rotation unreliable there): %2</source>
+            <translation>• 距 Z-X-Y 万向节锁 %1° 以内（外展接近 ±90°，此时屈曲和旋转不可靠）：%2</translation>
+        </message>
+        <message>
+            <source>frames %1–%2 of %3 analysed</source>
+            <translation>已分析第 %1–%2 帧（共 %3 帧）</translation>
+        </message>
+        <message>
+            <source> (the first, a held reference pose, left out)</source>
+            <translation>（第一帧为保持的参考姿势，已排除）</translation>
+        </message>
+        <message>
+            <source> (the first %1, a held reference pose, left out)</source>
+            <translation>（前 %1 帧为保持的参考姿势，已排除）</translation>
+        </message>
+        <message>
+            <source>&lt;b&gt;%1&lt;/b&gt;: %2; borderline within %3°, (0, 0) entries ±%4°. Click a cell: its worst frame.</source>
+            <translation>&lt;b&gt;%1&lt;/b&gt;：%2；超出 %3° 以内为临界，(0, 0) 项允许 ±%4°。单击单元格可跳到其最差帧。</translation>
+        </message>
+        <message>
+            <source>&lt;br&gt;&lt;b&gt;Notes:&lt;/b&gt;</source>
+            <translation>&lt;br&gt;&lt;b&gt;说明：&lt;/b&gt;</translation>
+        </message>
+        <message>
+            <source>&lt;br&gt;The command line gives the same numbers: kinema analyze FILE%1%2 --norms %3</source>
+            <translation>&lt;br&gt;命令行给出相同的数值：kinema analyze FILE%1%2 --norms %3</translation>
+        </message>
+        <message>
+            <source>within the norm (%1)</source>
+            <translation>在常模范围内（%1）</translation>
+        </message>
+        <message>
+            <source>borderline (%1)</source>
+            <translation>临界（%1）</translation>
+        </message>
+        <message>
+            <source>outside the norm (%1)</source>
+            <translation>超出常模范围（%1）</translation>
+        </message>
+        <message>
+            <source>not analysed</source>
+            <translation>未分析</translation>
+        </message>
+        <message>
+            <source>Joints</source>
+            <translation>关节</translation>
+        </message>
+        <message>
+            <source>%1 gait cycle, frames %2-%3 (%4-%5 s)</source>
+            <translation>%1步态周期，第 %2-%3 帧（%4-%5 秒）</translation>
+        </message>
+        <message>
+            <source>left</source>
+            <translation>左</translation>
+        </message>
+        <message>
+            <source>right</source>
+            <translation>右</translation>
+        </message>
+        <message>
+            <source>frames %1-%2 (0-based; %3-%4 s)</source>
+            <translation>第 %1-%2 帧（从 0 起计；%3-%4 秒）</translation>
+        </message>
+        <message>
+            <source>%1, %2, %3 frames at %4 fps, %5, %6 view</source>
+            <translation>%1，%2，%3 帧，%4 fps，%5，%6视图</translation>
+        </message>
+        <message>
+            <source>frame %1 (0-based) of %2, %3 s</source>
+            <translation>第 %1 帧（从 0 起计，共 %2 帧），%3 秒</translation>
+        </message>
+        <message>
+            <source>%1, %2, %3, %4 view</source>
+            <translation>%1，%2，%3，%4视图</translation>
+        </message>
+        <message>
+            <source>3D figure</source>
+            <translation>三维人体</translation>
+        </message>
+        <message>
+            <source>chart</source>
+            <translation>图表</translation>
+        </message>
+        <message>
+            <source>deviation table</source>
+            <translation>偏差表</translation>
+        </message>
+        <message>
+            <source>Gait: spatio-temporal parameters and scores</source>
+            <translation>步态：时空参数和评分</translation>
+        </message>
+        <message>
+            <source>%1 cycles left, %2 right; events %3.</source>
+            <translation>左侧 %1 个周期，右侧 %2 个；事件%3。</translation>
+        </message>
+        <message>
+            <source>Normative band: %1 (%2).</source>
+            <translation>常模范围带：%1（%2）。</translation>
+        </message>
+        <message>
+            <source>Parameter</source>
+            <translation>参数</translation>
+        </message>
+        <message>
+            <source>Unit</source>
+            <translation>单位</translation>
+        </message>
+        <message>
+            <source>Left</source>
+            <translation>左</translation>
+        </message>
+        <message>
+            <source>Right</source>
+            <translation>右</translation>
+        </message>
+        <message>
+            <source>Both</source>
+            <translation>双侧</translation>
+        </message>
+        <message>
+            <source>Symmetry index %</source>
+            <translation>对称指数 %</translation>
+        </message>
+        <message>
+            <source>Gait Profile Score and Movement Analysis Profile</source>
+            <translation>步态概况评分（GPS）和运动分析概况（MAP）</translation>
+        </message>
+        <message>
+            <source>No scores: %1</source>
+            <translation>无评分：%1</translation>
+        </message>
+        <message>
+            <source>GPS %1° (left %2°, right %3°): the RMS difference from the band's mean over %4 points of the cycle, against %5; a change of more than %6° is clinically meaningful (Baker 2009).</source>
+            <translation>GPS %1°（左 %2°，右 %3°）：在周期的 %4 个点上与范围带均值之差的均方根，对照 %5；变化超过 %6° 具有临床意义（Baker 2009）。</translation>
+        </message>
+        <message>
+            <source>No scores: no normative band.</source>
+            <translation>无评分：没有常模范围带。</translation>
+        </message>
+        <message>
+            <source>Bars: the Gait Variable Score of each variable, left red, right blue hatched; the dashed line is the MCID (%1°).</source>
+            <translation>柱形：各变量的步态变量评分（GVS），左侧红色，右侧蓝色斜线；虚线为最小临床重要差异 MCID（%1°）。</translation>
+        </message>
+        <message>
+            <source>Gait: kinematics over the cycle</source>
+            <translation>步态：整个周期的运动学</translation>
+        </message>
+        <message>
+            <source>Degrees in Plug-in Gait signs over 0–100 % of the cycle, from foot strike to the next; band: %1.</source>
+            <translation>按 Plug-in Gait 符号约定的角度（度），覆盖周期的 0–100 %，从一次足触地到下一次；范围带：%1。</translation>
+        </message>
+        <message>
+            <source>none</source>
+            <translation>无</translation>
+        </message>
+        <message>
+            <source>%1 s</source>
+            <translation>%1 秒</translation>
+        </message>
+        <message>
+            <source>%1 %2 edited: frames %3–%4 (%5–%6)</source>
+            <translation>%1%2已编辑：第 %3–%4 帧（%5–%6）</translation>
+        </message>
+        <message>
+            <source>Summary</source>
+            <translation>摘要</translation>
+        </message>
+        <message>
+            <source>the motion was edited (channels without clinical angles)</source>
+            <translation>运动已被编辑（无临床角度的通道）</translation>
+        </message>
+        <message>
+            <source>Gait: parameters and scores</source>
+            <translation>步态：参数和评分</translation>
+        </message>
+        <message>
+            <source>Joint-angle and gait report</source>
+            <translation>关节角度与步态报告</translation>
+        </message>
+        <message>
+            <source>EDITED DATA ON THIS PAGE</source>
+            <translation>本页含编辑过的数据</translation>
+        </message>
+        <message>
+            <source>Page %1 of %2</source>
+            <translation>第 %1 页，共 %2 页</translation>
+        </message>
+        <message>
+            <source>not given</source>
+            <translation>未填写</translation>
+        </message>
+        <message>
+            <source>Patient: %1     Born / age: %2     Session: %3     Clinician: %4</source>
+            <translation>患者：%1     出生日期/年龄：%2     检查日期：%3     医师：%4</translation>
+        </message>
+        <message>
+            <source>Motion: %1 (built into Kinema, no file)</source>
+            <translation>运动数据：%1（Kinema 内置，无文件）</translation>
+        </message>
+        <message>
+            <source>File: %1     SHA-256: %2</source>
+            <translation>文件：%1     SHA-256：%2</translation>
+        </message>
+        <message>
+            <source>Kinema %1 · made %2 · norm set: %3 [%4]</source>
+            <translation>Kinema %1 · 生成于 %2 · 常模集：%3 [%4]</translation>
+        </message>
+        <message>
+            <source>%1 (%2 only)</source>
+            <translation>%1（仅%2侧）</translation>
+        </message>
+        <message>
+            <source>%1 s, %2 frames at %3 Hz; frames %4–%5 analysed</source>
+            <translation>%1 秒，%2 帧，%3 Hz；已分析第 %4–%5 帧</translation>
+        </message>
+        <message>
+            <source> (the first %1 frames are a reference pose)</source>
+            <translation>（前 %1 帧为参考姿势）</translation>
+        </message>
+        <message>
+            <source>%1 cycles left, %2 right; events %3</source>
+            <translation>左侧 %1 个周期，右侧 %2 个；事件%3</translation>
+        </message>
+        <message>
+            <source>; walking speed %1 m/s</source>
+            <translation>；步行速度 %1 m/s</translation>
+        </message>
+        <message>
+            <source>; GPS %1° against %2</source>
+            <translation>；GPS %1°，对照 %2</translation>
+        </message>
+        <message>
+            <source>no gait cycles: %1</source>
+            <translation>无步态周期：%1</translation>
+        </message>
+        <message>
+            <source>the motion does not walk</source>
+            <translation>该运动不是步行</translation>
+        </message>
+        <message>
+            <source>Recording</source>
+            <translation>记录</translation>
+        </message>
+        <message>
+            <source>Joints analysed</source>
+            <translation>已分析的关节</translation>
+        </message>
+        <message>
+            <source> (left and right unless said)</source>
+            <translation>（除另有说明外均为左右两侧）</translation>
+        </message>
+        <message>
+            <source>Norm set</source>
+            <translation>常模集</translation>
+        </message>
+        <message>
+            <source>Angle convention</source>
+            <translation>角度约定</translation>
+        </message>
+        <message>
+            <source>Joint coordinate system (Grood &amp; Suntay 1983), Z-X-Y Cardan angles of the distal segment in the proximal one, in degrees: flexion, abduction and internal rotation positive (ankle: dorsiflexion, inversion; elbow: pronation); the same signs on both sides</source>
+            <translation>关节坐标系（Grood &amp; Suntay 1983），远端节段相对近端节段的 Z-X-Y 卡尔丹角，单位为度：屈曲、外展和内旋为正（踝：背屈、内翻；肘：旋前）；两侧符号相同</translation>
+        </message>
+        <message>
+            <source>Neutral</source>
+            <translation>中立位</translation>
+        </message>
+        <message>
+            <source>Tolerance</source>
+            <translation>容差</translation>
+        </message>
+        <message>
+            <source>a normal value of 0° counts as ±%1°; outside by at most %2° is borderline</source>
+            <translation>正常值 0° 按 ±%1° 计；超出不多于 %2° 为临界</translation>
+        </message>
+        <message>
+            <source>Gait</source>
+            <translation>步态</translation>
+        </message>
+        <message>
+            <source>Edits</source>
+            <translation>编辑</translation>
+        </message>
+        <message>
+            <source>none: the motion as captured</source>
+            <translation>无：运动数据与采集时相同</translation>
+        </message>
+        <message>
+            <source>Notes of the analysis</source>
+            <translation>分析说明</translation>
+        </message>
+        <message>
+            <source>Item</source>
+            <translation>项目</translation>
+        </message>
+        <message>
+            <source>Value</source>
+            <translation>数值</translation>
+        </message>
+        <message>
+            <source>Deviations from the normal range (%1)</source>
+            <translation>偏离正常范围情况（%1）</translation>
+        </message>
+        <message>
+            <source>, %1 % of frames, worst at %2</source>
+            <translation>，占 %1 % 的帧，最差在 %2</translation>
+        </message>
+        <message>
+            <source>No joint was judged against this norm set.</source>
+            <translation>没有关节按此常模集判定。</translation>
+        </message>
+        <message>
+            <source>Clinician's notes</source>
+            <translation>医师备注</translation>
+        </message>
+        <message>
+            <source>—</source>
+            <translation>—</translation>
+        </message>
+        <message>
+            <source> (%1 beyond the range by %2°, %3 % of frames)</source>
+            <translation>（%1超出范围 %2°，占 %3 % 的帧）</translation>
+        </message>
+        <message>
+            <source>The vertical line marks frame %1 (%2), the worst frame of this joint%3.%4</source>
+            <translation>竖线标示第 %1 帧（%2），即该关节的最差帧%3。%4</translation>
+        </message>
+        <message>
+            <source>; the figures below show it</source>
+            <translation>；下方人体图显示该帧</translation>
+        </message>
+        <message>
+            <source> The chart shows the %1 s around it, of %2 s.</source>
+            <translation>图表显示其前后 %1 秒（共 %2 秒）。</translation>
+        </message>
+        <message>
+            <source>front</source>
+            <translation>前</translation>
+        </message>
+        <message>
+            <source>side</source>
+            <translation>侧</translation>
+        </message>
+        <message>
+            <source>3D figures left out, as asked.</source>
+            <translation>按要求省略了三维人体图。</translation>
+        </message>
+        <message>
+            <source>Left/right asymmetry (°)</source>
+            <translation>左右不对称（°）</translation>
+        </message>
+        <message>
+            <source>Needs both sides.</source>
+            <translation>需要两侧数据。</translation>
+        </message>
+        <message>
+            <source>DOF</source>
+            <translation>自由度</translation>
+        </message>
+        <message>
+            <source>range L</source>
+            <translation>活动范围 左</translation>
+        </message>
+        <message>
+            <source>range R</source>
+            <translation>活动范围 右</translation>
+        </message>
+        <message>
+            <source>L − R</source>
+            <translation>左 − 右</translation>
+        </message>
+        <message>
+            <source>peak L − R</source>
+            <translation>峰值 左 − 右</translation>
+        </message>
+        <message>
+            <source>Outside the normal range</source>
+            <translation>超出正常范围</translation>
+        </message>
+        <message>
+            <source>%1–%2, peak %3° (+%4°)</source>
+            <translation>%1–%2，峰值 %3°（+%4°）</translation>
+        </message>
+        <message>
+            <source>%1 %2 (%3): %4 s</source>
+            <translation>%1侧%2（%3）：%4 秒</translation>
+        </message>
+        <message>
+            <source>; and %1 more</source>
+            <translation>；另有 %1 处</translation>
+        </message>
+        <message>
+            <source>Within the normal range on every DOF of both sides.</source>
+            <translation>两侧所有自由度均在正常范围内。</translation>
+        </message>
+        <message>
+            <source>3D figures left out: no display to draw them with</source>
+            <translation>省略了三维人体图：没有可用于绘制的显示器</translation>
+        </message>
+        <message>
+            <source>Kinema report: %1</source>
+            <translation>Kinema 报告：%1</translation>
+        </message>
+        <message>
+            <source>Kinema report: %1, %2</source>
+            <translation>Kinema 报告：%1，%2</translation>
+        </message>
+        <message>
+            <source>Joints:</source>
+            <translation>关节：</translation>
+        </message>
+        <message>
+            <source>Curves from %1</source>
+            <translation>曲线来自 %1</translation>
+        </message>
+    </context>
+    <context>
+        <name>kinema::cli</name>
+        <message>
+            <source>Run 'kinema %1 --help' for usage.</source>
+            <translation>运行 'kinema %1 --help' 查看用法。</translation>
+        </message>
+        <message>
+            <source>Run 'kinema --help' for the list of commands.</source>
+            <translation>运行 'kinema --help' 查看命令列表。</translation>
+        </message>
+        <message>
+            <source>internal error: %1</source>
+            <translation>内部错误：%1</translation>
+        </message>
+        <message>
+            <source>no command given</source>
+            <translation>未给出命令</translation>
+        </message>
+        <message>
+            <source>file:</source>
+            <translation>文件：</translation>
+        </message>
+        <message>
+            <source>norm set:</source>
+            <translation>常模集：</translation>
+        </message>
+        <message>
+            <source>citation:</source>
+            <translation>出处：</translation>
+        </message>
+        <message>
+            <source>per joint (worst DOF):</source>
+            <translation>各关节（最差自由度）：</translation>
+        </message>
+        <message>
+            <source>left-right asymmetry (left minus right):</source>
+            <translation>左右不对称（左减右）：</translation>
+        </message>
+        <message>
+            <source>no norm in this set for:</source>
+            <translation>本常模集中无以下常模：</translation>
+        </message>
+        <message>
+            <source>note: </source>
+            <translation>说明：</translation>
+        </message>
+        <message>
+            <source>warning: </source>
+            <translation>警告：</translation>
+        </message>
+        <message>
+            <source>joints:</source>
+            <translation>关节：</translation>
+        </message>
+        <message>
+            <source>%1 (+%2 End Sites, %3 in all)</source>
+            <translation>%1（另有 %2 个末端点，共 %3 个）</translation>
+        </message>
+        <message>
+            <source>roots:</source>
+            <translation>根节点：</translation>
+        </message>
+        <message>
+            <source>channels:</source>
+            <translation>通道：</translation>
+        </message>
+        <message>
+            <source>%1 per frame</source>
+            <translation>每帧 %1 个</translation>
+        </message>
+        <message>
+            <source>%1 joints with %2</source>
+            <translation>%1 个关节各有 %2 个通道</translation>
+        </message>
+        <message>
+            <source>rotation order:</source>
+            <translation>旋转顺序：</translation>
+        </message>
+        <message>
+            <source>frames:</source>
+            <translation>帧：</translation>
+        </message>
+        <message>
+            <source>%1 present, %2 declared</source>
+            <translation>实有 %1 帧，声明 %2 帧</translation>
+        </message>
+        <message>
+            <source>frame time:</source>
+            <translation>帧时长：</translation>
+        </message>
+        <message>
+            <source>duration:</source>
+            <translation>时长：</translation>
+        </message>
+        <message>
+            <source>units:</source>
+            <translation>单位：</translation>
+        </message>
+        <message>
+            <source>warnings:</source>
+            <translation>警告：</translation>
+        </message>
+        <message>
+            <source>joint list (index parent name: channels):</source>
+            <translation>关节列表（序号 父节点 名称：通道）：</translation>
+        </message>
+    </context>
+    <context>
+        <name>kinema::ui::AboutDialog</name>
+        <message>
+            <source>About Kinema</source>
+            <translation>关于 Kinema</translation>
+        </message>
+    </context>
+    <context>
+        <name>kinema::ui::ChartView</name>
+        <message>
+            <source>Curve editing ended: the curve is no longer in the gait's curve set.</source>
+            <translation>曲线编辑已结束：该曲线已不在步态曲线集中。</translation>
+        </message>
+        <message>
+            <source>The curve could not be applied: %1</source>
+            <translation>无法应用该曲线：%1</translation>
+        </message>
+        <message>
+            <source>Curves can be edited once the analysis is there.</source>
+            <translation>分析完成后才能编辑曲线。</translation>
+        </message>
+        <message>
+            <source>Choose a joint first (click its curve, its row in the table or the joint in the 3D view).</source>
+            <translation>请先选择一个关节（单击其曲线、表格中的行或三维视图中的关节）。</translation>
+        </message>
+        <message>
+            <source>The %1 has no clinical angles in this motion.</source>
+            <translation>本运动中%1没有临床角度。</translation>
+        </message>
+        <message>
+            <source>Zoom in to at most %1 frames to edit a curve (%2 are in view).</source>
+            <translation>请放大到最多 %1 帧再编辑曲线（当前可见 %2 帧）。</translation>
+        </message>
+        <message>
+            <source>At least three frames must be in view to edit a curve.</source>
+            <translation>编辑曲线时至少需要可见三帧。</translation>
+        </message>
+        <message>
+            <source>Editing the %1 %2: %3 keys fitted within %4° (RMS %5°). Drag keys; Shift locks the axis, Ctrl moves finely, Ctrl-click adds a key, Delete removes, Esc cancels a drag.</source>
+            <translation>正在编辑%1%2：拟合了 %3 个关键点，误差在 %4° 以内（均方根 %5°）。拖动关键点；Shift 锁定方向，Ctrl 精细移动，Ctrl+单击添加关键点，Delete 删除，Esc 取消拖动。</translation>
+        </message>
+        <message>
+            <source>Could not fit keys to this curve: %1</source>
+            <translation>无法为该曲线拟合关键点：%1</translation>
+        </message>
+        <message>
+            <source>the set's curve for both sides (the right half a cycle later)</source>
+            <translation>曲线集中两侧共用的曲线（右侧延后半个周期）</translation>
+        </message>
+        <message>
+            <source>the set's curve</source>
+            <translation>曲线集中的曲线</translation>
+        </message>
+        <message>
+            <source>keys fitted to its first cycle (the set does not drive it yet)</source>
+            <translation>拟合其第一个周期的关键点（曲线集尚未驱动它）</translation>
+        </message>
+        <message>
+            <source>Editing the %1 %2 of the gait's curve set: %3, %4 keys over the cycle, shown in every cycle. Drag keys; Shift locks the axis, Ctrl moves finely, Ctrl-click adds a key, Delete removes, Esc cancels a drag.</source>
+            <translation>正在编辑步态曲线集中的%1%2：%3，整个周期共 %4 个关键点，在每个周期中显示。拖动关键点；Shift 锁定方向，Ctrl 精细移动，Ctrl+单击添加关键点，Delete 删除，Esc 取消拖动。</translation>
+        </message>
+        <message>
+            <source>A curve keeps at least two keys.</source>
+            <translation>曲线至少保留两个关键点。</translation>
+        </message>
+        <message>
+            <source>Delete keys</source>
+            <translation>删除关键点</translation>
+        </message>
+        <message>
+            <source>Both sides already share this curve (the right half a cycle later).</source>
+            <translation>两侧已共用此曲线（右侧延后半个周期）。</translation>
+        </message>
+        <message>
+            <source>Copy left to right needs a gait curve set with a curve of its own for each side.</source>
+            <translation>“左侧复制到右侧”需要每侧各有自己曲线的步态曲线集。</translation>
+        </message>
+        <message>
+            <source>Copy left to right</source>
+            <translation>左侧复制到右侧</translation>
+        </message>
+        <message>
+            <source>The curve could not be copied: %1</source>
+            <translation>无法复制该曲线：%1</translation>
+        </message>
+        <message>
+            <source>Handle type %1</source>
+            <translation>控制柄类型 %1</translation>
+        </message>
+        <message>
+            <source>Key value</source>
+            <translation>关键点数值</translation>
+        </message>
+        <message>
+            <source>Analysing…</source>
+            <translation>正在分析…</translation>
+        </message>
+        <message>
+            <source>Left</source>
+            <translation>左</translation>
+        </message>
+        <message>
+            <source>Right</source>
+            <translation>右</translation>
+        </message>
+        <message>
+            <source>Normal range (%1)</source>
+            <translation>正常范围（%1）</translation>
+        </message>
+        <message>
+            <source>%1 borderline</source>
+            <translation>%1 临界</translation>
+        </message>
+        <message>
+            <source>%1 outside</source>
+            <translation>%1 超出</translation>
+        </message>
+        <message>
+            <source>%1 %2 (°)</source>
+            <comment>a lane's title: joint, degree of freedom</comment>
+            <translation>%1%2（°）</translation>
+        </message>
+        <message>
+            <source>normal %1 … %2</source>
+            <translation>正常 %1 … %2</translation>
+        </message>
+        <message>
+            <source>left edited</source>
+            <translation>左侧已编辑</translation>
+        </message>
+        <message>
+            <source>right edited</source>
+            <translation>右侧已编辑</translation>
+        </message>
+        <message>
+            <source>L %1</source>
+            <translation>左 %1</translation>
+        </message>
+        <message>
+            <source>R %1</source>
+            <translation>右 %1</translation>
+        </message>
+        <message>
+            <source>dotted: the set's curve when editing began; RMS change %1</source>
+            <translation>点线：开始编辑时曲线集中的曲线；均方根变化 %1</translation>
+        </message>
+        <message>
+            <source>dotted: as captured; RMS change %1</source>
+            <translation>点线：采集时的数据；均方根变化 %1</translation>
+        </message>
+        <message>
+            <source>dotted: before this editing; RMS change %1</source>
+            <translation>点线：本次编辑之前；均方根变化 %1</translation>
+        </message>
+        <message>
+            <source>time (s)</source>
+            <translation>时间（秒）</translation>
+        </message>
+        <message>
+            <source>Curve editing ended: an undo or redo changed the motion. Press E to edit again.</source>
+            <translation>曲线编辑已结束：撤销或重做改变了运动数据。按 E 重新编辑。</translation>
+        </message>
+        <message>
+            <source>%1 %2</source>
+            <comment>joint-side, degree of freedom: Left hip flexion</comment>
+            <translation>%1%2</translation>
+        </message>
+        <message>
+            <source>: %1 … %2, normal %3 … %4</source>
+            <translation>：%1 … %2，正常 %3 … %4</translation>
+        </message>
+        <message>
+            <source>within the normal range throughout</source>
+            <translation>全程在正常范围内</translation>
+        </message>
+        <message>
+            <source>%1 normal %2–%3 s, %4%5 at %6 s</source>
+            <translation>%2–%3 秒%1正常，%6 秒时 %4%5</translation>
+        </message>
+        <message>
+            <source>above</source>
+            <translation>高于</translation>
+        </message>
+        <message>
+            <source>below</source>
+            <translation>低于</translation>
+        </message>
+        <message>
+            <source>… and %1 more</source>
+            <translation>……另有 %1 处</translation>
+        </message>
+        <message>
+            <source>: no normal range in this norm set</source>
+            <translation>：本常模集中没有正常范围</translation>
+        </message>
+        <message>
+            <source>Add key</source>
+            <translation>添加关键点</translation>
+        </message>
+        <message>
+            <source>Key added at %1 s.</source>
+            <translation>已在 %1 秒处添加关键点。</translation>
+        </message>
+        <message>
+            <source>Move keys</source>
+            <translation>移动关键点</translation>
+        </message>
+        <message>
+            <source>Curve editing ended.</source>
+            <translation>曲线编辑已结束。</translation>
+        </message>
+        <message>
+            <source>Drag cancelled.</source>
+            <translation>已取消拖动。</translation>
+        </message>
+        <message>
+            <source>Nudge keys</source>
+            <translation>微调关键点</translation>
+        </message>
+        <message>
+            <source>Key %1: %2 s, %3 (%4)</source>
+            <translation>关键点 %1：%2 秒，%3（%4）</translation>
+        </message>
+        <message>
+            <source>Click or drag: move the current frame. Wheel: zoom in time; Ctrl+wheel: zoom the angle; Shift+wheel or middle-drag: pan. Home: all; F: the chosen range; E: edit the selected curve.</source>
+            <translation>单击或拖动：移动当前帧。滚轮：缩放时间；Ctrl+滚轮：缩放角度；Shift+滚轮或中键拖动：平移。Home：全部；F：所选范围；E：编辑所选曲线。</translation>
+        </message>
+    </context>
+    <context>
+        <name>kinema::ui::CycleView</name>
+        <message>
+            <source>Every gait variable over the gait cycle: thin lines are single cycles, thick lines the side's mean (left red, right blue dashed), grey the normal band (mean ± 1 SD), vertical lines toe off. Click to go to that percent of the current cycle.</source>
+            <translation>步态周期中的每个步态变量：细线为单个周期，粗线为该侧均值（左侧红色，右侧蓝色虚线），灰色为正常范围带（均值 ± 1 SD），竖线为足离地。单击可跳到当前周期的相应百分比处。</translation>
+        </message>
+        <message>
+            <source>Left red, right blue dashed · thin: each cycle, thick: the side's mean · ticks at the top: toe off</source>
+            <translation>左侧红色，右侧蓝色虚线 · 细线：各周期，粗线：该侧均值 · 顶部刻度：足离地</translation>
+        </message>
+        <message>
+            <source> · grey: %1 (mean ± 1 SD)</source>
+            <translation> · 灰色：%1（均值 ± 1 SD）</translation>
+        </message>
+        <message>
+            <source> · dotted: %1</source>
+            <translation> · 点线：%1</translation>
+        </message>
+        <message>
+            <source>Finding the gait cycles…</source>
+            <translation>正在查找步态周期…</translation>
+        </message>
+        <message>
+            <source>No gait cycles in this motion.</source>
+            <translation>本运动中没有步态周期。</translation>
+        </message>
+    </context>
+    <context>
+        <name>kinema::ui::DeviationPanel</name>
+        <message>
+            <source>Norm set:</source>
+            <translation>常模集：</translation>
+        </message>
+        <message>
+            <source>Kept to compare with the source paper. </source>
+            <translation>保留用于与原始文献对照。</translation>
+        </message>
+        <message>
+            <source>Copy</source>
+            <translation>复制</translation>
+        </message>
+        <message>
+            <source>Copy the table as tab-separated text</source>
+            <translation>将表格复制为制表符分隔的文本</translation>
+        </message>
+        <message>
+            <source>Norm sets could not be read: %1</source>
+            <translation>无法读取常模集：%1</translation>
+        </message>
+        <message>
+            <source>Copy as text</source>
+            <translation>复制为文本</translation>
+        </message>
+        <message>
+            <source>No clinical joints found in this skeleton (or no norm set).</source>
+            <translation>在此骨架中未找到临床关节（或没有常模集）。</translation>
+        </message>
+        <message>
+            <source>not found</source>
+            <comment>as in the analysis's message 'its joints were not found'</comment>
+            <translation>未找到</translation>
+        </message>
+        <message>
+            <source>&lt;br&gt;Analysis ▸ Load joint mapping… names them (docs/file-formats.md, "Joint mapping JSON").</source>
+            <translation>&lt;br&gt;可用“分析 ▸ 加载关节映射…”指定它们（docs/file-formats.md，“Joint mapping JSON”）。</translation>
+        </message>
+        <message>
+            <source>Analysing the motion against the norm set; the table fills in when done.</source>
+            <translation>正在按常模集分析运动；完成后表格将自动填写。</translation>
+        </message>
+    </context>
+    <context>
+        <name>kinema::ui::DeviationTableModel</name>
+        <message>
+            <source>Sagittal</source>
+            <translation>矢状面</translation>
+        </message>
+        <message>
+            <source>Frontal</source>
+            <translation>冠状面</translation>
+        </message>
+        <message>
+            <source>Transverse</source>
+            <translation>水平面</translation>
+        </message>
+        <message>
+            <source>no norm</source>
+            <translation>无常模</translation>
+        </message>
+        <message>
+            <source>&lt;b&gt;%1 %2&lt;/b&gt; — %3&lt;br&gt;observed %4° (frame %5) … %6° (frame %7)&lt;br&gt;normal %8 … %9° (%10)</source>
+            <translation>&lt;b&gt;%1%2&lt;/b&gt; — %3&lt;br&gt;实测 %4°（第 %5 帧）… %6°（第 %7 帧）&lt;br&gt;正常 %8 … %9°（%10）</translation>
+        </message>
+        <message>
+            <source>&lt;br&gt;no episode outside the normal range</source>
+            <translation>&lt;br&gt;没有超出正常范围的时段</translation>
+        </message>
+        <message numerus="yes">
+            <source>&lt;br&gt;%n frame(s) outside (%1 %), </source>
+            <translation>
+                <numerusform>&lt;br&gt;%n 帧超出（%1 %），</numerusform>
+            </translation>
+        </message>
+        <message numerus="yes">
+            <source>%n episode(s):</source>
+            <translation>
+                <numerusform>%n 个时段：</numerusform>
+            </translation>
+        </message>
+        <message>
+            <source>&lt;br&gt;&amp;nbsp;%1–%2 s: peak %3° (+%4°) at frame %5</source>
+            <translation>&lt;br&gt;&amp;nbsp;%1–%2 秒：第 %5 帧达峰值 %3°（+%4°）</translation>
+        </message>
+        <message>
+            <source>&lt;br&gt;&lt;i&gt;Click to go to the worst frame.&lt;/i&gt;</source>
+            <translation>&lt;br&gt;&lt;i&gt;单击跳到最差帧。&lt;/i&gt;</translation>
+        </message>
+        <message>
+            <source>Joint</source>
+            <translation>关节</translation>
+        </message>
+        <message>
+            <source>Side</source>
+            <translation>侧别</translation>
+        </message>
+        <message>
+            <source>%1  (min … max  [normal]  worst)</source>
+            <translation>%1（最小 … 最大 [正常] 最差）</translation>
+        </message>
+    </context>
+    <context>
+        <name>kinema::ui::ExportAnimationReaction</name>
+        <message>
+            <source>Export frames / animation</source>
+            <translation>导出帧序列/动画</translation>
+        </message>
+        <message>
+            <source>All frames (1–%1, %2 s)</source>
+            <translation>全部帧（1–%1，%2 秒）</translation>
+        </message>
+        <message>
+            <source>The chosen range (frames %1–%2)</source>
+            <translation>所选范围（第 %1–%2 帧）</translation>
+        </message>
+        <message>
+            <source>Gait cycle: %1 %2 (%3–%4 s)</source>
+            <translation>步态周期：%1 %2（%3–%4 秒）</translation>
+        </message>
+        <message>
+            <source>left</source>
+            <translation>左</translation>
+        </message>
+        <message>
+            <source>right</source>
+            <translation>右</translation>
+        </message>
+        <message>
+            <source>Frames:</source>
+            <translation>帧：</translation>
+        </message>
+        <message>
+            <source>Animated GIF (loops, for slides)</source>
+            <translation>GIF 动画（循环播放，用于幻灯片）</translation>
+        </message>
+        <message>
+            <source>PNG sequence (name-0001.png, …)</source>
+            <translation>PNG 序列（name-0001.png，…）</translation>
+        </message>
+        <message>
+            <source>Format:</source>
+            <translation>格式：</translation>
+        </message>
+        <message>
+            <source> frames/s</source>
+            <translation> 帧/秒</translation>
+        </message>
+        <message>
+            <source>Every frame (%1 frames/s)</source>
+            <translation>每一帧（%1 帧/秒）</translation>
+        </message>
+        <message>
+            <source>Rate:</source>
+            <translation>帧率：</translation>
+        </message>
+        <message>
+            <source>480 × 270</source>
+            <translation>480 × 270</translation>
+        </message>
+        <message>
+            <source>640 × 360</source>
+            <translation>640 × 360</translation>
+        </message>
+        <message>
+            <source>960 × 540</source>
+            <translation>960 × 540</translation>
+        </message>
+        <message>
+            <source>1280 × 720</source>
+            <translation>1280 × 720</translation>
+        </message>
+        <message>
+            <source>The view's size (%1 × %2)</source>
+            <translation>视图大小（%1 × %2）</translation>
+        </message>
+        <message>
+            <source>Size:</source>
+            <translation>尺寸：</translation>
+        </message>
+        <message>
+            <source>Animated GIF (*.gif);;PNG sequence (*.png)</source>
+            <translation>GIF 动画 (*.gif);;PNG 序列 (*.png)</translation>
+        </message>
+        <message>
+            <source>File:</source>
+            <translation>文件：</translation>
+        </message>
+        <message>
+            <source>Exporting %1…</source>
+            <translation>正在导出 %1…</translation>
+        </message>
+        <message>
+            <source>Cancel</source>
+            <translation>取消</translation>
+        </message>
+        <message>
+            <source>Exporting %1: frame %2 of %3…</source>
+            <translation>正在导出 %1：第 %2 帧，共 %3 帧…</translation>
+        </message>
+        <message>
+            <source>Export cancelled; nothing was written.</source>
+            <translation>导出已取消；未写入任何内容。</translation>
+        </message>
+        <message>
+            <source>Could not export the animation</source>
+            <translation>无法导出动画</translation>
+        </message>
+    </context>
+    <context>
+        <name>kinema::ui::ExportImageReaction</name>
+        <message>
+            <source>Export image</source>
+            <translation>导出图像</translation>
+        </message>
+        <message>
+            <source>3D view (%1, %2 camera)</source>
+            <translation>三维视图（%1，%2相机）</translation>
+        </message>
+        <message>
+            <source>Chart</source>
+            <translation>图表</translation>
+        </message>
+        <message>
+            <source>Deviation table</source>
+            <translation>偏差表</translation>
+        </message>
+        <message>
+            <source>Export:</source>
+            <translation>导出：</translation>
+        </message>
+        <message>
+            <source>Twice the view (%1 × %2)</source>
+            <translation>视图的两倍（%1 × %2）</translation>
+        </message>
+        <message>
+            <source>Full HD (1920 × 1080)</source>
+            <translation>全高清（1920 × 1080）</translation>
+        </message>
+        <message>
+            <source>4K UHD (3840 × 2160)</source>
+            <translation>4K 超高清（3840 × 2160）</translation>
+        </message>
+        <message>
+            <source>Size:</source>
+            <translation>尺寸：</translation>
+        </message>
+        <message>
+            <source>PNG image (*.png);;JPEG image (*.jpg *.jpeg);;TIFF image (*.tif *.tiff)</source>
+            <translation>PNG 图像 (*.png);;JPEG 图像 (*.jpg *.jpeg);;TIFF 图像 (*.tif *.tiff)</translation>
+        </message>
+        <message>
+            <source>File:</source>
+            <translation>文件：</translation>
+        </message>
+        <message>
+            <source>The format follows the extension: .png, .jpg, .tif.</source>
+            <translation>格式由扩展名决定：.png、.jpg、.tif。</translation>
+        </message>
+        <message>
+            <source>%1, joint angles over time, %2</source>
+            <translation>%1，关节角度随时间变化，%2</translation>
+        </message>
+        <message>
+            <source>%1, deviation table against %2</source>
+            <translation>%1，对照 %2 的偏差表</translation>
+        </message>
+        <message>
+            <source>Could not export the image</source>
+            <translation>无法导出图像</translation>
+        </message>
+    </context>
+    <context>
+        <name>kinema::ui::FileField</name>
+        <message>
+            <source>Browse…</source>
+            <translation>浏览…</translation>
+        </message>
+        <message>
+            <source>Export to</source>
+            <translation>导出到</translation>
+        </message>
+    </context>
+    <context>
+        <name>kinema::ui::FileInfoPanel</name>
+        <message>
+            <source>File</source>
+            <translation>文件</translation>
+        </message>
+        <message>
+            <source>built-in demo (no file)</source>
+            <translation>内置示例（无文件）</translation>
+        </message>
+        <message>
+            <source>Joints</source>
+            <translation>关节</translation>
+        </message>
+        <message>
+            <source>%1 (+%2 end sites)</source>
+            <translation>%1（另有 %2 个末端点）</translation>
+        </message>
+        <message>
+            <source>Channels</source>
+            <translation>通道</translation>
+        </message>
+        <message>
+            <source>Frames</source>
+            <translation>帧数</translation>
+        </message>
+        <message>
+            <source>%1 (file declares %2)</source>
+            <translation>%1（文件声明 %2）</translation>
+        </message>
+        <message>
+            <source>Frame rate</source>
+            <translation>帧率</translation>
+        </message>
+        <message>
+            <source>%1 fps (frame time %2 s)</source>
+            <translation>%1 fps（帧时长 %2 秒）</translation>
+        </message>
+        <message>
+            <source>Duration</source>
+            <translation>时长</translation>
+        </message>
+        <message>
+            <source>%1 s</source>
+            <translation>%1 秒</translation>
+        </message>
+        <message>
+            <source>Units</source>
+            <translation>单位</translation>
+        </message>
+        <message>
+            <source>Edits</source>
+            <translation>编辑</translation>
+        </message>
+        <message>
+            <source>none (captured data as read)</source>
+            <translation>无（与读取的采集数据相同）</translation>
+        </message>
+        <message>
+            <source>%1 values on %2 frames</source>
+            <translation>%2 帧上的 %1 个数值</translation>
+        </message>
+        <message>
+            <source>Saved as</source>
+            <translation>已另存为</translation>
+        </message>
+        <message>
+            <source>Reader warnings</source>
+            <translation>读取警告</translation>
+        </message>
+    </context>
+    <context>
+        <name>kinema::ui::FileLoader</name>
+        <message>
+            <source>Demo: %1</source>
+            <translation>示例：%1</translation>
+        </message>
+    </context>
+    <context>
+        <name>kinema::ui::GaitEventStrip</name>
+        <message>
+            <source>Gait events: bars are each foot's stance (foot strike to foot off), left red, right blue. Drag a handle to move its event; right-click to add or delete one; Delete removes the selected event. Each edit is one undo step and is saved beside the capture.</source>
+            <translation>步态事件：条形为每只脚的支撑相（足触地到足离地），左侧红色，右侧蓝色。拖动控制柄可移动事件；右键单击可添加或删除事件；Delete 删除所选事件。每次编辑为一个撤销步骤，并保存在采集文件旁。</translation>
+        </message>
+        <message>
+            <source>L</source>
+            <comment>left side, one letter</comment>
+            <translation>左</translation>
+        </message>
+        <message>
+            <source>R</source>
+            <comment>right side, one letter</comment>
+            <translation>右</translation>
+        </message>
+    </context>
+    <context>
+        <name>kinema::ui::GaitModel</name>
+        <message>
+            <source>by construction (the curve set's: foot off at 60 % of the cycle)</source>
+            <translation>按构造确定（曲线集给定：足离地在周期的 60 %）</translation>
+        </message>
+        <message>
+            <source>detected from the motion</source>
+            <translation>从运动中检测</translation>
+        </message>
+        <message>
+            <source>from %1</source>
+            <translation>来自 %1</translation>
+        </message>
+        <message>
+            <source>The saved gait events were not used: %1</source>
+            <translation>未使用已保存的步态事件：%1</translation>
+        </message>
+        <message>
+            <source>edited, saved to %1</source>
+            <translation>已编辑，保存到 %1</translation>
+        </message>
+        <message>
+            <source>edited (not saved)</source>
+            <translation>已编辑（未保存）</translation>
+        </message>
+        <message>
+            <source>edited</source>
+            <translation>已编辑</translation>
+        </message>
+        <message>
+            <source>left foot strike</source>
+            <translation>左足触地</translation>
+        </message>
+        <message>
+            <source>right foot strike</source>
+            <translation>右足触地</translation>
+        </message>
+        <message>
+            <source>left foot off</source>
+            <translation>左足离地</translation>
+        </message>
+        <message>
+            <source>right foot off</source>
+            <translation>右足离地</translation>
+        </message>
+        <message>
+            <source>Add %1 at frame %2</source>
+            <translation>在第 %2 帧添加%1</translation>
+        </message>
+        <message>
+            <source>Delete this %1</source>
+            <translation>删除此%1</translation>
+        </message>
+        <message>
+            <source>Move %1</source>
+            <translation>移动%1</translation>
+        </message>
+        <message>
+            <source>Add %1</source>
+            <translation>添加%1</translation>
+        </message>
+        <message>
+            <source>Delete %1</source>
+            <translation>删除%1</translation>
+        </message>
+    </context>
+    <context>
+        <name>kinema::ui::GaitPanel</name>
+        <message>
+            <source>The normative band the scores and the cycle view compare with: by default the band of the set whose walking speed is nearest to the patient's</source>
+            <translation>评分和周期视图所对照的常模范围带：默认选用步行速度与患者最接近的那组范围带</translation>
+        </message>
+        <message>
+            <source>Normal band:</source>
+            <translation>正常范围带：</translation>
+        </message>
+        <message>
+            <source>By walking speed (automatic)</source>
+            <translation>按步行速度（自动）</translation>
+        </message>
+        <message>
+            <source>Finding the gait cycles…</source>
+            <translation>正在查找步态周期…</translation>
+        </message>
+        <message>
+            <source>No gait analysis.</source>
+            <translation>没有步态分析。</translation>
+        </message>
+        <message>
+            <source>&lt;b&gt;%1&lt;/b&gt;: %2 cycles (%3 left, %4 right); events %5.</source>
+            <translation>&lt;b&gt;%1&lt;/b&gt;：%2 个周期（左 %3，右 %4）；事件%5。</translation>
+        </message>
+        <message>
+            <source>Left out: frames %1–%2, %3.</source>
+            <translation>已排除：第 %1–%2 帧，%3。</translation>
+        </message>
+        <message>
+            <source>Band: %1, %2.</source>
+            <translation>范围带：%1，%2。</translation>
+        </message>
+        <message>
+            <source>Compared with %1 (its values in the last columns; change = this minus that).</source>
+            <translation>与 %1 比较（其数值在最后几列；变化 = 本次减对照）。</translation>
+        </message>
+        <message>
+            <source>Parameter</source>
+            <translation>参数</translation>
+        </message>
+        <message>
+            <source>Unit</source>
+            <translation>单位</translation>
+        </message>
+        <message>
+            <source>Left</source>
+            <translation>左</translation>
+        </message>
+        <message>
+            <source>Right</source>
+            <translation>右</translation>
+        </message>
+        <message>
+            <source>Both</source>
+            <translation>双侧</translation>
+        </message>
+        <message>
+            <source>Symmetry %</source>
+            <translation>对称性 %</translation>
+        </message>
+        <message>
+            <source>Other: both</source>
+            <translation>对照：双侧</translation>
+        </message>
+        <message>
+            <source>Change</source>
+            <translation>变化</translation>
+        </message>
+        <message>
+            <source>Gait Profile Score</source>
+            <translation>步态概况评分（GPS）</translation>
+        </message>
+        <message>
+            <source>GVS %1</source>
+            <translation>GVS %1</translation>
+        </message>
+        <message>
+            <source>The change is beyond the minimal clinically important difference (%1°)</source>
+            <translation>变化超过最小临床重要差异（%1°）</translation>
+        </message>
+    </context>
+    <context>
+        <name>kinema::ui::JointEditor</name>
+        <message>
+            <source>Allow beyond the norm</source>
+            <translation>允许超出常模</translation>
+        </message>
+        <message>
+            <source>Off: values are limited to the norm set's range</source>
+            <translation>关闭时：数值限制在常模集的范围内</translation>
+        </message>
+        <message>
+            <source>&lt;small&gt;Type a value, turn the wheel, or drag a label up/down. Edits go to the edit layer (Edit ▸ Undo); captured data is never changed.&lt;/small&gt;</source>
+            <translation>&lt;small&gt;输入数值、转动滚轮，或上下拖动标签。编辑写入编辑层（编辑 ▸ 撤销）；采集数据永远不会被修改。&lt;/small&gt;</translation>
+        </message>
+        <message>
+            <source>Click a joint in the 3D view or the table to edit it.</source>
+            <translation>在三维视图或表格中单击一个关节即可编辑。</translation>
+        </message>
+        <message>
+            <source>&lt;b&gt;%1&lt;/b&gt; — %2, clinical angles (degrees)</source>
+            <translation>&lt;b&gt;%1&lt;/b&gt; — %2，临床角度（度）</translation>
+        </message>
+        <message>
+            <source>Normal range %1 … %2° (%3)</source>
+            <translation>正常范围 %1 … %2°（%3）</translation>
+        </message>
+        <message>
+            <source>&lt;b&gt;%1&lt;/b&gt; — no clinical angle here: raw rotation channels (degrees, file axes)</source>
+            <translation>&lt;b&gt;%1&lt;/b&gt; — 此处无临床角度：原始旋转通道（度，文件坐标轴）</translation>
+        </message>
+        <message>
+            <source>%1rotation</source>
+            <comment>a BVH rotation channel: Xrotation</comment>
+            <translation>%1 旋转</translation>
+        </message>
+        <message>
+            <source>Edit %1 %2 at frame %3</source>
+            <translation>在第 %3 帧编辑 %1 %2</translation>
+        </message>
+    </context>
+    <context>
+        <name>kinema::ui::LoadBodyPartReaction</name>
+        <message>
+            <source>Load body part</source>
+            <translation>加载身体部件</translation>
+        </message>
+        <message>
+            <source>Meshes (*.obj *.stl *.3ds);;All files (*)</source>
+            <translation>网格模型 (*.obj *.stl *.3ds);;所有文件 (*)</translation>
+        </message>
+    </context>
+    <context>
+        <name>kinema::ui::MainWindow</name>
+        <message>
+            <source>Cancel</source>
+            <translation>取消</translation>
+        </message>
+        <message>
+            <source>Loading cancelled; %1 stays open.</source>
+            <translation>已取消加载；%1 保持打开。</translation>
+        </message>
+        <message>
+            <source>Deviations</source>
+            <translation>偏差</translation>
+        </message>
+        <message>
+            <source>Joint editor</source>
+            <translation>关节编辑器</translation>
+        </message>
+        <message>
+            <source>Chart</source>
+            <translation>图表</translation>
+        </message>
+        <message>
+            <source>File info</source>
+            <translation>文件信息</translation>
+        </message>
+        <message>
+            <source>Gait</source>
+            <translation>步态</translation>
+        </message>
+        <message>
+            <source>Gait cycles</source>
+            <translation>步态周期</translation>
+        </message>
+        <message>
+            <source>Main</source>
+            <translation>主工具栏</translation>
+        </message>
+        <message>
+            <source>&amp;File</source>
+            <translation>文件(&amp;F)</translation>
+        </message>
+        <message>
+            <source>&amp;Edit</source>
+            <translation>编辑(&amp;E)</translation>
+        </message>
+        <message>
+            <source>&amp;View</source>
+            <translation>视图(&amp;V)</translation>
+        </message>
+        <message>
+            <source>&amp;Chart</source>
+            <translation>图表(&amp;C)</translation>
+        </message>
+        <message>
+            <source>&amp;Analysis</source>
+            <translation>分析(&amp;A)</translation>
+        </message>
+        <message>
+            <source>&amp;Gait</source>
+            <translation>步态(&amp;G)</translation>
+        </message>
+        <message>
+            <source>&amp;Playback</source>
+            <translation>播放(&amp;P)</translation>
+        </message>
+        <message>
+            <source>&amp;Help</source>
+            <translation>帮助(&amp;H)</translation>
+        </message>
+        <message>
+            <source>Loading %1…</source>
+            <translation>正在加载 %1…</translation>
+        </message>
+        <message>
+            <source>Preparing the demo…</source>
+            <translation>正在准备示例…</translation>
+        </message>
+        <message>
+            <source>%1 open.</source>
+            <translation>已打开 %1。</translation>
+        </message>
+        <message>
+            <source>Could not open the file; %1 stays open.</source>
+            <translation>无法打开该文件；%1 保持打开。</translation>
+        </message>
+        <message>
+            <source>Could not open the file</source>
+            <translation>无法打开该文件</translation>
+        </message>
+        <message>
+            <source>The previous document stays open.</source>
+            <translation>之前的文档保持打开。</translation>
+        </message>
+        <message>
+            <source>Could not save</source>
+            <translation>无法保存</translation>
+        </message>
+        <message>
+            <source>Edited motion saved to %1.</source>
+            <translation>编辑后的运动已保存到 %1。</translation>
+        </message>
+        <message>
+            <source>no motion</source>
+            <translation>无运动数据</translation>
+        </message>
+    </context>
+    <context>
+        <name>kinema::ui::MapChart</name>
+        <message>
+            <source>Movement Analysis Profile (Baker 2009): each variable's Gait Variable Score, the RMS difference from the band's mean over the cycle; the Gait Profile Score last. The dashed line is the minimal clinically important difference of the GPS (1.6°).</source>
+            <translation>运动分析概况（MAP，Baker 2009）：各变量的步态变量评分（GVS），即整个周期内与范围带均值之差的均方根；最后一项为步态概况评分（GPS）。虚线为 GPS 的最小临床重要差异（1.6°）。</translation>
+        </message>
+        <message>
+            <source>No scores: no gait cycles or no band.</source>
+            <translation>无评分：没有步态周期或没有范围带。</translation>
+        </message>
+        <message>
+            <source>Movement Analysis Profile, GVS (°) — GPS %1°</source>
+            <translation>运动分析概况，GVS（°）— GPS %1°</translation>
+        </message>
+        <message>
+            <source>GPS</source>
+            <translation>GPS</translation>
+        </message>
+    </context>
+    <context>
+        <name>kinema::ui::MotionAnalysis</name>
+        <message>
+            <source>No clinical angles: %1</source>
+            <translation>无临床角度：%1</translation>
+        </message>
+        <message>
+            <source>no norm set to compare with.</source>
+            <translation>没有可比较的常模集。</translation>
+        </message>
+        <message>
+            <source>the motion has no frames.</source>
+            <translation>该运动没有帧。</translation>
+        </message>
+        <message>
+            <source>the poses were not computed from this motion.</source>
+            <translation>姿态不是由该运动计算得到的。</translation>
+        </message>
+        <message>
+            <source>no clinical joint found</source>
+            <translation>未找到临床关节</translation>
+        </message>
+        <message>
+            <source>deg</source>
+            <comment>unit of the 3D caption's angles</comment>
+            <translation>°</translation>
+        </message>
+    </context>
+    <context>
+        <name>kinema::ui::OpenFileReaction</name>
+        <message>
+            <source>Open motion</source>
+            <translation>打开运动数据</translation>
+        </message>
+        <message>
+            <source>Motion or gait curve set (*.bvh *.cset);;BVH motion (*.bvh);;Gait curve set (*.cset);;All files (*)</source>
+            <translation>运动数据或步态曲线集 (*.bvh *.cset);;BVH 运动数据 (*.bvh);;步态曲线集 (*.cset);;所有文件 (*)</translation>
+        </message>
+    </context>
+    <context>
+        <name>kinema::ui::RangeStateStyle</name>
+        <message>
+            <source>ok</source>
+            <translation>正常</translation>
+        </message>
+        <message>
+            <source>within the norm</source>
+            <translation>在常模范围内</translation>
+        </message>
+        <message>
+            <source>borderline (outside by at most the margin)</source>
+            <translation>临界（超出不多于容差）</translation>
+        </message>
+        <message>
+            <source>outside the norm</source>
+            <translation>超出常模范围</translation>
+        </message>
+        <message>
+            <source>not analysed</source>
+            <translation>未分析</translation>
+        </message>
+    </context>
+    <context>
+        <name>kinema::ui::ReportDialog</name>
+        <message>
+            <source>Export report</source>
+            <translation>导出报告</translation>
+        </message>
+        <message>
+            <source>name or ID</source>
+            <translation>姓名或编号</translation>
+        </message>
+        <message>
+            <source>date of birth or age</source>
+            <translation>出生日期或年龄</translation>
+        </message>
+        <message>
+            <source>YYYY-MM-DD</source>
+            <translation>YYYY-MM-DD</translation>
+        </message>
+        <message>
+            <source>your name</source>
+            <translation>您的姓名</translation>
+        </message>
+        <message>
+            <source>Findings, plan, anything the report should say</source>
+            <translation>检查所见、治疗计划及报告中需要说明的任何内容</translation>
+        </message>
+        <message>
+            <source>A4</source>
+            <translation>A4</translation>
+        </message>
+        <message>
+            <source>Letter</source>
+            <translation>Letter（美国信纸）</translation>
+        </message>
+        <message>
+            <source>Gait pages (parameters, scores, cycles)</source>
+            <translation>步态页（参数、评分、周期）</translation>
+        </message>
+        <message>
+            <source>3D figures at the worst frames</source>
+            <translation>最差帧的三维人体图</translation>
+        </message>
+        <message>
+            <source>Open the PDF when it is saved</source>
+            <translation>保存后打开 PDF</translation>
+        </message>
+        <message>
+            <source>&amp;Patient:</source>
+            <translation>患者(&amp;P)：</translation>
+        </message>
+        <message>
+            <source>&amp;Born / age:</source>
+            <translation>出生日期/年龄(&amp;B)：</translation>
+        </message>
+        <message>
+            <source>&amp;Session date:</source>
+            <translation>检查日期(&amp;S)：</translation>
+        </message>
+        <message>
+            <source>&amp;Clinician:</source>
+            <translation>医师(&amp;C)：</translation>
+        </message>
+        <message>
+            <source>&amp;Notes:</source>
+            <translation>备注(&amp;N)：</translation>
+        </message>
+        <message>
+            <source>P&amp;aper:</source>
+            <translation>纸张(&amp;A)：</translation>
+        </message>
+        <message>
+            <source>Page 1 as it will be saved</source>
+            <translation>第 1 页（即保存后的样子）</translation>
+        </message>
+        <message>
+            <source>&amp;Save PDF…</source>
+            <translation>保存 PDF(&amp;S)…</translation>
+        </message>
+        <message>
+            <source>1 page: %1</source>
+            <translation>1 页：%1</translation>
+        </message>
+        <message>
+            <source>%1 pages: %2</source>
+            <translation>%1 页：%2</translation>
+        </message>
+        <message>
+            <source>Writing the report…</source>
+            <translation>正在生成报告…</translation>
+        </message>
+        <message>
+            <source>Cancel</source>
+            <translation>取消</translation>
+        </message>
+        <message>
+            <source>Could not write the report</source>
+            <translation>无法写入报告</translation>
+        </message>
+        <message>
+            <source>Save the report</source>
+            <translation>保存报告</translation>
+        </message>
+        <message>
+            <source>PDF report (*.pdf)</source>
+            <translation>PDF 报告 (*.pdf)</translation>
+        </message>
+    </context>
+    <context>
+        <name>kinema::ui::SaveGaitSetReaction</name>
+        <message>
+            <source>Save gait curve set as</source>
+            <translation>将步态曲线集另存为</translation>
+        </message>
+        <message>
+            <source>Gait curve set (*.cset)</source>
+            <translation>步态曲线集 (*.cset)</translation>
+        </message>
+        <message>
+            <source>Curve set saved to %1.</source>
+            <translation>曲线集已保存到 %1。</translation>
+        </message>
+        <message>
+            <source>Could not save the curve set</source>
+            <translation>无法保存曲线集</translation>
+        </message>
+    </context>
+    <context>
+        <name>kinema::ui::SettingsDialog</name>
+        <message>
+            <source>Settings</source>
+            <translation>设置</translation>
+        </message>
+        <message>
+            <source>System language (%1)</source>
+            <translation>系统语言（%1）</translation>
+        </message>
+        <message>
+            <source>&amp;Language:</source>
+            <translation>语言(&amp;L)：</translation>
+        </message>
+        <message>
+            <source>The language applies when Kinema starts again: the windows, the reports and the command line's messages. Files are always written the same way, whatever the language.</source>
+            <translation>语言将在 Kinema 下次启动时生效：包括窗口、报告和命令行消息。无论选择何种语言，文件的写入方式始终相同。</translation>
+        </message>
+    </context>
+    <context>
+        <name>kinema::ui::SettingsReaction</name>
+        <message>
+            <source>The new language applies when Kinema starts again.</source>
+            <translation>新语言将在 Kinema 下次启动时生效。</translation>
+        </message>
+    </context>
+    <context>
+        <name>kinema::ui::SizeChooser</name>
+        <message>
+            <source>Other size</source>
+            <translation>其他尺寸</translation>
+        </message>
+        <message>
+            <source> px</source>
+            <translation> 像素</translation>
+        </message>
+    </context>
+    <context>
+        <name>kinema::ui::TimelineWidget</name>
+        <message>
+            <source>Step back one frame</source>
+            <translation>后退一帧</translation>
+        </message>
+        <message>
+            <source>Play / pause (Space)</source>
+            <translation>播放/暂停（空格）</translation>
+        </message>
+        <message>
+            <source>Step forward one frame</source>
+            <translation>前进一帧</translation>
+        </message>
+        <message>
+            <source>Loop</source>
+            <translation>循环</translation>
+        </message>
+        <message>
+            <source>Playback speed</source>
+            <translation>播放速度</translation>
+        </message>
+        <message>
+            <source>frame %1 / %2   %3 s / %4 s</source>
+            <translation>第 %1 / %2 帧   %3 秒 / %4 秒</translation>
+        </message>
+    </context>
+    <context>
+        <name>kinema::ui::UndoRedoReaction</name>
+        <message>
+            <source>&amp;Undo</source>
+            <translation>撤销(&amp;U)</translation>
+        </message>
+        <message>
+            <source>&amp;Redo</source>
+            <translation>重做(&amp;R)</translation>
+        </message>
+    </context>
+    <context>
+        <name>kinema::ui::UserGuideReaction</name>
+        <message>
+            <source>User guide</source>
+            <translation>用户指南</translation>
+        </message>
+        <message>
+            <source>The user guide is not installed: %1 is missing.</source>
+            <translation>未安装用户指南：缺少 %1。</translation>
+        </message>
+    </context>
+    <context>
+        <name>kinema::ui::UserGuideWindow</name>
+        <message>
+            <source>Kinema user guide</source>
+            <translation>Kinema 用户指南</translation>
+        </message>
+        <message>
+            <source>Back</source>
+            <translation>返回</translation>
+        </message>
+        <message>
+            <source>Contents</source>
+            <translation>目录</translation>
+        </message>
+    </context>
+    <context>
+        <name>kinema::ui::Vocabulary</name>
+        <message>
+            <source>Hip</source>
+            <translation>髋</translation>
+        </message>
+        <message>
+            <source>Knee</source>
+            <translation>膝</translation>
+        </message>
+        <message>
+            <source>Ankle</source>
+            <translation>踝</translation>
+        </message>
+        <message>
+            <source>Shoulder</source>
+            <translation>肩</translation>
+        </message>
+        <message>
+            <source>Elbow</source>
+            <translation>肘</translation>
+        </message>
+        <message>
+            <source>hip</source>
+            <translation>髋</translation>
+        </message>
+        <message>
+            <source>knee</source>
+            <translation>膝</translation>
+        </message>
+        <message>
+            <source>ankle</source>
+            <translation>踝</translation>
+        </message>
+        <message>
+            <source>shoulder</source>
+            <translation>肩</translation>
+        </message>
+        <message>
+            <source>elbow</source>
+            <translation>肘</translation>
+        </message>
+        <message>
+            <source>left</source>
+            <translation>左</translation>
+        </message>
+        <message>
+            <source>right</source>
+            <translation>右</translation>
+        </message>
+        <message>
+            <source>left hip</source>
+            <translation>左髋</translation>
+        </message>
+        <message>
+            <source>right hip</source>
+            <translation>右髋</translation>
+        </message>
+        <message>
+            <source>left knee</source>
+            <translation>左膝</translation>
+        </message>
+        <message>
+            <source>right knee</source>
+            <translation>右膝</translation>
+        </message>
+        <message>
+            <source>left ankle</source>
+            <translation>左踝</translation>
+        </message>
+        <message>
+            <source>right ankle</source>
+            <translation>右踝</translation>
+        </message>
+        <message>
+            <source>left shoulder</source>
+            <translation>左肩</translation>
+        </message>
+        <message>
+            <source>right shoulder</source>
+            <translation>右肩</translation>
+        </message>
+        <message>
+            <source>left elbow</source>
+            <translation>左肘</translation>
+        </message>
+        <message>
+            <source>right elbow</source>
+            <translation>右肘</translation>
+        </message>
+        <message>
+            <source>flexion</source>
+            <translation>屈曲</translation>
+        </message>
+        <message>
+            <source>abduction</source>
+            <translation>外展</translation>
+        </message>
+        <message>
+            <source>internal rotation</source>
+            <translation>内旋</translation>
+        </message>
+        <message>
+            <source>dorsiflexion</source>
+            <translation>背屈</translation>
+        </message>
+        <message>
+            <source>inversion</source>
+            <translation>内翻</translation>
+        </message>
+        <message>
+            <source>pronation</source>
+            <translation>旋前</translation>
+        </message>
+        <message>
+            <source>within</source>
+            <translation>正常</translation>
+        </message>
+        <message>
+            <source>borderline</source>
+            <translation>临界</translation>
+        </message>
+        <message>
+            <source>outside</source>
+            <translation>超出</translation>
+        </message>
+        <message>
+            <source>walking</source>
+            <translation>步行</translation>
+        </message>
+        <message>
+            <source>running</source>
+            <translation>跑步</translation>
+        </message>
+        <message>
+            <source>none</source>
+            <translation>无</translation>
+        </message>
+        <message>
+            <source>Pelvic tilt</source>
+            <translation>骨盆前后倾</translation>
+        </message>
+        <message>
+            <source>Pelvic obliquity</source>
+            <translation>骨盆侧倾</translation>
+        </message>
+        <message>
+            <source>Pelvic rotation</source>
+            <translation>骨盆旋转</translation>
+        </message>
+        <message>
+            <source>Hip flexion</source>
+            <translation>髋屈曲</translation>
+        </message>
+        <message>
+            <source>Hip adduction</source>
+            <translation>髋内收</translation>
+        </message>
+        <message>
+            <source>Hip rotation</source>
+            <translation>髋旋转</translation>
+        </message>
+        <message>
+            <source>Knee flexion</source>
+            <translation>膝屈曲</translation>
+        </message>
+        <message>
+            <source>Knee adduction</source>
+            <translation>膝内收</translation>
+        </message>
+        <message>
+            <source>Knee rotation</source>
+            <translation>膝旋转</translation>
+        </message>
+        <message>
+            <source>Ankle dorsiflexion</source>
+            <translation>踝背屈</translation>
+        </message>
+        <message>
+            <source>Foot progression</source>
+            <translation>足前进角</translation>
+        </message>
+        <message>
+            <source>Cadence</source>
+            <translation>步频</translation>
+        </message>
+        <message>
+            <source>Stride time</source>
+            <translation>跨步时间</translation>
+        </message>
+        <message>
+            <source>Step time</source>
+            <translation>步时</translation>
+        </message>
+        <message>
+            <source>Stride length</source>
+            <translation>跨步长</translation>
+        </message>
+        <message>
+            <source>Step length</source>
+            <translation>步长</translation>
+        </message>
+        <message>
+            <source>Walking speed</source>
+            <translation>步行速度</translation>
+        </message>
+        <message>
+            <source>Stance</source>
+            <translation>支撑相</translation>
+        </message>
+        <message>
+            <source>Swing</source>
+            <translation>摆动相</translation>
+        </message>
+        <message>
+            <source>Single support</source>
+            <translation>单支撑期</translation>
+        </message>
+        <message>
+            <source>Double support</source>
+            <translation>双支撑期</translation>
+        </message>
+        <message>
+            <source>Step width</source>
+            <translation>步宽</translation>
+        </message>
+        <message>
+            <source>Foot off</source>
+            <translation>足离地</translation>
+        </message>
+        <message>
+            <source>steps/min</source>
+            <translation>步/分</translation>
+        </message>
+        <message>
+            <source>anterior</source>
+            <translation>前倾</translation>
+        </message>
+        <message>
+            <source>up</source>
+            <translation>上提</translation>
+        </message>
+        <message>
+            <source>internal</source>
+            <translation>内旋</translation>
+        </message>
+        <message>
+            <source>adduction</source>
+            <translation>内收</translation>
+        </message>
+        <message>
+            <source>autoClamped</source>
+            <translation>自动限幅</translation>
+        </message>
+        <message>
+            <source>auto</source>
+            <translation>自动</translation>
+        </message>
+        <message>
+            <source>aligned</source>
+            <translation>对齐</translation>
+        </message>
+        <message>
+            <source>free</source>
+            <translation>自由</translation>
+        </message>
+        <message>
+            <source>vector</source>
+            <translation>矢量</translation>
+        </message>
+        <message>
+            <source>flat</source>
+            <translation>水平</translation>
+        </message>
+        <message>
+            <source>AAOS (Norkin &amp; White)</source>
+            <translation>AAOS（Norkin &amp; White）</translation>
+        </message>
+        <message>
+            <source>Merck Manual</source>
+            <translation>默克手册</translation>
+        </message>
+        <message>
+            <source>US VA (38 CFR 4.71a)</source>
+            <translation>美国退伍军人事务部（38 CFR 4.71a）</translation>
+        </message>
+        <message>
+            <source>Zhao 2012 (source paper)</source>
+            <translation>Zhao 2012（原始文献）</translation>
+        </message>
+        <message>
+            <source>Schwartz 2008 typically developing children</source>
+            <translation>Schwartz 2008 正常发育儿童</translation>
+        </message>
+        <message>
+            <source>Schwartz 2008, very slow speed</source>
+            <translation>Schwartz 2008，很慢速</translation>
+        </message>
+        <message>
+            <source>Schwartz 2008, slow speed</source>
+            <translation>Schwartz 2008，慢速</translation>
+        </message>
+        <message>
+            <source>Schwartz 2008, free speed</source>
+            <translation>Schwartz 2008，自由速度</translation>
+        </message>
+        <message>
+            <source>Schwartz 2008, fast speed</source>
+            <translation>Schwartz 2008，快速</translation>
+        </message>
+        <message>
+            <source>Schwartz 2008, very fast speed</source>
+            <translation>Schwartz 2008，很快速</translation>
+        </message>
+        <message>
+            <source>Crouch gait</source>
+            <translation>蹲伏步态</translation>
+        </message>
+        <message>
+            <source>Foot drop (steppage gait)</source>
+            <translation>足下垂（跨阈步态）</translation>
+        </message>
+        <message>
+            <source>Limp: reduced right hip extension</source>
+            <translation>跛行：右髋伸展减少</translation>
+        </message>
+        <message>
+            <source>Normal walking</source>
+            <translation>正常步行</translation>
+        </message>
+        <message>
+            <source>Stiff-knee gait</source>
+            <translation>僵膝步态</translation>
+        </message>
+        <message>
+            <source>The knee never straightens (30-40 deg in stance, 60 deg in swing), with more hip flexion (never below 12 deg) and excessive ankle dorsiflexion in stance (26 deg, above the normal 20). Typical of cerebral palsy.</source>
+            <translation>膝关节始终不能伸直（支撑相 30-40°，摆动相 60°），髋屈曲增加（始终不低于 12°），支撑相踝背屈过度（26°，高于正常的 20°）。为脑瘫的典型表现。</translation>
+        </message>
+        <message>
+            <source>The ankle stays plantarflexed in swing (about -15 to -20 deg instead of 0), so the foot lands flat or toes first; hip and knee flex more in swing (hip 40 deg, knee 72 deg) to lift the toes clear. Seen with weak dorsiflexors (peroneal nerve palsy).</source>
+            <translation>摆动相踝关节保持跖屈（约 -15 至 -20°，而非 0°），因此以全足或足尖着地；摆动相髋、膝屈曲增加（髋 40°，膝 72°）以抬起足尖离地。见于背屈肌无力（腓总神经麻痹）。</translation>
+        </message>
+        <message>
+            <source>The right hip never extends (its least flexion is about +6 deg instead of -10 deg at late stance), as with a hip flexion contracture or a painful right hip; the left side walks normally. Compare the two hip curves.</source>
+            <translation>右髋始终不能伸展（支撑末期最小屈曲约 +6°，而非 -10°），见于髋屈曲挛缩或右髋疼痛；左侧步行正常。请比较两侧髋关节曲线。</translation>
+        </message>
+        <message>
+            <source>A healthy adult walking cycle (1.1 s, heel strike at 0 %, toe off at 60 %) after the textbook landmarks: hip 28 to -10 deg, knee 18 deg in loading response and 64 deg in swing, ankle -6/+10/-18 deg, arms swinging opposite the same-side leg. Right side = left + 50 %.</source>
+            <translation>按教科书特征点构建的健康成人步行周期（1.1 秒，足跟着地在 0 %，足尖离地在 60 %）：髋 28° 至 -10°，膝在承重反应期 18°、摆动相 64°，踝 -6/+10/-18°，上肢与同侧下肢反向摆动。右侧 = 左侧 + 50 %。</translation>
+        </message>
+        <message>
+            <source>Knee flexion in swing reduced to about 32 deg and late (normal 60-70 deg at 70-75 %), with little loading-response flexion; the hip circumducts (abducts in swing) to clear the foot. Seen after stroke or with rectus femoris overactivity.</source>
+            <translation>摆动相膝屈曲减小至约 32° 且延迟（正常为 70-75 % 时 60-70°），承重反应期屈曲很少；髋关节划圈（摆动相外展）以使足离地。见于脑卒中后或股直肌过度活动。</translation>
+        </message>
+    </context>
+</TS>
