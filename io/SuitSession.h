@@ -76,8 +76,9 @@ struct LatestPose {
     std::vector<double> row;        ///< the suit skeleton's channels
     std::uint64_t sequence = 0;     ///< device sequence of the frame
     std::uint32_t epoch = 0;
-    std::array<std::uint8_t, core::suit::kSensorCount> status{};  ///< per-sensor status bits of the frame
-    bool complete = false;
+    /// Per-sensor status bits of the newest frame taken, solved or not (so also before a calibration).
+    std::array<std::uint8_t, core::suit::kSensorCount> status{};
+    bool complete = false;          ///< the newest frame taken had all its chunks
     AcquisitionCounters counters;   ///< as the frame was taken
 };
 

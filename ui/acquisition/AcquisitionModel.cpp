@@ -13,6 +13,8 @@ namespace {
 
 constexpr int kPollMs = 16;           // 60 Hz: the live figure and traces
 constexpr int kStatusEveryMs = 100;   // labels and counters at most ten times a second
+// The software suit stands still this long: a 3 s countdown, 3 s of calibration and a margin.
+constexpr double kEmulatorStandingSeconds = 8.0;
 
 QString fromStd(const std::string& s) { return QString::fromStdString(s); }
 
@@ -37,7 +39,7 @@ void AcquisitionModel::refreshDevices() {
     for (const io::suit::SuitDeviceInfo& d : io::suit::enumerateHidSuits(&error)) {
         SuitChoice c;
         c.info = d;
-        c.label = tr("%1 (serial %2)").arg(fromStd(d.product.empty() ? std::string("Suit") : d.product), fromStd(d.serial));
+        c.label = tr("%1 (serial %2)").arg(d.product.empty() ? tr("Suit") : fromStd(d.product), fromStd(d.serial));
         c.tooltip = tr("A suit on USB: %1, %2 %3").arg(fromStd(d.path), fromStd(d.manufacturer), fromStd(d.product));
         m_devices.push_back(std::move(c));
     }
@@ -49,7 +51,8 @@ void AcquisitionModel::refreshDevices() {
     emulator.label = m_devices.empty() ? tr("Software suit (emulator): no suit is plugged in")
                                        : tr("Software suit (emulator)");
     emulator.tooltip = tr("Not a real suit: Kinema's software suit plays the normal demo gait through the same "
-                          "protocol, for trying the acquisition without hardware.");
+                          "protocol, for trying the acquisition without hardware. Its patient stands still for "
+                          "8 s (time to calibrate), then walks four gait cycles and starts over.");
     m_devices.push_back(std::move(emulator));
     emit devicesChanged();
 }
@@ -64,7 +67,11 @@ bool AcquisitionModel::connectDevice(int index, double heightCm) {
     try {
         if (info.kind == io::suit::SuitDeviceInfo::Kind::Emulator) {
             options.deviceKind = "emulator";
-            core::suit::SensorTrack track = io::suit::demoSensorTrack(core::suit::MountingOptions{});
+            // The software suit's patient stands still long enough for the panel's default countdown and
+            // calibration, then walks the normal demo; the track loops (standing again, then walking).
+            core::suit::MountingOptions mounting;
+            mounting.calibrationSeconds = kEmulatorStandingSeconds;
+            core::suit::SensorTrack track = io::suit::demoSensorTrack(mounting);
             const bool realTime = m_emulatorRealTime;
             opener = [track = std::move(track), realTime]() {
                 return io::suit::openEmulatedSuit(core::suit::SuitEmulator(track, core::suit::EmulatorOptions{}), realTime);
@@ -172,7 +179,16 @@ void AcquisitionModel::poll() {
     m_latest = m_session->latestPose();
     if (m_latest.valid && m_latest.sequence != m_shownSequence && m_document->isLive()) {
         m_shownSequence = m_latest.sequence;
-        m_document->setLiveFrame(0, m_latest.row);
+        // The live figure walks on the spot (as on a treadmill), so that it stays in view; the recording
+        // keeps the distance travelled.
+        std::vector<double> row = m_latest.row;
+        const core::Skeleton& skeleton = m_document->skeleton();
+        if (skeleton.jointCount() > 0)
+            for (int axis : {0, 2})
+                if (const int c = skeleton.joint(0).positionColumn[static_cast<std::size_t>(axis)];
+                    c >= 0 && static_cast<std::size_t>(c) < row.size())
+                    row[static_cast<std::size_t>(c)] = 0.0;
+        m_document->setLiveFrame(0, row);
         std::vector<double> angles(core::kAngleColumnCount);
         // No unwrapping against the previous pose: live angles stay within ±180° (a knee or hip never nears it).
         core::computeClinicalAngles(m_calibration, m_document->poses().rotations(0), nullptr, angles.data());

@@ -26,6 +26,7 @@
 #include "ui/acquisition/LiveTraces.h"
 #include "ui/document/RangeStateStyle.h"
 #include "ui/document/ViewState.h"
+#include "ui/document/Vocabulary.h"
 
 namespace kinema::ui {
 namespace {
@@ -74,9 +75,15 @@ QString elapsedText(double seconds) {
 
 AcquisitionPanel::AcquisitionPanel(AcquisitionModel* model, ViewState* viewState, QWidget* parent)
     : QWidget(parent), m_model(model), m_viewState(viewState) {
+    // Two columns in the order of the work: connect and calibrate on the left, record and watch the
+    // counters on the right, so that a short dock shows every control.
     auto* controls = new QWidget;
-    auto* column = new QVBoxLayout(controls);
-    column->setContentsMargins(0, 0, 0, 0);
+    auto* columns = new QHBoxLayout(controls);
+    columns->setContentsMargins(0, 0, 0, 0);
+    auto* column = new QVBoxLayout;
+    auto* second = new QVBoxLayout;
+    columns->addLayout(column);
+    columns->addLayout(second);
 
     // The suit.
     auto* suitBox = new QGroupBox(tr("Suit"));
@@ -84,7 +91,7 @@ AcquisitionPanel::AcquisitionPanel(AcquisitionModel* model, ViewState* viewState
     m_devices = new QComboBox;
     m_devices->setToolTip(tr("The suits found on USB; the software suit (emulator) is always offered and says so."));
     m_devices->setSizeAdjustPolicy(QComboBox::AdjustToMinimumContentsLengthWithIcon);
-    m_devices->setMinimumContentsLength(18);
+    m_devices->setMinimumContentsLength(14);
     m_refresh = new QPushButton(tr("Refresh"));
     m_refresh->setToolTip(tr("Look for suits on USB again"));
     m_height = new QDoubleSpinBox;
@@ -101,7 +108,7 @@ AcquisitionPanel::AcquisitionPanel(AcquisitionModel* model, ViewState* viewState
     dots->setSpacing(2);
     for (int s = 0; s < core::suit::kSensorCount; ++s) {
         auto* dot = new QLabel(QStringLiteral("●"));
-        dot->setToolTip(QString::fromStdString(std::string(core::suit::displayName(core::suit::sensorSlot(s)))));
+        dot->setToolTip(shownSensorName(core::suit::sensorSlot(s)));
         m_sensorDots[static_cast<std::size_t>(s)] = dot;
         dots->addWidget(dot);
     }
@@ -154,6 +161,7 @@ AcquisitionPanel::AcquisitionPanel(AcquisitionModel* model, ViewState* viewState
     cal->addWidget(m_message, 3, 0, 1, 3);
     cal->setColumnStretch(1, 1);
     column->addWidget(calBox);
+    column->addStretch(1);
 
     // Recording.
     auto* recBox = new QGroupBox(tr("Recording"));
@@ -174,7 +182,7 @@ AcquisitionPanel::AcquisitionPanel(AcquisitionModel* model, ViewState* viewState
     rec->addWidget(m_record, 1, 0);
     rec->addWidget(m_elapsed, 1, 1, 1, 2);
     rec->setColumnStretch(1, 1);
-    column->addWidget(recBox);
+    second->addWidget(recBox);
 
     // Counters.
     auto* countBox = new QGroupBox(tr("Counters"));
@@ -191,8 +199,8 @@ AcquisitionPanel::AcquisitionPanel(AcquisitionModel* model, ViewState* viewState
     counts->addRow(tr("Stale samples"), m_stale);
     counts->addRow(tr("Reconnections"), m_reconnects);
     counts->addRow(tr("Latency (p99)"), m_latency);
-    column->addWidget(countBox);
-    column->addStretch(1);
+    second->addWidget(countBox);
+    second->addStretch(1);
 
     // The controls scroll on a small screen; the traces take the rest.
     auto* scroll = new QScrollArea;
@@ -336,14 +344,15 @@ void AcquisitionPanel::showStatus() {
         const std::uint8_t bits = pose.status[static_cast<std::size_t>(s)];
         QColor colour = rangeStateColor(RangeState::NotAnalysed);
         QString state = tr("no data");
-        if (connected && pose.valid) {
+        if (connected && c.frames > 0) {
             if (bits & status::kAbsent) colour = rangeStateColor(RangeState::Outside), state = tr("absent");
             else if (bits & status::kStale) colour = rangeStateColor(RangeState::Borderline), state = tr("stale");
             else if (bits & status::kMagneticDisturbance) colour = rangeStateColor(RangeState::Borderline), state = tr("magnetic disturbance");
             else colour = rangeStateColor(RangeState::Within), state = tr("good (accuracy %1 of 3)").arg(bits & status::kAccuracyMask);
         }
         dot->setStyleSheet(QStringLiteral("color: %1").arg(colour.name()));
-        dot->setToolTip(QStringLiteral("%1: %2").arg(QString::fromStdString(std::string(core::suit::displayName(core::suit::sensorSlot(s)))), state));
+        dot->setToolTip(tr("%1: %2", "a sensor dot's tooltip: sensor, its state")
+                            .arg(shownSensorName(core::suit::sensorSlot(s)), state));
     }
     if (!connected) {
         for (QLabel* l : {m_rate, m_lost, m_crc, m_stale, m_reconnects, m_latency}) l->setText(QStringLiteral("–"));

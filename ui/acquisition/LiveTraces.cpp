@@ -9,12 +9,15 @@
 
 #include "ui/document/RangeStateStyle.h"
 #include "ui/document/ViewStyle.h"
+#include "ui/document/Vocabulary.h"
 
 namespace kinema::ui {
 namespace {
 
 constexpr double kBorderlineMarginDeg = 5.0;  // as the table's default (core::ClinicalAnalysisOptions)
 constexpr int kLaneGap = 6;
+constexpr double kDataMarginDeg = 10.0;  // above and below the traces
+constexpr double kNearLimitDeg = 30.0;   // a norm limit this close beyond the margin is shown
 constexpr int kLeftMargin = 44;
 constexpr int kRightMargin = 96;
 
@@ -27,9 +30,8 @@ core::Severity judge(const core::NormLimit& limit, double v) {
 }
 
 QString laneTitle(core::ClinicalJoint joint, int slot) {
-    QString dof = QString::fromStdString(std::string(core::dofName(joint, slot)));
-    dof.replace(QLatin1Char('_'), QLatin1Char(' '));
-    return capitalised(core::toString(joint)) + QLatin1Char(' ') + dof;
+    return LiveTraces::tr("%1 %2", "a live lane's title: joint, degree of freedom")
+        .arg(shownJointName(joint), shownDofName(joint, slot));
 }
 
 }  // namespace
@@ -99,20 +101,18 @@ void LiveTraces::paintEvent(QPaintEvent*) {
                         width() - kLeftMargin - kRightMargin, laneHeight);
         const core::NormLimit limit = m_norms ? m_norms->effectiveLimit(joint, slot) : core::NormLimit{};
 
-        // The angle range: the norm's limits and the data, with a margin.
+        // The angle range: the data with a margin, widened to a norm limit that is near (so the band's
+        // edge shows where the patient is close to it), never to a far one (it would flatten the trace).
         double lo = std::numeric_limits<double>::infinity(), hi = -lo;
-        if (limit.minDeg) lo = std::min(lo, *limit.minDeg);
-        if (limit.maxDeg) hi = std::max(hi, *limit.maxDeg);
         for (const Sample& s : m_samples)
             for (core::Side side : {core::Side::Left, core::Side::Right}) {
                 const double v = s.angles[static_cast<std::size_t>(core::angleColumn(joint, side, slot))];
                 if (std::isfinite(v)) lo = std::min(lo, v), hi = std::max(hi, v);
             }
         if (!std::isfinite(lo) || !std::isfinite(hi)) lo = -10.0, hi = 60.0;
-        if (hi - lo < 20.0) {
-            const double mid = 0.5 * (lo + hi);
-            lo = mid - 10.0, hi = mid + 10.0;
-        }
+        lo -= kDataMarginDeg, hi += kDataMarginDeg;
+        if (limit.minDeg && *limit.minDeg < lo && *limit.minDeg > lo - kNearLimitDeg) lo = *limit.minDeg;
+        if (limit.maxDeg && *limit.maxDeg > hi && *limit.maxDeg < hi + kNearLimitDeg) hi = *limit.maxDeg;
         const double pad = 0.08 * (hi - lo);
         lo -= pad, hi += pad;
         const auto yOf = [&](double v) { return box.bottom() - (v - lo) / (hi - lo) * box.height(); };
@@ -123,7 +123,7 @@ void LiveTraces::paintEvent(QPaintEvent*) {
         p.drawRect(box);
         // The normal range, shaded.
         if (!limit.empty()) {
-            const double top = yOf(limit.maxDeg.value_or(hi)), bottom = yOf(limit.minDeg.value_or(lo));
+            const double top = yOf(std::min(hi, limit.maxDeg.value_or(hi))), bottom = yOf(std::max(lo, limit.minDeg.value_or(lo)));
             QColor band = rangeStateColor(RangeState::Within);
             band.setAlpha(50);
             p.fillRect(QRectF(box.left(), top, box.width(), bottom - top), band);

@@ -40,8 +40,10 @@
 #include "ui/app/ChartReactions.h"
 #include "ui/app/ExportReactions.h"
 #include "ui/app/GaitReactions.h"
+#include "ui/app/HelpReactions.h"
 #include "ui/app/RecentFiles.h"
 #include "ui/app/ReportReactions.h"
+#include "ui/app/SettingsDialog.h"
 #include "ui/chart/ChartView.h"
 #include "ui/scene/SceneView.h"
 #include "ui/panels/TimelineWidget.h"
@@ -99,6 +101,10 @@ MainWindow::MainWindow(QWidget* parent)
     // The suit's live view replaces the open document: unsaved edits are asked about first. A finished
     // recording opens for review.
     m_acquisition->setConfirmReplace([this] { return confirmDiscardEdits(*this); });
+    connect(m_acquisition, &AcquisitionModel::connectionChanged, this, [this](bool connected) {
+        m_statusLabel->setText(connected ? tr("Live from %1.").arg(m_acquisition->deviceLabel())
+                                         : m_acquisition->message());
+    });
     connect(m_acquisition, &AcquisitionModel::recordingFinished, this, [this](const QString& path) {
         openFile(path);
         if (auto* d = findChild<QDockWidget*>(QStringLiteral("dockDeviations"))) d->raise();
@@ -188,7 +194,9 @@ void MainWindow::createMenus() {
     m_recent = populateFileMenu(*file, *tools, *this);
     addExportActions(*file, *this);  // Export image, Export frames / animation (ExportReactions.h)
     addReportAction(*file, *this);   // Export report, before them (ReportReactions.h)
-    populateEditMenu(*menuBar()->addMenu(tr("&Edit")), *tools, *this);
+    QMenu* edit = menuBar()->addMenu(tr("&Edit"));
+    populateEditMenu(*edit, *tools, *this);
+    addSettingsAction(*edit, *this);  // Settings… (SettingsDialog.h)
     tools->addSeparator();
     QMenu* view = menuBar()->addMenu(tr("&View"));
     populateViewMenu(*view, *tools, *m_view, *m_viewState);
@@ -199,7 +207,7 @@ void MainWindow::createMenus() {
     populateGaitMenu(*menuBar()->addMenu(tr("&Gait")), *m_gait, *m_document, *m_cycles, this);
     populatePlaybackMenu(*menuBar()->addMenu(tr("&Playback")), *m_viewState);
     populateSuitMenu(*menuBar()->addMenu(tr("&Suit")), *this);
-    addReaction<AboutReaction>(menuBar()->addMenu(tr("&Help")), tr("&About Kinema"), this);
+    populateHelpMenu(*menuBar()->addMenu(tr("&Help")), *this);  // User guide, About (HelpReactions.h)
 }
 
 void MainWindow::fitOnScreen() {
