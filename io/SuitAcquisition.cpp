@@ -64,7 +64,9 @@ SuitAcquisition::SuitAcquisition(Opener opener, AcquisitionOptions options)
             f.frame = frame;
             f.readHostUs = m_currentReadUs;
             f.epoch = m_epoch.load(std::memory_order_relaxed);
-            if (!pushTo(m_rings->frames, f)) m_overflows.fetch_add(1, std::memory_order_relaxed);
+            // Waiting for room ends without a push only when stop() was asked: not a frame the host lost.
+            if (!pushTo(m_rings->frames, f) && !m_stop.load(std::memory_order_acquire))
+                m_overflows.fetch_add(1, std::memory_order_relaxed);
             if (!m_rateWindowOpen || frame.timestampUs < m_rateWindowStartUs) {
                 m_rateWindowOpen = true;
                 m_rateWindowStartUs = frame.timestampUs;

@@ -3,6 +3,7 @@
 #include "io/SuitSession.h"
 
 #include <algorithm>
+#include <limits>
 #include <chrono>
 
 #include "core/Error.h"
@@ -284,10 +285,11 @@ void SuitSession::process(const AcquiredFrame& f) {
             m_latest.row.assign(row, row + m_skeleton.channelCount());
             m_latest.sequence = f.frame.sequence;
             m_latest.epoch = f.epoch;
-            m_latest.status = f.frame.status;
-            m_latest.complete = f.frame.complete;
             m_latest.counters = m_acquisition.counters();
         }
+        // The sensors' state is shown before a calibration too (which sensors answer, which are stale).
+        m_latest.status = f.frame.status;
+        m_latest.complete = f.frame.complete;
         m_status.state = state;
         ++m_status.framesTaken;
         m_status.calibrationProgress = progress;
@@ -311,9 +313,11 @@ void SuitSession::run() noexcept {
         }
         return any;
     };
-    const auto drain = [&] {
+    // At most `limit` frames a pass, so that stop() and new requests are heard even when a producer that
+    // never lets the ring empty (an emulator read as fast as it is taken) keeps it full.
+    const auto drain = [&](std::size_t limit) {
         bool any = drainRaw();
-        while (m_acquisition.popFrame(frame)) {
+        for (std::size_t taken = 0; taken < limit && m_acquisition.popFrame(frame); ++taken) {
             any = true;
             // A frame's reports enter the raw ring before the frame enters its ring: log them first, so a
             // recording that ends with this frame has all of its bytes in the log.
@@ -325,11 +329,11 @@ void SuitSession::run() noexcept {
     try {
         while (!m_stop.load(std::memory_order_acquire)) {
             applyCommands();
-            if (drain()) continue;
+            if (drain(m_options.acquisition.frameRingCapacity)) continue;
             const AcquisitionState a = m_acquisition.state();
             if (a == AcquisitionState::Ended || a == AcquisitionState::Stopped) {
                 // A replayed log has played out: nothing more will come.
-                if (drain()) continue;
+                if (drain(m_options.acquisition.frameRingCapacity)) continue;
                 finishRecording();
                 std::lock_guard<std::mutex> lock(m_mutex);
                 m_status.state = SessionState::Ended;
@@ -345,7 +349,7 @@ void SuitSession::run() noexcept {
         }
         m_acquisition.stop();
         applyCommands();
-        drain();
+        drain(std::numeric_limits<std::size_t>::max());  // the producer has stopped: the ring only empties
         finishRecording();
         std::lock_guard<std::mutex> lock(m_mutex);
         if (m_status.state != SessionState::Ended) m_status.state = SessionState::Stopped;

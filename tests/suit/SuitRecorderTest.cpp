@@ -222,3 +222,24 @@ TEST(SuitRecorder, TheRawLogReplaysToTheSameBvh) {
 }
 
 }  // namespace
+
+// A producer that never lets the ring empty (the emulator read as fast as it is taken, as `kinema record
+// --fast` and the benchmark do) once kept the consumer draining forever: stop() returned only when the
+// producer happened to fall behind (81 s in one benchmark run, with 25 million frames taken after it). The
+// consumer now takes at most a ring's worth of frames a pass, so stop() is heard within a few passes.
+TEST(SuitRecorder, StopIsHeardWhileAFastSuitKeepsTheRingFull) {
+    const cs::SensorTrack track = demo();
+    is::SessionOptions o = fastSession("emulator");
+    o.acquisition.frameRingCapacity = 64;
+    o.acquisition.keepRawReports = false;
+    is::SuitSession session([&] { return is::openEmulatedSuit(cs::SuitEmulator(track, {}), false); }, o);
+    session.calibrate({cs::CalibrationPose::NPose, 1.0, 0.0, 3.0});
+    session.start();
+    waitFor(session, [](const is::SessionStatus& st) { return st.calibrated && st.framesTaken > 2000; });
+    ASSERT_TRUE(session.status().calibrated);
+    const std::uint64_t before = session.status().framesTaken;
+    session.stop();
+    const std::uint64_t after = session.status().framesTaken;
+    // The frames of the pass under way, then the ring's and the assembler's rest after the producer stopped.
+    EXPECT_LE(after - before, 4u * o.acquisition.frameRingCapacity) << "frames taken after stop() was asked";
+}
