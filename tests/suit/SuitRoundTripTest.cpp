@@ -10,6 +10,8 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <filesystem>
+#include <memory>
 #include <optional>
 
 #include "core/ClinicalAnalysis.h"
@@ -20,6 +22,7 @@
 #include "core/SuitSolver.h"
 #include "core/SuitTrack.h"
 #include "io/Bvh.h"
+#include "io/SuitRecorder.h"
 #include "support/TestData.h"
 
 using namespace kinema;
@@ -53,8 +56,11 @@ core::Motion firstSeconds(const core::Motion& m, double seconds) {
     return core::Motion(std::move(values), m.channelCount(), m.frameTimeSeconds());
 }
 
+// With `bvhOut` the capture's frames also go through the program's recorder (io/SuitRecorder.h) into that
+// BVH file, as `kinema record` writes it; `recorder` then holds it, finished.
 Recording record(const core::Skeleton& skeleton, const core::Motion& capture, const MountingOptions& mounting,
-                 const Impairments& impairments) {
+                 const Impairments& impairments, const std::filesystem::path* bvhOut = nullptr,
+                 std::unique_ptr<io::suit::SuitRecorder>* recorder = nullptr) {
     Recording r;
     SensorTrack track = sensorTrackFromMotion(skeleton, capture, mounting, &r.truth);
     // The emulator streams at a whole number of frames a second; the track is played frame for frame at the
@@ -89,7 +95,17 @@ Recording record(const core::Skeleton& skeleton, const core::Motion& capture, co
         }
         const std::uint64_t index = frame.sequence - captureStart;
         if (!solver || index >= frames) return;
-        solver->solve(frame, r.motion.frame(index));
+        if (bvhOut && recorder) {
+            if (!*recorder)
+                *recorder = std::make_unique<io::suit::SuitRecorder>(
+                    *bvhOut, suit, 1.0 / rate, [&](const SuitFrame& f, double* row) { solver->solve(f, row); },
+                    io::suit::RecordingInfo{});
+            const double* row = (*recorder)->addFrame(frame, 1, 0);
+            ASSERT_NE(row, nullptr);
+            std::copy(row, row + suit.channelCount(), r.motion.frame(index));
+        } else {
+            solver->solve(frame, r.motion.frame(index));
+        }
         r.solved[index] = true;
         for (std::uint8_t bits : frame.status)
             if (bits & status::kStale) r.withStale[index] = true;
@@ -103,6 +119,7 @@ Recording record(const core::Skeleton& skeleton, const core::Motion& capture, co
         reports.clear();
     }
     assembler.flush();
+    if (recorder && *recorder) (*recorder)->finish({});
     r.counters = assembler.counters();
     if (solver) r.heldSamples = solver->heldSamples();
     return r;
@@ -271,5 +288,55 @@ TEST(SuitRoundTrip, WithOnePercentChunkLossEveryFrameIsStillRecorded) {
         EXPECT_LE(complete.worstRotationDeg, kToleranceDeg);
         EXPECT_LE(complete.worstAngleDeg, kToleranceDeg);
         EXPECT_LE(worstExcess, 0.0) << "a held frame is off by more than its segments moved";
+    }
+}
+
+// The same round trip through the recorder and the BVH file it writes, as `kinema record` and the program
+// record: the file read back has the capture's frame count and clinical angles within the budget; with 1 %
+// chunk loss the frame count stays and the frames with lost chunks are the ones flagged in the metadata.
+TEST(SuitRoundTrip, TheRecordedBvhFileReproducesTheCaptureAndFlagsItsGaps) {
+    const auto dir = test::scratchDir("SuitRoundTripRecorded");
+    std::uint64_t seed = 200;
+    for (const auto& path : test::realWalkingFiles()) {
+        SCOPED_TRACE(path.filename().string());
+        const io::BvhDocument doc = io::readBvhFile(path);
+        const core::Motion capture = firstSeconds(doc.motion, kSecondsPlayed);
+        const core::ClinicalAnalysis source = analyse(doc.skeleton, capture);
+        for (double lossRate : {0.0, 0.01}) {
+            SCOPED_TRACE(lossRate);
+            MountingOptions mounting;
+            mounting.seed = ++seed;
+            Impairments loss;
+            loss.chunkLoss = lossRate;
+            loss.seed = seed;
+            const std::filesystem::path out = dir / (path.stem().string() + (lossRate > 0 ? "-loss.bvh" : ".bvh"));
+            std::filesystem::remove(out);
+            std::unique_ptr<io::suit::SuitRecorder> recorder;
+            const Recording r = record(doc.skeleton, capture, mounting, loss, &out, &recorder);
+            ASSERT_TRUE(recorder);
+            const io::BvhDocument recorded = io::readBvhFile(out);
+            EXPECT_TRUE(recorded.warnings.empty());
+            ASSERT_EQ(recorded.motion.frameCount(), capture.frameCount()) << "the frame count, exactly";
+            EXPECT_EQ(recorded.declaredFrames, capture.frameCount());
+            std::vector<bool> fresh(capture.frameCount());
+            std::size_t staleFrames = 0;
+            for (std::size_t f = 0; f < fresh.size(); ++f) fresh[f] = !r.withStale[f], staleFrames += r.withStale[f];
+            // The frames flagged "incomplete" are exactly those that arrived with a lost chunk.
+            std::size_t flagged = 0;
+            for (const auto& [first, last] : recorder->flagged(io::suit::RowFlag::Incomplete))
+                for (std::size_t f = first; f <= last; ++f) {
+                    ++flagged;
+                    EXPECT_TRUE(r.withStale[f]) << "row " << f;
+                }
+            EXPECT_EQ(flagged, staleFrames);
+            if (lossRate > 0) {
+                EXPECT_GT(flagged, 0u);
+            }
+            const core::ClinicalAnalysis fromFile = analyse(recorded.skeleton, recorded.motion);
+            const Difference d = compare(source.angles, fromFile.angles, fresh);
+            EXPECT_LE(d.worstRotationDeg, kToleranceDeg);
+            EXPECT_LE(d.worstAngleDeg, kToleranceDeg);
+            EXPECT_LE(d.worstScaledDeg, kToleranceDeg);
+        }
     }
 }
