@@ -10,6 +10,7 @@
 #include <cstring>
 #include <iomanip>
 #include <memory>
+#include <optional>
 #include <sstream>
 #include <thread>
 
@@ -44,6 +45,7 @@ void addRecordCommand(CLI::App& app, Commands& commands) {
         double seconds = 0, height = 175.0, calibrationSeconds = 2.0, countdown = -1;
         int rate = 120;
         bool fast = false;
+        double thigh = 0, shank = 0, upperArm = 0, forearm = 0, foot = 0;  // measured, cm; 0: from the height
     };
     auto o = std::make_shared<Options>();
     CLI::App* sub = app.add_subcommand("record", "Calibrate an inertial suit and record it to a BVH file");
@@ -54,6 +56,13 @@ void addRecordCommand(CLI::App& app, Commands& commands) {
         ->required()
         ->check(CLI::Range(0.01, 86400.0));
     sub->add_option("--height", o->height, "Subject's height in cm (sizes the suit skeleton)")->check(CLI::Range(50.0, 250.0));
+    const std::pair<const char*, double*> lengths[] = {{"--thigh", &o->thigh},       {"--shank", &o->shank},
+                                                       {"--upper-arm", &o->upperArm}, {"--forearm", &o->forearm},
+                                                       {"--foot", &o->foot}};
+    for (const auto& [name, value] : lengths)
+        sub->add_option(name, *value, std::string("Measured ") + (name + 2) +
+                                          " length in cm (replaces the one the height gives)")
+            ->check(CLI::Range(5.0, 100.0));
     sub->add_option("--pose", o->pose, "Calibration pose: npose or tpose");
     sub->add_option("--calibration-seconds", o->calibrationSeconds, "Seconds of standing still to calibrate on")
         ->check(CLI::Range(0.1, 60.0));
@@ -76,6 +85,9 @@ void addRecordCommand(CLI::App& app, Commands& commands) {
         }
         is::SessionOptions options;
         options.heightCm = o->height;
+        const auto measured = [](double cm) { return cm > 0 ? std::optional<double>(cm) : std::nullopt; };
+        options.lengths = {measured(o->thigh), measured(o->shank), measured(o->upperArm), measured(o->forearm),
+                           measured(o->foot)};
         options.acquisition.rateHz = o->rate;
         options.acquisition.waitWhenFull = o->fast;
         options.deviceKind = emulator ? "emulator" : replay ? "replay" : "hid";

@@ -6,6 +6,8 @@
 #include <algorithm>
 #include <filesystem>
 
+#include <glm/glm.hpp>
+
 #include "io/AtomicFile.h"
 #include "io/Bvh.h"
 #include "io/JsonText.h"
@@ -35,6 +37,28 @@ TEST(SuitRecordCli, RecordsTheEmulatedDemoGait) {
     EXPECT_TRUE(meta["complete"].get<bool>());
     EXPECT_EQ(meta["device"]["kind"].get<std::string>(), "emulator");
     EXPECT_FALSE(kinema::io::suit::readSuitRawLog(out + ".suitlog").reports.empty());
+}
+
+// Measured segment lengths replace those the height gives, in the recorded skeleton.
+TEST(SuitRecordCli, MeasuredSegmentLengthsSizeTheRecordedSkeleton) {
+    const auto dir = kinema::test::scratchDir("SuitRecordLengths");
+    const std::string out = (dir / "measured.bvh").string();
+    const CliRun r = run({"record", "--device", "emulator", "-o", out, "--seconds", "0.5", "--fast", "--height", "180",
+                          "--thigh", "47.5", "--shank", "41"});
+    ASSERT_EQ(r.code, 0) << r.err << r.out;
+    const kinema::io::BvhDocument doc = kinema::io::readBvhFile(out);
+    const auto boneLength = [&](const std::string& child) {
+        for (const auto& j : doc.skeleton.joints())
+            if (j.name == child) return glm::length(j.offset);
+        ADD_FAILURE() << "no joint " << child;
+        return 0.0;
+    };
+    for (const char* side : {"Left", "Right"}) {
+        EXPECT_NEAR(boneLength(std::string(side) + "Leg"), 47.5, 1e-4) << side << " thigh: hip to knee";
+        EXPECT_NEAR(boneLength(std::string(side) + "Foot"), 41.0, 1e-4) << side << " shank: knee to ankle";
+    }
+    EXPECT_EQ(run({"record", "--device", "emulator", "-o", (dir / "bad.bvh").string(), "--seconds", "1", "--thigh", "2"}).code,
+              2) << "a thigh of 2 cm is refused";
 }
 
 TEST(SuitRecordCli, EmulateThenRecordTheLogBack) {
