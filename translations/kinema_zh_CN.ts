@@ -981,6 +981,66 @@
         <source>&amp;Record or stop</source>
         <translation>录制/停止(&amp;R)</translation>
     </message>
+    <message>
+        <source>Cop&amp;y keys</source>
+        <translation>复制关键点(&amp;Y)</translation>
+    </message>
+    <message>
+        <source>Remember the selected keys, to paste them at another time</source>
+        <translation>记住所选关键点，以便粘贴到其他时间</translation>
+    </message>
+    <message>
+        <source>&amp;Paste keys</source>
+        <translation>粘贴关键点(&amp;P)</translation>
+    </message>
+    <message>
+        <source>Add the copied keys to the edited curve, the first at the current time (one undo step)</source>
+        <translation>将复制的关键点加入所编辑的曲线，第一个位于当前时间（一个撤销步骤）</translation>
+    </message>
+    <message>
+        <source>&amp;Unify tangents</source>
+        <translation>统一切线(&amp;U)</translation>
+    </message>
+    <message>
+        <source>Make the selected keys&apos; broken tangents (Alt-drag on a handle) one again: handle type Aligned</source>
+        <translation>将所选关键点断开的切线（按住 Alt 拖动控制柄所致）重新合为一条：控制柄类型改为“对齐”</translation>
+    </message>
+    <message>
+        <source>Lock right cursor to left + &amp;50 %</source>
+        <translation>锁定右光标线 = 左 + 50 %(&amp;5)</translation>
+    </message>
+    <message>
+        <source>On a gait curve set: keep the right cursor line half a cycle after the left while either is dragged</source>
+        <translation>用于步态曲线集：拖动任一条光标线时，使右光标线始终比左光标线晚半个周期</translation>
+    </message>
+    <message>
+        <source>Right cursor line 1 % earlier</source>
+        <translation>右光标线提前 1 %</translation>
+    </message>
+    <message>
+        <source>Move the right cursor line back by 1 % of the gait cycle (locked: the frame moves with it)</source>
+        <translation>将右光标线向前移动步态周期的 1 %（锁定时当前帧随之移动）</translation>
+    </message>
+    <message>
+        <source>Right cursor line 1 % la&amp;ter</source>
+        <translation>右光标线推后 1 %(&amp;T)</translation>
+    </message>
+    <message>
+        <source>Move the right cursor line on by 1 % of the gait cycle (locked: the frame moves with it)</source>
+        <translation>将右光标线向后移动步态周期的 1 %（锁定时当前帧随之移动）</translation>
+    </message>
+    <message>
+        <source>Export &amp;baked motion as BVH…</source>
+        <translation>将烘焙后的运动导出为 BVH(&amp;B)…</translation>
+    </message>
+    <message>
+        <source>Write the motion as it plays (the gait&apos;s curve set baked, with every edit) to a BVH file</source>
+        <translation>将正在播放的运动（由步态曲线集烘焙而成，含所有编辑）写入 BVH 文件</translation>
+    </message>
+    <message>
+        <source>Copy c&amp;hart as image</source>
+        <translation>将图表复制为图像(&amp;H)</translation>
+    </message>
 </context>
 <context>
     <name>kinema::cli</name>
@@ -1675,6 +1735,82 @@
         <source>Click or drag: move the current frame. Wheel: zoom in time; Ctrl+wheel: zoom the angle; Shift+wheel or middle-drag: pan. Home: all; F: the chosen range; E: edit the selected curve.</source>
         <translation>单击或拖动：移动当前帧。滚轮：缩放时间；Ctrl+滚轮：缩放角度；Shift+滚轮或中键拖动：平移。Home：全部；F：所选范围；E：编辑所选曲线。</translation>
     </message>
+    <message>
+        <source>L %1 %</source>
+        <translation>左 %1 %</translation>
+    </message>
+    <message>
+        <source>R %1 %</source>
+        <translation>右 %1 %</translation>
+    </message>
+    <message>
+        <source>Select keys of the edited curve to copy them.</source>
+        <translation>请先选择所编辑曲线上的关键点再复制。</translation>
+    </message>
+    <message numerus="yes">
+        <source>%n key(s) copied. Ctrl+V pastes them at the current time.</source>
+        <translation>
+            <numerusform>已复制 %n 个关键点。按 Ctrl+V 粘贴到当前时间。</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>Copy keys first (select them and press Ctrl+C).</source>
+        <translation>请先复制关键点（选中后按 Ctrl+C）。</translation>
+    </message>
+    <message>
+        <source>The copied keys are of another kind of curve (seconds of a capture or % of a gait cycle): paste them onto a curve of the same kind.</source>
+        <translation>复制的关键点属于另一类曲线（采集数据的秒数或步态周期的 %）：请粘贴到同类曲线上。</translation>
+    </message>
+    <message>
+        <source>The copied keys would lie beyond the edited frames: move the current frame.</source>
+        <translation>复制的关键点将落在所编辑的帧范围之外：请移动当前帧。</translation>
+    </message>
+    <message>
+        <source>Paste keys</source>
+        <translation>粘贴关键点</translation>
+    </message>
+    <message numerus="yes">
+        <source>%n key(s) pasted at the current time.</source>
+        <translation>
+            <numerusform>已在当前时间粘贴 %n 个关键点。</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>The keys could not be pasted: %1</source>
+        <translation>无法粘贴关键点：%1</translation>
+    </message>
+    <message>
+        <source>Unify tangents</source>
+        <translation>统一切线</translation>
+    </message>
+    <message>
+        <source>Alt: the tangent is broken (handle type Free); Chart ▸ Unify tangents aligns it again.</source>
+        <translation>Alt：切线已断开（控制柄类型“自由”）；“图表 ▸ 统一切线”可使其重新对齐。</translation>
+    </message>
+    <message>
+        <source>Dragging a handle turns the tangent (Aligned); Alt breaks it; Esc cancels.</source>
+        <translation>拖动控制柄可旋转切线（对齐）；按住 Alt 则断开切线；Esc 取消。</translation>
+    </message>
+    <message>
+        <source>Break tangent</source>
+        <translation>断开切线</translation>
+    </message>
+    <message>
+        <source>Move handle</source>
+        <translation>移动控制柄</translation>
+    </message>
+    <message>
+        <source>Left cursor line: %1 % of the left gait cycle (the current frame). Drag it to move the frame.</source>
+        <translation>左光标线：左侧步态周期的 %1 %（当前帧）。拖动它可移动当前帧。</translation>
+    </message>
+    <message>
+        <source>Right cursor line: %1 % of the right gait cycle, locked half a cycle after the left. Drag it to move the frame; [ and ] move it.</source>
+        <translation>右光标线：右侧步态周期的 %1 %，锁定在左光标线之后半个周期。拖动它可移动当前帧；[ 和 ] 可移动它。</translation>
+    </message>
+    <message>
+        <source>Right cursor line: %1 % of the right gait cycle. Drag it, or press [ and ], to read the right side elsewhere in its cycle.</source>
+        <translation>右光标线：右侧步态周期的 %1 %。拖动它或按 [ 和 ]，可读取右侧在其周期中其他位置的数值。</translation>
+    </message>
 </context>
 <context>
     <name>kinema::ui::CycleView</name>
@@ -1911,6 +2047,25 @@
     <message>
         <source>Could not export the animation</source>
         <translation>无法导出动画</translation>
+    </message>
+</context>
+<context>
+    <name>kinema::ui::ExportBakedMotionReaction</name>
+    <message>
+        <source>Export baked motion as BVH</source>
+        <translation>将烘焙后的运动导出为 BVH</translation>
+    </message>
+    <message>
+        <source>BVH motion (*.bvh)</source>
+        <translation>BVH 运动数据 (*.bvh)</translation>
+    </message>
+    <message>
+        <source>Not over the captured file</source>
+        <translation>不能覆盖采集文件</translation>
+    </message>
+    <message>
+        <source>%1 is the captured file: export the baked motion to a new file.</source>
+        <translation>%1 是采集文件：请将烘焙后的运动导出到新文件。</translation>
     </message>
 </context>
 <context>

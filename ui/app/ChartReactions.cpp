@@ -25,11 +25,14 @@ FunctionReaction* chartReaction(QAction* action, ChartView& chart, Document& doc
         .updateWhen(&viewState, &ViewState::selectionChanged)
         .updateWhen(&chart, &ChartView::messageChanged)
         .updateWhen(&chart, &ChartView::editingChanged)
+        .updateWhen(&chart, &ChartView::cursorsChanged)
         .updateWhen(document.undoStack(), &QUndoStack::indexChanged);
     return r;
 }
 
 }  // namespace
+
+void copyChartAsImage(ChartView& chart) { QGuiApplication::clipboard()->setImage(chart.grab().toImage()); }
 
 void populateChartMenu(QMenu& menu, ChartView& chart, Document& document, ViewState& viewState) {
     auto add = [&](const QString& text, const QKeySequence& key, const QString& tip, std::function<void()> run,
@@ -62,7 +65,16 @@ void populateChartMenu(QMenu& menu, ChartView& chart, Document& document, ViewSt
     add(QObject::tr("&Delete selected keys"), Qt::Key_Delete, QObject::tr("Remove the selected keys of the edited curve"),
         [&chart] { chart.deleteSelectedKeys(); }, [&chart] { return chart.isEditing() && !chart.selectedKeys().empty(); });
     add(QObject::tr("&Copy chart as image"), QKeySequence(), QObject::tr("Put the chart as it is shown on the clipboard"),
-        [&chart] { QGuiApplication::clipboard()->setImage(chart.grab().toImage()); }, open);
+        [&chart] { copyChartAsImage(chart); }, open);
+    const auto someKeys = [&chart] { return chart.isEditing() && !chart.selectedKeys().empty(); };
+    add(QObject::tr("Cop&y keys"), QKeySequence::Copy, QObject::tr("Remember the selected keys, to paste them at another time"),
+        [&chart] { chart.copySelectedKeys(); }, someKeys);
+    add(QObject::tr("&Paste keys"), QKeySequence::Paste,
+        QObject::tr("Add the copied keys to the edited curve, the first at the current time (one undo step)"),
+        [&chart] { chart.pasteKeys(); }, [&chart] { return chart.canPasteKeys(); });
+    add(QObject::tr("&Unify tangents"), Qt::Key_U,
+        QObject::tr("Make the selected keys' broken tangents (Alt-drag on a handle) one again: handle type Aligned"),
+        [&chart] { chart.unifySelectedTangents(); }, someKeys);
     const auto oneKey = [&chart] { return chart.isEditing() && chart.selectedKeys().size() == 1; };
     add(QObject::tr("&Key time and value…"), Qt::Key_N, QObject::tr("Type the selected key's time and angle"),
         [&chart, &menu] {
@@ -95,6 +107,18 @@ void populateChartMenu(QMenu& menu, ChartView& chart, Document& document, ViewSt
         chartReaction(a, chart, document, viewState, [&chart, type = type] { chart.setSelectedHandleType(type); },
                       [&chart] { return chart.isEditing() && !chart.selectedKeys().empty(); });
     }
+    menu.addSeparator();
+    const auto cursors = [&chart] { return chart.showsCycleCursors(); };
+    add(QObject::tr("Lock right cursor to left + &50 %"), QKeySequence(),
+        QObject::tr("On a gait curve set: keep the right cursor line half a cycle after the left while either is dragged"),
+        [&chart] { chart.setCursorsLocked(!chart.cursorsLocked()); }, [] { return true; },
+        [&chart] { return chart.cursorsLocked(); });
+    add(QObject::tr("Right cursor line 1 % earlier"), Qt::Key_BracketLeft,
+        QObject::tr("Move the right cursor line back by 1 % of the gait cycle (locked: the frame moves with it)"),
+        [&chart] { chart.moveRightCursor(-1.0); }, cursors);
+    add(QObject::tr("Right cursor line 1 % la&ter"), Qt::Key_BracketRight,
+        QObject::tr("Move the right cursor line on by 1 % of the gait cycle (locked: the frame moves with it)"),
+        [&chart] { chart.moveRightCursor(1.0); }, cursors);
     menu.addSeparator();
     add(QObject::tr("&Large text and lines"), QKeySequence(), QObject::tr("For a classroom projector"),
         [&chart] { chart.setLarge(!chart.isLarge()); }, [] { return true; }, [&chart] { return chart.isLarge(); });

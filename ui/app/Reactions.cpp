@@ -13,6 +13,8 @@
 #include <QUndoStack>
 
 #include "io/CurveSetFile.h"
+#include "ui/app/ChartReactions.h"
+#include "ui/chart/ChartView.h"
 #include "io/DemoGaits.h"
 #include "ui/panels/DeviationPanel.h"
 #include "ui/document/Document.h"
@@ -88,6 +90,49 @@ void SaveGaitSetReaction::onTriggered() {
     }
 }
 
+ExportBakedMotionReaction::ExportBakedMotionReaction(QAction* action, MainWindow& window)
+    : Reaction(action), m_window(window) {
+    updateOn(&window.document(), &Document::contentReset);
+    updateOn(&window.document(), &Document::modifiedChanged);
+    updateEnabledState();
+}
+
+void ExportBakedMotionReaction::updateEnabledState() {
+    const Document& doc = m_window.document();
+    action()->setEnabled(doc.hasContent() && (doc.gaitSet() != nullptr || doc.isModified()));
+}
+
+void ExportBakedMotionReaction::onTriggered() {
+    Document& doc = m_window.document();
+    if (!doc.hasContent()) return;
+    QString path = QFileDialog::getSaveFileName(&m_window, tr("Export baked motion as BVH"),
+                                                suggestedBakedPath(doc.gaitSetPath(), doc.displayName()),
+                                                tr("BVH motion (*.bvh)"));
+    if (path.isEmpty()) return;
+    if (!path.endsWith(QStringLiteral(".bvh"), Qt::CaseInsensitive)) path += QStringLiteral(".bvh");
+    if (!doc.filePath().isEmpty() && QFileInfo(path) == QFileInfo(doc.filePath())) {
+        QMessageBox::warning(&m_window, tr("Not over the captured file"),
+                             tr("%1 is the captured file: export the baked motion to a new file.").arg(path));
+        return;
+    }
+    exportBakedMotion(m_window, path);
+}
+
+bool exportBakedMotion(MainWindow& window, const QString& path) {
+    return window.saveEditedMotion(path);  // the effective motion, written atomically
+}
+
+QString suggestedBakedPath(const QString& gaitSetPath, const QString& displayName) {
+    if (!gaitSetPath.isEmpty()) {
+        const QFileInfo info(gaitSetPath);
+        return info.dir().filePath(info.completeBaseName() + QStringLiteral("-baked.bvh"));
+    }
+    QString base = displayName;
+    base.remove(QStringLiteral("Demo: "));
+    base = base.toLower().replace(QRegularExpression(QStringLiteral("[^a-z0-9]+")), QStringLiteral("-"));
+    return QDir::home().filePath(base + QStringLiteral("-baked.bvh"));
+}
+
 UndoRedoReaction::UndoRedoReaction(QAction* action, QUndoStack& stack, Kind kind)
     : Reaction(action), m_stack(stack), m_kind(kind) {
     if (kind == Kind::Undo) {
@@ -157,6 +202,10 @@ RecentFiles* populateFileMenu(QMenu& menu, QToolBar& tools, MainWindow& window) 
     save->setShortcuts({QKeySequence::Save, QKeySequence::SaveAs});
     addReaction<SaveGaitSetReaction>(&menu, QObject::tr("Save gait &curve set as…"), window)
         ->setObjectName(QStringLiteral("saveGaitSet"));
+    QAction* exportBaked = addReaction<ExportBakedMotionReaction>(&menu, QObject::tr("Export &baked motion as BVH…"), window);
+    exportBaked->setObjectName(QStringLiteral("exportBakedMotion"));
+    exportBaked->setToolTip(QObject::tr("Write the motion as it plays (the gait's curve set baked, with every edit) to a BVH file"));
+    exportBaked->setStatusTip(exportBaked->toolTip());
     menu.addSeparator();
     QAction* quit = addReaction<QuitReaction>(&menu, QObject::tr("&Quit"), window);
     quit->setShortcut(QKeySequence::Quit);
@@ -179,6 +228,16 @@ void populateEditMenu(QMenu& menu, QToolBar& tools, MainWindow& window) {
     addReaction<CopyDeviationTableReaction>(&menu, QObject::tr("&Copy deviation table"), window.deviationPanel(),
                                             window.document())
         ->setObjectName(QStringLiteral("copyDeviationTable"));
+    // The Chart menu's Copy chart as image, here too with a window-wide shortcut.
+    auto* copyChart = new QAction(QObject::tr("Copy c&hart as image"), &menu);
+    copyChart->setObjectName(QStringLiteral("copyChartImage"));
+    copyChart->setShortcut(QKeySequence(QStringLiteral("Ctrl+Shift+C")));
+    copyChart->setToolTip(QObject::tr("Put the chart as it is shown on the clipboard"));
+    copyChart->setStatusTip(copyChart->toolTip());
+    menu.addAction(copyChart);
+    (new FunctionReaction(copyChart, [&window] { copyChartAsImage(window.chartView()); },
+                          [&window] { return window.document().hasContent(); }))
+        ->updateWhen(&window.document(), &Document::contentReset);
     tools.addAction(undo);
     tools.addAction(redo);
 }

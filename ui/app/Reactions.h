@@ -61,6 +61,22 @@ private:
     MainWindow& m_window;
 };
 
+/// File ▸ Export baked motion as BVH: the effective motion (a gait's curve set baked, with every edit) written
+/// to a BVH file (atomic), named for the curve set (".../normal-baked.bvh"), the paper's .cset → .bvh.
+/// Enabled while the motion is made from a curve set or has edits.
+class ExportBakedMotionReaction : public Reaction {
+    Q_OBJECT
+public:
+    ExportBakedMotionReaction(QAction* action, MainWindow& window);
+    void updateEnabledState() override;
+
+protected:
+    void onTriggered() override;
+
+private:
+    MainWindow& m_window;
+};
+
 /// File ▸ Save gait curve set as: writes the gait's curve set as edited (a demo, a .cset file) to a .cset
 /// file (atomic), to open again or bake with `kinema bake`. Enabled while the motion is made from a set.
 class SaveGaitSetReaction : public Reaction {
@@ -128,6 +144,12 @@ void populateEditMenu(QMenu& menu, QToolBar& tools, MainWindow& window);
 
 /// Asks for a new file (never the captured file silently) and writes the edited motion there. True when saved.
 bool saveEditedMotionAs(MainWindow& window);
+/// Writes the effective motion (baked, with every edit) to `path` (atomic), what File ▸ Export baked motion
+/// as BVH does after its dialog. True when written (a failure is shown in a message box).
+bool exportBakedMotion(MainWindow& window, const QString& path);
+/// The file name Export baked motion as BVH suggests: the curve set's file (or the demo's name) with
+/// "-baked.bvh", beside the set or in the home folder.
+QString suggestedBakedPath(const QString& gaitSetPath, const QString& displayName);
 /// Before closing or replacing an edited document: Save / Discard / Cancel. True when it may go on.
 bool confirmDiscardEdits(MainWindow& window);
 /// A suggested name for the edited motion: "<captured>-edited.bvh" beside it (or in the home folder).

@@ -273,10 +273,10 @@ bool ChartView::startEditingSet(const core::CurveSet& set, const core::DofId& do
 }
 
 void ChartView::stopEditing() {
-    if (m_edit && m_drag == Drag::MoveKeys) takeBackPreview();
+    if (m_edit && draggingCurve()) takeBackPreview();
     m_edit.reset();
     m_selectedKeys.clear();
-    if (m_drag == Drag::MoveKeys || m_drag == Drag::Box) m_drag = Drag::None;
+    if (draggingCurve() || m_drag == Drag::Box) m_drag = Drag::None;
     emit editingChanged();
     update();
 }

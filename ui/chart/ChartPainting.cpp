@@ -81,7 +81,10 @@ void ChartView::paintEvent(QPaintEvent*) {
     }
     if (!vector) p.drawImage(0, 0, m_layer);
     paintGaitEvents(p);
-    for (std::size_t i = 0; i < ls.size(); ++i) paintCursor(p, static_cast<int>(i), ls[i]);
+    // The current frame's line; on a gait made from a curve set, the two cycle cursor lines instead.
+    const bool cycleCursors = showsCycleCursors();
+    for (std::size_t i = 0; i < ls.size(); ++i)
+        cycleCursors ? paintCycleCursors(p, static_cast<int>(i), ls[i]) : paintCursor(p, static_cast<int>(i), ls[i]);
     paintEditedCurve(p);
     if (m_drag == Drag::Box) {
         p.setPen(QPen(palette().color(QPalette::Highlight), 1.0, Qt::DashLine));

@@ -40,12 +40,13 @@ ChartView::ChartView(Document* document, ViewState* viewState, QWidget* parent)
     setMinimumSize(320, 200);
     setAttribute(Qt::WA_OpaquePaintEvent);
     m_large = QSettings().value(QStringLiteral("chart/large"), false).toBool();
+    m_cursorLock = QSettings().value(QStringLiteral("chart/cursorLock"), true).toBool();
     setToolTip(QString());  // tooltips come from event()
     connect(document, &Document::contentReset, this, &ChartView::onContentReset);
     connect(document, &Document::analysisChanged, this, &ChartView::onEditsOrAnalysis);
     connect(document, &Document::framesChanged, this, [this] { update(); });
     connect(document->undoStack(), &QUndoStack::indexChanged, this, [this] {
-        if (m_applying || !m_edit || m_drag == Drag::MoveKeys) return;
+        if (m_applying || !m_edit || draggingCurve()) return;
         if (m_edit->setMode) return reloadFromSet();  // the set follows undo: its keys are still the motion's
         stopEditing();
         setMessage(tr("Curve editing ended: an undo or redo changed the motion. Press E to edit again."));
@@ -307,19 +308,27 @@ void ChartView::mousePressEvent(QMouseEvent* event) {
     }
     if (event->button() != Qt::LeftButton) return;
     if (m_edit) {
+        if (const auto handle = handleAt(event->localPos())) {  // a selected key's handle: turn its tangent
+            m_draggedHandle = *handle;
+            beginCurveDrag(Drag::MoveHandle);
+            update();
+            return;
+        }
+    }
+    if (const auto line = cycleCursorAt(event->localPos()); line && !(m_edit && keyAt(event->localPos()))) {
+        m_drag = Drag::MoveCursor;  // a gait-cycle cursor line: drag it (scrubs)
+        m_draggedCursor = *line;
+        m_viewState->setPlaying(false);
+        return;
+    }
+    if (m_edit) {
         if (const auto key = keyAt(event->localPos())) {
             if (event->modifiers() & Qt::ShiftModifier) {
                 if (!m_selectedKeys.erase(*key)) m_selectedKeys.insert(*key);
             } else if (!m_selectedKeys.count(*key)) {
                 m_selectedKeys = {*key};
             }
-            if (!m_selectedKeys.empty()) {
-                m_drag = Drag::MoveKeys;
-                m_edit->atPress = m_edit->curve;
-                m_edit->before.reset();
-                m_edit->dirty = {0, -1};
-                m_gestureId = m_nextGesture++;
-            }
+            if (!m_selectedKeys.empty()) beginCurveDrag(Drag::MoveKeys);
             update();
             return;
         }
@@ -375,6 +384,10 @@ void ChartView::mouseMoveEvent(QMouseEvent* event) {
             break;
         }
         case Drag::Box: update(); break;
+        case Drag::MoveCursor: dragCursorTo(p.x()); break;
+        case Drag::MoveHandle:
+            if (m_edit) dragHandleTo(p, (event->modifiers() & Qt::AltModifier) != 0);
+            break;
         case Drag::MoveEvent:
             m_draggedEventFrame = std::max(0.0, std::round(secondsAt(p.x()) / frameTime()));
             m_viewState->setFrame(static_cast<int>(m_draggedEventFrame));
@@ -405,12 +418,17 @@ void ChartView::mouseReleaseEvent(QMouseEvent* event) {
         if (m_draggedEvent < m_gait->events().size() && m_gait->events()[m_draggedEvent].frame != m_draggedEventFrame)
             m_gait->moveEvent(m_draggedEvent, m_draggedEventFrame);
         update();
-    } else if (drag == Drag::MoveKeys && m_edit && m_edit->before) {
+    } else if ((drag == Drag::MoveKeys || drag == Drag::MoveHandle) && m_edit && m_edit->before) {
         // Back to the state before the drag, then the whole drag as one undo command.
         takeBackPreview();
         const core::Curve moved = m_edit->curve;
         m_edit->curve = m_edit->atPress;
-        applyCurve(moved, tr("Move keys"), 0, m_edit->dirty);
+        const bool broken = drag == Drag::MoveHandle && m_draggedHandle.first < moved.size() &&
+                            moved.keys()[m_draggedHandle.first].handleType == core::HandleType::Free &&
+                            m_edit->curve.keys()[m_draggedHandle.first].handleType != core::HandleType::Free;
+        applyCurve(moved, drag == Drag::MoveKeys ? tr("Move keys") : broken ? tr("Break tangent") : tr("Move handle"), 0,
+                   m_edit->dirty);
+        emit editingChanged();
     } else if (drag == Drag::Box && m_edit) {
         const int lane = editedLane();
         const QRectF box = QRectF(m_pressPos, event->localPos()).normalized();
@@ -452,18 +470,29 @@ void ChartView::wheelEvent(QWheelEvent* event) {
 void ChartView::keyPressEvent(QKeyEvent* event) {
     const double span = m_viewEnd - m_viewStart;
     const bool keys = m_edit && !m_selectedKeys.empty();
+    // Ctrl+C / Ctrl+V (the Chart menu's shortcuts take them first when the window is active).
+    if (event->matches(QKeySequence::Copy)) {
+        if (keys) copySelectedKeys();
+        return;
+    }
+    if (event->matches(QKeySequence::Paste)) {
+        pasteKeys();
+        return;
+    }
     switch (event->key()) {
         case Qt::Key_Home: frameAll(); return;
         case Qt::Key_F: frameSelection(); return;
         case Qt::Key_Plus:
         case Qt::Key_Equal: zoomTime(0.8, 0.5 * (m_viewStart + m_viewEnd)); return;
         case Qt::Key_Minus: zoomTime(1.25, 0.5 * (m_viewStart + m_viewEnd)); return;
+        case Qt::Key_BracketLeft:
+        case Qt::Key_BracketRight: moveRightCursor(event->key() == Qt::Key_BracketLeft ? -1.0 : 1.0); return;
         case Qt::Key_E:
             if (m_edit) stopEditing(), setMessage(tr("Curve editing ended."));
             else startEditing();
             return;
         case Qt::Key_Escape:
-            if (m_drag == Drag::MoveKeys && m_edit) {
+            if (draggingCurve() && m_edit) {
                 takeBackPreview();
                 m_edit->curve = m_edit->atPress;
                 m_drag = Drag::None;
@@ -509,6 +538,15 @@ bool ChartView::event(QEvent* event) {
                                                                                           vocabulary(core::toString(k.handleType)));
             }
         }
+        if (text.isEmpty())
+            if (const auto line = cycleCursorAt(help->pos()))
+                text = (*line == core::Side::Left
+                            ? tr("Left cursor line: %1 % of the left gait cycle (the current frame). Drag it to move the frame.")
+                            : m_cursorLock ? tr("Right cursor line: %1 % of the right gait cycle, locked half a cycle after the "
+                                                "left. Drag it to move the frame; [ and ] move it.")
+                                           : tr("Right cursor line: %1 % of the right gait cycle. Drag it, or press [ and ], "
+                                                "to read the right side elsewhere in its cycle."))
+                           .arg(localNumber(cycleCursorPercent(*line), 1));
         if (text.isEmpty())
             if (const auto dof = curveAt(help->pos())) text = episodesText(*dof);
         if (text.isEmpty()) text = tr("Click or drag: move the current frame. Wheel: zoom in time; Ctrl+wheel: zoom the "

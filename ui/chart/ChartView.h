@@ -14,8 +14,15 @@
 // shown with their handles; click selects a key, Shift-click adds to the selection, a drag on empty space
 // box-selects, dragging moves the selected keys (Shift locks the axis, Ctrl moves a tenth as far), Esc
 // cancels a drag, Ctrl-click on the curve inserts a key without changing its shape, Delete removes the
-// selected keys, arrow keys nudge them. Every gesture is one undo step (SetDofCurveCommand on the
-// document's undo stack): the body, the table and the joint editor follow while it is made.
+// selected keys, arrow keys nudge them, dragging a selected key's handle turns its tangent (Alt-drag breaks
+// it), Ctrl+C / Ctrl+V copy the selected keys and paste them at the current time. Every gesture is one undo
+// step (SetDofCurveCommand on the document's undo stack): the body, the table and the joint editor follow
+// while it is made.
+//
+// On a gait made from a curve set (a demo, a .cset) the paper's two cursor lines replace the frame's line:
+// the left at the current frame, the right a part of the cycle later (half a cycle unless moved; the lock
+// "right = left + 50 %" keeps it there), each with the angle where it crosses each curve; dragging them
+// scrubs playback.
 
 #include <cstdint>
 #include <memory>
@@ -32,6 +39,7 @@
 #include "core/ClinicalAngles.h"
 #include "core/ColumnRanges.h"
 #include "core/Curve.h"
+#include "core/CurveEdit.h"
 #include "core/CurveSet.h"
 
 namespace kinema::ui {
@@ -122,7 +130,48 @@ public:
     /// Where the handle of event `index` is drawn (widget pixels), for the tests.
     QPointF gaitEventHandle(std::size_t index) const;
 
+    // The gait-cycle cursor lines (ChartCursors.cpp).
+    /// Whether the two cursor lines are shown: the motion is a gait baked from a curve set, analysed.
+    bool showsCycleCursors() const;
+    /// Where the cursor line of `side` is drawn (seconds): the left at the current frame, the right
+    /// rightCursorOffsetPercent() of the gait cycle later (a cycle earlier when that is past the clip's end).
+    double cycleCursorSeconds(core::Side side) const;
+    /// That side's percent of its own gait cycle at its line (the right side's cycle begins half a cycle
+    /// after the left's).
+    double cycleCursorPercent(core::Side side) const;
+    /// The angle where the line of side `line` crosses the `curve` side's curve of lane `index` (between
+    /// frames: on the straight piece drawn between them); nullopt when that curve is not there.
+    std::optional<double> cycleCursorAngle(core::Side line, int index, core::Side curve) const;
+    /// How far after the left line the right line is, % of the cycle in [0, 100): 50 unless moved.
+    double rightCursorOffsetPercent() const { return m_rightCursorOffset; }
+    /// The lock "right = left + 50 %" (QSettings "chart/cursorLock"): the right line stays half a cycle after
+    /// the left while either is dragged, and dragging the right moves the frame too.
+    bool cursorsLocked() const { return m_cursorLock; }
+    void setCursorsLocked(bool locked);
+    /// Moves the right line by `percent` of the cycle (the keyboard's [ and ]); locked, the frame moves.
+    void moveRightCursor(double percent);
+    /// The cursor line whose x is within a few pixels of `pos` (in a lane), if any.
+    std::optional<core::Side> cycleCursorAt(const QPointF& pos) const;
+
+    // Keys and handles (ChartKeys.cpp).
+    /// Ctrl+C: remembers the selected keys of the edited curve (their times relative to the first). False,
+    /// with the reason in lastMessage(), when no key is selected.
+    bool copySelectedKeys();
+    /// Ctrl+V: adds the copied keys to the edited curve, the first at the current time (the frame: seconds of
+    /// a capture, the edited side's % of a gait cycle), replacing keys at the same times; one undo step. It
+    /// needs the same kind of curve as the copy (seconds or % of the cycle).
+    bool pasteKeys();
+    /// Whether pasteKeys() applies: keys copied and a curve of their kind edited.
+    bool canPasteKeys() const;
+    /// Unify tangents: the selected keys' handles Aligned again (the out handle's slope), one undo step.
+    void unifySelectedTangents();
+    /// Where handle `side` of key `index` is drawn (its first showing in view); nullopt when the key is not
+    /// selected or not in view.
+    std::optional<QPointF> keyHandlePosition(std::size_t index, core::HandleSide side) const;
+
 signals:
+    /// The cursor lock changed (the menu's check follows).
+    void cursorsChanged();
     /// lastMessage() changed (for the status bar).
     void messageChanged(const QString& message);
     /// Editing started or stopped, or the selected keys changed.
@@ -141,7 +190,7 @@ protected:
 private:
     struct EditState;
     struct CurveCache;
-    enum class Drag { None, Scrub, Pan, MoveKeys, Box, MoveEvent };
+    enum class Drag { None, Scrub, Pan, MoveKeys, Box, MoveEvent, MoveHandle, MoveCursor };
 
     void onContentReset();
     void onEditsOrAnalysis();
@@ -179,6 +228,21 @@ private:
     void takeBackPreview();
     void moveSelectedKeys(double dtSeconds, double dDegrees, const QString& text, int gestureId);
     void setMessage(const QString& message);
+    /// A drag that previews a change of the edited curve (keys or a handle).
+    bool draggingCurve() const { return m_drag == Drag::MoveKeys || m_drag == Drag::MoveHandle; }
+    /// Starts a previewed curve drag (atPress, the gesture id).
+    void beginCurveDrag(Drag drag);
+    /// The selected key's handle under `p`.
+    std::optional<std::pair<std::size_t, core::HandleSide>> handleAt(QPointF p) const;
+    /// Every place handle `side` of key `index` is drawn (one per cycle in view).
+    std::vector<QPointF> handlePositions(std::size_t index, core::HandleSide side) const;
+    /// A drag step of the handle to widget point `p` (Alt: `breakTangent`).
+    void dragHandleTo(QPointF p, bool breakTangent);
+    /// A drag step of cursor line m_draggedCursor to widget x.
+    void dragCursorTo(double x);
+    /// The time of key clipboard's paste: the current frame in the edited curve's units.
+    double currentCurveTime() const;
+    void paintCycleCursors(class QPainter& p, int index, const Lane& lane) const;
     QString episodesText(const core::DofId& dof) const;
     double scale() const;
     /// Whether the lanes are too short for a title row above each (the titles go inside the plots).
@@ -238,6 +302,13 @@ private:
     int m_nextGesture = 1;
     int m_undoIndexAtPress = 0;
     bool m_applying = false;  ///< our own edit is being pushed (do not drop the keys)
+    // The cursor lines, the handle being dragged, the copied keys.
+    double m_rightCursorOffset = 50.0;  ///< % of the cycle
+    bool m_cursorLock = true;
+    core::Side m_draggedCursor = core::Side::Left;
+    std::pair<std::size_t, core::HandleSide> m_draggedHandle{0, core::HandleSide::Out};
+    std::vector<core::Key> m_copiedKeys;  ///< times relative to the first
+    std::optional<core::TimeBase> m_copiedTimeBase;
 };
 
 }  // namespace kinema::ui
