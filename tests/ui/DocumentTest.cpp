@@ -44,6 +44,22 @@ TEST(DocumentTest, EditChangesEffectiveMotionAndUndoRestoresIt) {
     EXPECT_GE(modified.count(), 2);
 }
 
+// A window closed with unsaved edits (Discard) destroys its document with an unclean undo stack; the stack's
+// destructor used to reach the document's observers through modifiedChanged while the window that owns them
+// was being destroyed (UBSan: a member call on a MainWindow already reduced to a QWidget).
+TEST(DocumentTest, ADocumentDestroyedWithUnsavedEditsSaysNothingMore) {
+    bool saidModified = false;
+    {
+        ui::Document doc;
+        doc.setContent(test::demoContent());
+        const int column = doc.skeleton().joint(1).rotationColumn[0];
+        doc.undoStack()->push(new ui::SetChannelValuesCommand(&doc, 10, {{column, 40.0}}, "edit"));
+        ASSERT_TRUE(doc.isModified());
+        QObject::connect(&doc, &ui::Document::modifiedChanged, [&] { saidModified = true; });
+    }
+    EXPECT_FALSE(saidModified);
+}
+
 TEST(DocumentTest, EditsOfOneGestureMergeIntoOneUndoStep) {
     ui::Document doc;
     doc.setContent(test::demoContent());

@@ -16,7 +16,11 @@ Document::Document(QObject* parent) : QObject(parent) {
     connect(&m_undo, &QUndoStack::cleanChanged, this, [this](bool clean) { emit modifiedChanged(!clean); });
 }
 
-Document::~Document() = default;
+Document::~Document() {
+    // The undo stack, a member, is destroyed after this body: with unsaved edits it says cleanChanged as it
+    // goes, which would reach observers (the main window's reactions) that are already half destroyed.
+    disconnect(&m_undo, nullptr, this, nullptr);
+}
 
 void Document::setContent(std::unique_ptr<DocumentContent> content) {
     m_undo.clear();
