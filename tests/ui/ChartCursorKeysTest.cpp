@@ -25,20 +25,17 @@ using namespace kinema;
 
 namespace {
 
-void send(QWidget& w, QEvent::Type type, QPointF at, Qt::MouseButton button, Qt::MouseButtons buttons,
-          Qt::KeyboardModifiers modifiers = Qt::NoModifier) {
-    QMouseEvent e(type, at, w.mapToGlobal(at.toPoint()), button, buttons, modifiers);
-    QApplication::sendEvent(&w, &e);
-}
+using test::sendMouse;
+
 /// A left-button drag from `from` to `to` in a few steps, then the release (unless `release` is false).
 void drag(QWidget& w, QPointF from, QPointF to, Qt::KeyboardModifiers m = Qt::NoModifier, bool release = true) {
-    send(w, QEvent::MouseButtonPress, from, Qt::LeftButton, Qt::LeftButton, m);
-    for (int i = 1; i <= 4; ++i) send(w, QEvent::MouseMove, from + (to - from) * (i / 4.0), Qt::NoButton, Qt::LeftButton, m);
-    if (release) send(w, QEvent::MouseButtonRelease, to, Qt::LeftButton, Qt::NoButton, m);
+    sendMouse(w, QEvent::MouseButtonPress, from, Qt::LeftButton, Qt::LeftButton, m);
+    for (int i = 1; i <= 4; ++i) sendMouse(w, QEvent::MouseMove, from + (to - from) * (i / 4.0), Qt::NoButton, Qt::LeftButton, m);
+    if (release) sendMouse(w, QEvent::MouseButtonRelease, to, Qt::LeftButton, Qt::NoButton, m);
 }
 void click(QWidget& w, QPointF at, Qt::KeyboardModifiers m = Qt::NoModifier) {
-    send(w, QEvent::MouseButtonPress, at, Qt::LeftButton, Qt::LeftButton, m);
-    send(w, QEvent::MouseButtonRelease, at, Qt::LeftButton, Qt::NoButton, m);
+    sendMouse(w, QEvent::MouseButtonPress, at, Qt::LeftButton, Qt::LeftButton, m);
+    sendMouse(w, QEvent::MouseButtonRelease, at, Qt::LeftButton, Qt::NoButton, m);
 }
 
 /// The normal demo (its curve set kept: a gait baked from a set), analysed, in a shown chart.
@@ -265,7 +262,7 @@ TEST(ChartKeysTest, DraggingAHandleTurnsTheTangentAltBreaksItUnifyAlignsItAndEsc
     drag(f.chart, *out, *out + QPointF(0.0, -60.0), Qt::NoModifier, false);
     EXPECT_NE(slopes().second, unified.keySlopes(key).second);  // the live preview
     QTest::keyClick(&f.chart, Qt::Key_Escape);
-    send(f.chart, QEvent::MouseButtonRelease, *out + QPointF(0.0, -60.0), Qt::LeftButton, Qt::NoButton);
+    sendMouse(f.chart, QEvent::MouseButtonRelease, *out + QPointF(0.0, -60.0), Qt::LeftButton, Qt::NoButton);
     EXPECT_EQ(f.doc.undoStack()->count(), steps);
     EXPECT_EQ(slopes(), unified.keySlopes(key));
     EXPECT_EQ(type(), core::HandleType::Aligned);

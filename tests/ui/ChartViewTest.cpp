@@ -29,19 +29,16 @@ using namespace kinema;
 
 namespace {
 
-void send(QWidget& w, QEvent::Type type, QPointF at, Qt::MouseButton button, Qt::MouseButtons buttons,
-          Qt::KeyboardModifiers modifiers = Qt::NoModifier) {
-    QMouseEvent e(type, at, w.mapToGlobal(at.toPoint()), button, buttons, modifiers);
-    QApplication::sendEvent(&w, &e);
-}
+using test::sendMouse;
+
 void press(QWidget& w, QPointF at, Qt::KeyboardModifiers m = Qt::NoModifier) {
-    send(w, QEvent::MouseButtonPress, at, Qt::LeftButton, Qt::LeftButton, m);
+    sendMouse(w, QEvent::MouseButtonPress, at, Qt::LeftButton, Qt::LeftButton, m);
 }
 void moveHeld(QWidget& w, QPointF at, Qt::KeyboardModifiers m = Qt::NoModifier) {
-    send(w, QEvent::MouseMove, at, Qt::NoButton, Qt::LeftButton, m);
+    sendMouse(w, QEvent::MouseMove, at, Qt::NoButton, Qt::LeftButton, m);
 }
 void release(QWidget& w, QPointF at, Qt::KeyboardModifiers m = Qt::NoModifier) {
-    send(w, QEvent::MouseButtonRelease, at, Qt::LeftButton, Qt::NoButton, m);
+    sendMouse(w, QEvent::MouseButtonRelease, at, Qt::LeftButton, Qt::NoButton, m);
 }
 
 /// The normal demo with its analysis, a view state, the analysis kept current and the chart, shown. As a

@@ -42,9 +42,7 @@ constexpr double kStiffKneeMaxDeg = 45.0;
 constexpr int kSagittalColumn = 2;  // the table's columns: joint, side, sagittal, frontal, transverse
 
 void mouse(QWidget& w, QEvent::Type type, QPointF at, Qt::MouseButtons buttons) {
-    QMouseEvent e(type, at, w.mapToGlobal(at.toPoint()), type == QEvent::MouseMove ? Qt::NoButton : Qt::LeftButton,
-                  buttons, Qt::NoModifier);
-    QApplication::sendEvent(&w, &e);
+    test::sendMouse(w, type, at, type == QEvent::MouseMove ? Qt::NoButton : Qt::LeftButton, buttons);
 }
 
 /// Answers the next file dialog (Qt's own, as on a machine without a desktop's file chooser) with `path`.

@@ -2,6 +2,7 @@
 
 #include <QApplication>
 #include <QElapsedTimer>
+#include <QMouseEvent>
 #include <QProcess>
 #include <QSettings>
 #include <QSurfaceFormat>
@@ -18,6 +19,12 @@
 #include "ui/document/NormLibrary.h"
 
 namespace kinema::test {
+
+void sendMouse(QWidget& w, QEvent::Type type, QPointF at, Qt::MouseButton button, Qt::MouseButtons buttons,
+               Qt::KeyboardModifiers modifiers) {
+    QMouseEvent e(type, at, w.mapToGlobal(at.toPoint()), button, buttons, modifiers);
+    QApplication::sendEvent(&w, &e);
+}
 namespace {
 
 /// A folder name of this process's own under the build tree's test output (see QTemporaryDir).

@@ -5,12 +5,21 @@
 #include <functional>
 #include <memory>
 
+#include <QEvent>
+#include <QPointF>
 #include <QString>
 #include <QStringList>
 
 #include "ui/document/Document.h"
 
+class QWidget;
+
 namespace kinema::test {
+
+/// Sends a real mouse event to `w` (QTest::mouseMove carries no buttons): a press, move or release at `at`
+/// with the button that changed and the buttons held.
+void sendMouse(QWidget& w, QEvent::Type type, QPointF at, Qt::MouseButton button, Qt::MouseButtons buttons,
+               Qt::KeyboardModifiers modifiers = Qt::NoModifier);
 
 /// Processes events until `done` is true or `timeoutMs` passed; returns done().
 bool waitUntil(const std::function<bool()>& done, int timeoutMs = 30000);
