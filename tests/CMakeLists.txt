@@ -103,6 +103,13 @@ if(KINEMA_BUILD_UI AND NOT KINEMA_SANITIZE)
   set_tests_properties(install.relocatable PROPERTIES LABELS install TIMEOUT 300)
 endif()
 
+# The one X server of the whole run (tools/test.sh) keeps its state between clients (-noreset): the
+# Gl* tests connect to it one after another from two parallel jobs (tests/display/no-reset-test.sh).
+if(KINEMA_BUILD_UI AND NOT KINEMA_SANITIZE)
+  add_test(NAME display.noResetBetweenClients COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/display/no-reset-test.sh)
+  set_tests_properties(display.noResetBetweenClients PROPERTIES LABELS display TIMEOUT 60)
+endif()
+
 # The suit's real hidapi code path without hardware (docs/suit-protocol.md): io/SuitHid.cpp over Debian's
 # libhidapi-hidraw, whose open(), ioctl() and udev_* calls bind to tests/hid/FakeHidraw.cpp's definitions
 # (symbol interposition in this executable only, hence its own suite; label "hid"). Not built under a

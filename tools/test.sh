@@ -17,7 +17,7 @@ export CCACHE_MAXSIZE=${CCACHE_MAXSIZE:-5G}
 echo "== build (preset default)"
 bash tools/build.sh default
 echo "== tests"
-xvfb-run -a -s "-screen 0 1600x1000x24" ctest --test-dir build/default --output-on-failure -j 2 --timeout 600
+xvfb-run -a -s "-screen 0 1600x1000x24 -noreset" ctest --test-dir build/default --output-on-failure -j 2 --timeout 600
 
 echo "== build (preset asan: core, io and widget tests under ASan+UBSan)"
 bash tools/build.sh asan kinema_core_tests kinema_io_tests kinema_suit_tests kinema_ui_tests

@@ -34,7 +34,7 @@ std::optional<int> runUnderOwnXvfb(int argc, char** argv) {
     const QString xvfbRun = QStandardPaths::findExecutable(QStringLiteral("xvfb-run"));
     if (xvfbRun.isEmpty()) return std::nullopt;
     QCoreApplication app(argc, argv);
-    QStringList args{QStringLiteral("-a"), QStringLiteral("-s"), QStringLiteral("-screen 0 1280x1024x24 -nolisten tcp"),
+    QStringList args{QStringLiteral("-a"), QStringLiteral("-s"), QStringLiteral("-screen 0 1280x1024x24 -nolisten tcp -noreset"),
                      QCoreApplication::applicationFilePath()};
     for (int i = 1; i < argc; ++i) args << QString::fromLocal8Bit(argv[i]);
     QProcess child;

@@ -93,7 +93,7 @@ for c in $commands; do grep -q "^\.SS \"kinema $c\"" kinema.1 || fail "the man p
 echo "== the desktop program, one frame"
 gui() {
   if [ -n "${DISPLAY:-}" ]; then kinema "$@"
-  elif command -v xvfb-run >/dev/null; then run_hidden xvfb-run -a -s "-screen 0 1600x1000x24" env -u KINEMA_RESOURCE_DIR \
+  elif command -v xvfb-run >/dev/null; then run_hidden xvfb-run -a -s "-screen 0 1600x1000x24 -noreset" env -u KINEMA_RESOURCE_DIR \
     "$prefix/bin/kinema" "$@"
   else fail "no display and no xvfb-run for the desktop program"; fi
 }
