@@ -1041,6 +1041,14 @@
         <source>Copy c&amp;hart as image</source>
         <translation>将图表复制为图像(&amp;H)</translation>
     </message>
+    <message>
+        <source>Time in % of the gait &amp;cycle</source>
+        <translation>以步态周期百分比显示时间(&amp;C)</translation>
+    </message>
+    <message>
+        <source>Show one gait cycle, 0-100 %, following the current frame (a curve set&apos;s cycle, or a capture&apos;s left foot cycles); zooming or Home go back to seconds</source>
+        <translation>显示一个步态周期（0–100 %），随当前帧切换周期（曲线集的周期，或采集数据的左脚周期）；缩放或按 Home 返回以秒显示</translation>
+    </message>
 </context>
 <context>
     <name>kinema::cli</name>
@@ -1810,6 +1818,30 @@
     <message>
         <source>Right cursor line: %1 % of the right gait cycle. Drag it, or press [ and ], to read the right side elsewhere in its cycle.</source>
         <translation>右光标线：右侧步态周期的 %1 %。拖动它或按 [ 和 ]，可读取右侧在其周期中其他位置的数值。</translation>
+    </message>
+    <message>
+        <source>The clip holds no whole gait cycle to show in %.</source>
+        <translation>该片段没有完整的步态周期可按百分比显示。</translation>
+    </message>
+    <message>
+        <source>No gait cycle of the left foot was found: the Gait tab says why. The time axis stays in seconds.</source>
+        <translation>未找到左脚的步态周期（原因见“步态”选项卡）。时间轴仍以秒显示。</translation>
+    </message>
+    <message>
+        <source>Time axis in % of the gait cycle: the view follows the current frame&apos;s cycle. Home goes back to seconds.</source>
+        <translation>时间轴以步态周期百分比显示：视图跟随当前帧所在的周期。按 Home 返回以秒显示。</translation>
+    </message>
+    <message>
+        <source>Time axis in seconds.</source>
+        <translation>时间轴以秒显示。</translation>
+    </message>
+    <message>
+        <source>cycle</source>
+        <translation>周期</translation>
+    </message>
+    <message>
+        <source>left cycle</source>
+        <translation>左侧周期</translation>
     </message>
 </context>
 <context>

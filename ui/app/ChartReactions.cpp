@@ -52,6 +52,10 @@ void populateChartMenu(QMenu& menu, ChartView& chart, Document& document, ViewSt
         [&chart] { chart.frameAll(); }, open);
     add(QObject::tr("&Frame chosen range"), Qt::Key_F, QObject::tr("Show the range of frames chosen on the timeline"),
         [&chart] { chart.frameSelection(); }, open);
+    add(QObject::tr("Time in % of the gait &cycle"), Qt::Key_C,
+        QObject::tr("Show one gait cycle, 0-100 %, following the current frame (a curve set's cycle, or a capture's left "
+                    "foot cycles); zooming or Home go back to seconds"),
+        [&chart] { chart.setCyclePercent(!chart.showsCyclePercent()); }, open, [&chart] { return chart.showsCyclePercent(); });
     add(QObject::tr("Zoom &in"), Qt::Key_Plus, QObject::tr("Show a shorter time span"),
         [&chart] { chart.zoomTime(0.8, 0.5 * (chart.viewStart() + chart.viewEnd())); }, open);
     add(QObject::tr("Zoom &out"), Qt::Key_Minus, QObject::tr("Show a longer time span"),

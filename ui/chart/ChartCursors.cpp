@@ -47,7 +47,7 @@ double ChartView::cycleCursorSeconds(core::Side side) const {
     const double c = m_document->gaitCycleSeconds();
     double r = t + m_rightCursorOffset / core::kCyclePercent * c;
     if (r > clipSeconds() + 1e-9 && r - c >= 0.0) r -= c;
-    return r;
+    return wrapIntoCycleWindow(r);
 }
 
 double ChartView::cycleCursorPercent(core::Side side) const {

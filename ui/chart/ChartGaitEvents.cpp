@@ -24,6 +24,11 @@ constexpr double kHandlePixels = 6.0;
 void ChartView::setGaitModel(GaitModel* model) {
     m_gait = model;
     connect(model, &GaitModel::eventsChanged, this, [this] { update(); });
+    // A capture's cycles come with the gait analysis: the % axis shows the new ones.
+    connect(model, &GaitModel::analysisChanged, this, [this] {
+        if (m_cyclePercent) cycleWindow() ? showCycleWindow() : leaveCycleAxis();
+        update();
+    });
 }
 
 QPointF ChartView::gaitEventHandle(std::size_t index) const {

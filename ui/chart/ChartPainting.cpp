@@ -562,10 +562,11 @@ void ChartView::paintTimeAxis(QPainter& p) const {
     if (r.isEmpty()) return;
     const QFontMetricsF fm(p.font());
     const double y = height() - layoutFor(fm).axis + 4.0;
+    p.setPen(palette().color(QPalette::Text));
+    if (m_cyclePercent) return paintCycleAxis(p, y);
     const double span = m_viewEnd - m_viewStart;
     const double step = niceStep(span, std::max(2.0, r.width() / (fm.horizontalAdvance(QStringLiteral("000.00 s")) * 1.5)));
     const int decimals = std::max(0, static_cast<int>(-std::floor(std::log10(step) + 1e-9)));
-    p.setPen(palette().color(QPalette::Text));
     for (double t = std::ceil(m_viewStart / step) * step; t <= m_viewEnd + 1e-12; t += step) {
         const double x = r.left() + (t - m_viewStart) / span * r.width();
         p.drawLine(QPointF(x, y - 4.0), QPointF(x, y));

@@ -51,7 +51,10 @@ ChartView::ChartView(Document* document, ViewState* viewState, QWidget* parent)
         stopEditing();
         setMessage(tr("Curve editing ended: an undo or redo changed the motion. Press E to edit again."));
     });
-    connect(viewState, &ViewState::frameChanged, this, [this] { update(); });
+    connect(viewState, &ViewState::frameChanged, this, [this] {
+        if (m_cyclePercent) showCycleWindow();
+        update();
+    });
     connect(viewState, &ViewState::selectionChanged, this, [this] { update(); });
     connect(viewState, &ViewState::normSetChanged, this, [this] { update(); });
     onContentReset();
@@ -65,6 +68,7 @@ void ChartView::onContentReset() {
     m_angleZoom.clear();
     m_viewStart = 0.0;
     m_viewEnd = std::max(clipSeconds(), frameTime());
+    if (m_cyclePercent) cycleWindow() ? showCycleWindow() : leaveCycleAxis();
     update();
 }
 
@@ -108,6 +112,7 @@ std::vector<ChartView::Lane> ChartView::lanes() const {
 }
 
 void ChartView::setTimeView(double start, double end) {
+    leaveCycleAxis();
     const double clip = std::max(clipSeconds(), frameTime());
     const double minSpan = 2.0 * frameTime();
     double span = std::clamp(end - start, minSpan, clip);
@@ -482,6 +487,7 @@ void ChartView::keyPressEvent(QKeyEvent* event) {
     switch (event->key()) {
         case Qt::Key_Home: frameAll(); return;
         case Qt::Key_F: frameSelection(); return;
+        case Qt::Key_C: setCyclePercent(!m_cyclePercent); return;
         case Qt::Key_Plus:
         case Qt::Key_Equal: zoomTime(0.8, 0.5 * (m_viewStart + m_viewEnd)); return;
         case Qt::Key_Minus: zoomTime(1.25, 0.5 * (m_viewStart + m_viewEnd)); return;

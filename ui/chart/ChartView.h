@@ -8,7 +8,8 @@
 //
 // Mouse: click or drag to move the current frame; a click on a curve selects its joint-side and DOF;
 // wheel zooms time around the pointer, Ctrl+wheel zooms the angle of the lane under it, Shift+wheel and
-// middle-drag pan. Keys: Home frames all, F frames the view state's range, +/- zoom, Left/Right pan.
+// middle-drag pan. Keys: Home frames all, F frames the view state's range, +/- zoom, Left/Right pan, C shows one gait
+// cycle in % (following the current frame).
 //
 // Bézier editing (E): keys are fitted (core::fitCurve) to the selected DOF over the frames in view and
 // shown with their handles; click selects a key, Shift-click adds to the selection, a drag on empty space
@@ -75,6 +76,18 @@ public:
     void frameSelection();
     /// Multiplies the span in view by `factor` (< 1 zooms in) keeping time `aroundSeconds` in place.
     void zoomTime(double factor, double aroundSeconds);
+
+    // The time axis in % of the gait cycle (ChartCycleAxis.cpp).
+    /// The gait cycle the % axis shows, in seconds: on a gait baked from a curve set the cycle holding the
+    /// current frame; on a capture the left foot's cycle (the gait analysis' cycles) holding it, or the
+    /// nearest. Nullopt when there is none (no whole cycle, no gait analysis yet, no cycle found).
+    std::optional<std::pair<double, double>> cycleWindow() const;
+    /// Whether the time axis reads % of the gait cycle: the view is cycleWindow() and follows the current
+    /// frame from cycle to cycle (C). Zooming, panning or Home go back to seconds.
+    bool showsCyclePercent() const { return m_cyclePercent; }
+    /// Turns the % axis on (false, with the reason in lastMessage(), when there is no cycle) or off (the
+    /// view in seconds it left comes back).
+    bool setCyclePercent(bool on);
 
     /// Larger text and lines, for a classroom projector (QSettings "chart/large").
     bool isLarge() const { return m_large; }
@@ -255,6 +268,14 @@ private:
     const std::vector<core::ColumnRange>& denseColumns(const core::DofId& dof, int columns) const;
     void paintEditedCurve(class QPainter& p) const;
     void paintTimeAxis(class QPainter& p) const;
+    /// The % axis under the lanes at `y` (ChartCycleAxis.cpp).
+    void paintCycleAxis(class QPainter& p, double y) const;
+    /// Shows cycleWindow() (the % axis' view), if it is not shown already.
+    void showCycleWindow();
+    /// A view set by the user (zoom, pan, Home): the % axis ends.
+    void leaveCycleAxis();
+    /// With the % axis: `seconds` moved by whole cycles into the cycle shown.
+    double wrapIntoCycleWindow(double seconds) const;
     void paintLegend(class QPainter& p) const;
     /// The gait events (ChartGaitEvents.cpp): a line per event through every lane, handles on top.
     void paintGaitEvents(class QPainter& p) const;
@@ -269,6 +290,9 @@ private:
     /// Per lane (by joint and slot) the user's angle zoom: a range that replaces the automatic one.
     std::vector<std::pair<Lane, std::pair<double, double>>> m_angleZoom;
     bool m_large = false;
+    bool m_cyclePercent = false;
+    bool m_showingCycle = false;  ///< showCycleWindow() is setting the view
+    std::pair<double, double> m_viewBeforeCycle{0.0, 1.0};
 
     std::unique_ptr<CurveCache> m_curveCache;
     /// What the drawn layer shows: it is drawn again when any of this changes.
