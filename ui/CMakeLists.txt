@@ -70,7 +70,7 @@ kinema_ui_room(panels LIBS kinema_ui_document FILES
 
 kinema_ui_room(chart LIBS kinema_ui_document FILES
   ChartView.h ChartView.cpp
-  ChartCursors.cpp ChartCycleAxis.cpp ChartEditing.cpp ChartGaitEvents.cpp ChartKeys.cpp ChartPainting.cpp ChartSupport.h)
+  ChartCursors.cpp ChartCycleAxis.cpp ChartDenseCurve.cpp ChartDenseCurve.h ChartEditing.cpp ChartGaitEvents.cpp ChartKeys.cpp ChartPainting.cpp ChartSupport.h)
 
 kinema_ui_room(gait LIBS kinema_ui_document FILES
   CycleView.h CycleView.cpp

@@ -28,6 +28,7 @@
 #include "ui/document/SetGaitSetCommand.h"
 #include "ui/document/ViewState.h"
 #include "ui/document/Vocabulary.h"
+#include "ui/chart/ChartDenseCurve.h"
 #include "ui/chart/ChartSupport.h"
 
 namespace kinema::ui {
@@ -240,8 +241,10 @@ void ChartView::paintLane(QPainter& p, int index, const Lane& lane) const {
         std::vector<std::pair<double, std::pair<double, double>>> spans;  // dense: x and [min, max] per column
         const double inView = (m_viewEnd - m_viewStart) / dt;
         const bool dense = inView > columns;
+        const std::vector<core::ColumnRange>* denseCols = nullptr;
         if (dense) {
             const std::vector<core::ColumnRange>& cols = denseColumns(dof, columns);
+            denseCols = &cols;
             spans.reserve(cols.size());
             for (int c = 0; c < columns; ++c) {
                 const core::ColumnRange& cr = cols[static_cast<std::size_t>(c)];
@@ -334,16 +337,27 @@ void ChartView::paintLane(QPainter& p, int index, const Lane& lane) const {
         const QColor colour = sideColour(side);
         const Qt::PenStyle style = side == core::Side::Left ? Qt::SolidLine : Qt::DashLine;
         p.setBrush(Qt::NoBrush);
-        if (dense) {
-            // One device pixel wide, not aliased (the points are pixel columns' centres): Qt's fast
-            // cosmetic stroker; the selected side (and large mode) again one pixel lower for weight.
+        const int passes = (selected ? 2 : 1) * static_cast<int>(std::ceil(scale()));
+        if (dense && p.paintEngine()->type() == QPaintEngine::Raster) {
+            // On the screen (the layer): one run of device pixels per column (ChartDenseCurve.h), 10 ms
+            // less than the polylines below for ten 100 000-frame curves; the selected side (and large
+            // mode) a pixel taller for weight.
+            DenseCurveStyle style;
+            style.colour = colour;
+            style.dashed = side == core::Side::Right;
+            style.dashOn = static_cast<int>(std::lround(4.0 * dpr));
+            style.dashOff = static_cast<int>(std::lround(2.0 * dpr));
+            style.extraPixels = passes - 1;
+            drawDenseCurve(p, *denseCols, r, dpr, yOf, style);
+        } else if (dense) {
+            // In a PDF: one device pixel wide, not aliased (the points are pixel columns' centres): Qt's
+            // fast cosmetic stroker; the selected side (and large mode) again one pixel lower for weight.
             // Antialiased, the ten curves of a 100 000-frame capture took 40 ms a repaint, 10 ms so.
             p.save();
             p.setRenderHint(QPainter::Antialiasing, false);
             QPen pen(colour, 0.0, style);
             pen.setCosmetic(true);
             p.setPen(pen);
-            const int passes = (selected ? 2 : 1) * static_cast<int>(std::ceil(scale()));
             for (int pass = 0; pass < passes; ++pass) {
                 if (pass > 0) p.translate(0.0, 1.0 / dpr);
                 for (const QPolygonF& line : lines) p.drawPolyline(line);
