@@ -51,6 +51,13 @@ function(kinema_test_suite folder)
       PROPERTIES LABELS "ui" ENVIRONMENT "QT_QPA_PLATFORM=offscreen" ${KINEMA_SANITIZER_UI_ENV})
     gtest_discover_tests(${target} TEST_FILTER "Gl*" DISCOVERY_TIMEOUT 60
       PROPERTIES LABELS "ui-gl" ${KINEMA_SANITIZER_GL_ENV})
+    # The panels' readability again at the classroom's scale factors (the discovered run is at 1).
+    foreach(scale 1.5 2)
+      add_test(NAME ui.GlPanelReadability.scale${scale}
+        COMMAND ${target} --gtest_filter=GlPanelReadabilityTest.*)
+      set_tests_properties(ui.GlPanelReadability.scale${scale} PROPERTIES LABELS "ui-gl"
+        ENVIRONMENT "QT_SCALE_FACTOR=${scale}" ${KINEMA_SANITIZER_GL_ENV})
+    endforeach()
     return()
   endif()
   # One label per suite: a list value would be split by the discovery script.
@@ -90,8 +97,8 @@ if(KINEMA_BUILD_UI)
   kinema_test_suite(ui LIBS kinema_ui kinema_ui_scene_internals kinema_cli kinema_cli_render FILES
     AcquisitionPanelTest.cpp AnalysisUpdaterTest.cpp ChartCursorKeysTest.cpp ChartMenuTest.cpp ChartViewTest.cpp ClinicalPipelineTest.cpp DeviationTableModelTest.cpp DocumentTest.cpp
     EditDuringAnalysisTest.cpp EditRangeTest.cpp FileLoaderTest.cpp GaitViewsTest.cpp GlImageExportTest.cpp ImageExportTest.cpp GlMainWindowTest.cpp GlReportTest.cpp GlSceneCameraTest.cpp
-    GlSceneFramingTest.cpp GlSceneImageTest.cpp GlSceneMeshPartTest.cpp GlScreenshotTest.cpp GlTeachingWalkthroughTest.cpp GlTranslationTest.cpp HelpReactionsTest.cpp ReactionTest.cpp
-    SanitizerSupport.cpp UiTestSupport.cpp UiTestSupport.h ViewStateTest.cpp WindowFitTest.cpp)
+    GlSceneFramingTest.cpp GlSceneImageTest.cpp GlSceneMeshPartTest.cpp GlPanelReadabilityTest.cpp GlScreenshotTest.cpp GlStartPageTest.cpp GlTeachingWalkthroughTest.cpp GlWindowLayoutTest.cpp GlTranslationTest.cpp HelpReactionsTest.cpp ReactionTest.cpp
+    PresentationTest.cpp SanitizerSupport.cpp StartPageTest.cpp ToolTipShortcutTest.cpp UiTestSupport.cpp UiTestSupport.h ViewStateTest.cpp WindowFitTest.cpp)
 endif()
 
 # The install test (tests/install/install-test.sh): cmake --install into a temporary prefix, moved elsewhere,

@@ -103,7 +103,9 @@ kinema_ui_room(app LIBS kinema_ui_report kinema_ui_acquisition kinema_ui_scene k
   RecentFiles.h RecentFiles.cpp
   ReportReactions.h ReportReactions.cpp
   SettingsDialog.h SettingsDialog.cpp
-  ViewReactions.h ViewReactions.cpp)
+  StartPage.h StartPage.cpp
+  ViewReactions.h ViewReactions.cpp
+  WindowReactions.h WindowReactions.cpp)
 target_sources(kinema_ui_app PRIVATE ${PROJECT_SOURCE_DIR}/resources/ui/kinema_ui.qrc)
 # Help > About names the program's licence (the top-level CMakeLists.txt, KINEMA_LICENCE).
 set_property(SOURCE app/HelpReactions.cpp APPEND PROPERTY COMPILE_DEFINITIONS KINEMA_LICENCE="${KINEMA_LICENCE}")

@@ -12,9 +12,12 @@
 #include <QMimeData>
 #include <QProgressBar>
 #include <QScreen>
+#include <QScrollArea>
 #include <QPushButton>
 #include <QSettings>
 #include <QStatusBar>
+#include <QHeaderView>
+#include <QTableView>
 #include <QToolBar>
 #include <QVBoxLayout>
 
@@ -44,15 +47,24 @@
 #include "ui/app/RecentFiles.h"
 #include "ui/app/ReportReactions.h"
 #include "ui/app/SettingsDialog.h"
+#include "ui/app/StartPage.h"
 #include "ui/chart/ChartView.h"
 #include "ui/scene/SceneView.h"
 #include "ui/panels/TimelineWidget.h"
 #include "ui/app/ViewReactions.h"
+#include "ui/app/WindowReactions.h"
 #include "ui/document/ViewState.h"
 
 static void initKinemaResources() { Q_INIT_RESOURCE(kinema_ui); }
 
 namespace kinema::ui {
+
+namespace {
+constexpr int kDefaultWidth = 1560;       ///< the first start's window size (logical pixels), then fitted to the screen
+constexpr int kDefaultHeight = 940;
+constexpr int kDefaultTableHeight = 330;  ///< the bottom docks' first height
+constexpr int kDefaultEditorWidth = 340;  ///< the right docks' first width
+}  // namespace
 
 MainWindow::MainWindow(QWidget* parent)
     : QMainWindow(parent),
@@ -112,6 +124,13 @@ MainWindow::MainWindow(QWidget* parent)
     m_chart->setGaitModel(m_gait);
     createDocks();
     createMenus();
+    m_start = new StartPage(*m_recent, centre);
+    layout->insertWidget(1, m_start, 1);
+    connect(m_start, &StartPage::openFileRequested, this, [this] {
+        if (auto* open = findChild<QAction*>(QStringLiteral("openFile"))) open->trigger();
+    });
+    connect(m_start, &StartPage::openRecentRequested, this, &MainWindow::openFile);
+    connect(m_start, &StartPage::openDemoRequested, this, [this](const QString& name) { openDemo(name); });
 
     // The norm set is view state; the analysis compares with it, and the user's choice is remembered.
     connect(m_viewState, &ViewState::normSetChanged, this, [this] { m_analysis->setNormSet(m_viewState->normSet()); });
@@ -127,7 +146,11 @@ MainWindow::MainWindow(QWidget* parent)
     connect(m_loader, &FileLoader::cancelled, this, [this] {
         onLoadEnded();
         resumeAfterFailedLoad();
-        m_statusLabel->setText(tr("Loading cancelled; %1 stays open.").arg(m_document->displayName()));
+        const QString text = m_document->hasContent()
+                                 ? tr("Loading %1 cancelled; %2 stays open.").arg(loadingName(), m_document->displayName())
+                                 : tr("Loading %1 cancelled; no motion is open.").arg(loadingName());
+        m_statusLabel->setText(text);
+        m_start->setMessage(text);
     });
     connect(m_cancel, &QPushButton::clicked, m_loader, &FileLoader::cancel);
     // The views observe the document and the view state themselves; the table's analysis and the file
@@ -136,6 +159,7 @@ MainWindow::MainWindow(QWidget* parent)
         m_info->showDocument(*m_document);
         showAnalysis();
         updateTitle();
+        updateCentre();
     });
     connect(m_document, &Document::framesChanged, this, [this] { m_info->showDocument(*m_document); });
     connect(m_document, &Document::analysisChanged, this, &MainWindow::showAnalysis);
@@ -150,11 +174,14 @@ MainWindow::MainWindow(QWidget* parent)
     connect(m_chart, &ChartView::messageChanged, this, [this](const QString& m) { m_statusLabel->setText(m); });
 
     QSettings settings;
-    resize(1560, 940);
+    resize(kDefaultWidth, kDefaultHeight);
+    m_defaultState = saveState();
+    applyMinimumPanelSizes();
     restoreGeometry(settings.value(QStringLiteral("window/geometry")).toByteArray());
     restoreState(settings.value(QStringLiteral("window/state")).toByteArray());
     fitOnScreen();
     updateTitle();
+    updateCentre();
 }
 
 MainWindow::~MainWindow() {
@@ -171,7 +198,14 @@ void MainWindow::createDocks() {
         return d;
     };
     auto* table = dock(m_deviations, tr("Deviations"), QStringLiteral("dockDeviations"), Qt::BottomDockWidgetArea);
-    auto* editor = dock(m_editor, tr("Joint editor"), QStringLiteral("dockEditor"), Qt::RightDockWidgetArea);
+    // The editor scrolls rather than squash its spin boxes when the right column is short (a laptop, a
+    // large scale factor).
+    auto* editorScroll = new QScrollArea(this);
+    editorScroll->setObjectName(QStringLiteral("editorScroll"));
+    editorScroll->setWidgetResizable(true);
+    editorScroll->setFrameShape(QFrame::NoFrame);
+    editorScroll->setWidget(m_editor);
+    auto* editor = dock(editorScroll, tr("Joint editor"), QStringLiteral("dockEditor"), Qt::RightDockWidgetArea);
     auto* chartDock = dock(m_chart, tr("Chart"), QStringLiteral("dockChart"), Qt::BottomDockWidgetArea);
     auto* info = dock(m_info, tr("File info"), QStringLiteral("dockInfo"), Qt::RightDockWidgetArea);
     auto* gait = dock(m_gaitPanel, tr("Gait"), QStringLiteral("dockGait"), Qt::BottomDockWidgetArea);
@@ -183,8 +217,29 @@ void MainWindow::createDocks() {
     tabifyDockWidget(gait, suit);
     table->raise();
     splitDockWidget(editor, info, Qt::Vertical);
-    resizeDocks({table}, {330}, Qt::Vertical);
-    resizeDocks({editor}, {340}, Qt::Horizontal);
+    applyDefaultDockSizes();
+}
+
+void MainWindow::applyDefaultDockSizes() {
+    auto* table = findChild<QDockWidget*>(QStringLiteral("dockDeviations"));
+    auto* editor = findChild<QDockWidget*>(QStringLiteral("dockEditor"));
+    if (table) resizeDocks({table}, {kDefaultTableHeight}, Qt::Vertical);
+    if (editor) resizeDocks({editor}, {kDefaultEditorWidth}, Qt::Horizontal);
+}
+
+void MainWindow::applyMinimumPanelSizes() {
+    // The main window's layout never makes a dock smaller than its widget's minimum size, so a remembered
+    // state with a table two rows tall (a session at another scale) comes back with kMinTableRows rows.
+    QTableView& table = m_deviations->view();
+    const int rows = table.verticalHeader()->defaultSectionSize() * kMinTableRows;
+    table.setMinimumHeight(table.horizontalHeader()->sizeHint().height() + rows + 2 * table.frameWidth());
+}
+
+void MainWindow::resetLayout() {
+    if (auto* p = findChild<QAction*>(QStringLiteral("presentation")); p && p->isChecked()) p->trigger();
+    for (QDockWidget* d : findChildren<QDockWidget*>()) d->setFloating(false);
+    restoreState(m_defaultState);
+    applyDefaultDockSizes();
 }
 
 void MainWindow::createMenus() {
@@ -201,6 +256,8 @@ void MainWindow::createMenus() {
     QMenu* view = menuBar()->addMenu(tr("&View"));
     populateViewMenu(*view, *tools, *m_view, *m_viewState);
     view->addSeparator();
+    populateWindowMenu(*view, *this);  // Reset layout, Presentation, Full screen (WindowReactions.h)
+    view->addSeparator();
     for (QDockWidget* d : findChildren<QDockWidget*>()) view->addAction(d->toggleViewAction());
     populateChartMenu(*menuBar()->addMenu(tr("&Chart")), *m_chart, *m_document, *m_viewState);
     populateAnalysisMenu(*menuBar()->addMenu(tr("&Analysis")), *m_viewState, this);
@@ -208,17 +265,38 @@ void MainWindow::createMenus() {
     populatePlaybackMenu(*menuBar()->addMenu(tr("&Playback")), *m_viewState);
     populateSuitMenu(*menuBar()->addMenu(tr("&Suit")), *this);
     populateHelpMenu(*menuBar()->addMenu(tr("&Help")), *this);  // User guide, About (HelpReactions.h)
+    // Every toolbar button's tooltip names its shortcut (the reactions' actions do it themselves).
+    for (QToolBar* t : findChildren<QToolBar*>())
+        for (QAction* a : t->actions()) showShortcutInToolTip(*a);
 }
 
 void MainWindow::fitOnScreen() {
     // A size remembered on a larger screen (or the default one, on a laptop) would put the panels and the
     // status bar beyond the screen's edge: the window is kept within the screen it opens on.
-    const QScreen* s = screen() ? screen() : QGuiApplication::primaryScreen();
-    if (!s) return;
-    const QRect available = s->availableGeometry();
-    if (width() <= available.width() && height() <= available.height()) return;
-    resize(std::min(width(), available.width()), std::min(height(), available.height()));
-    move(available.topLeft());
+    // The screen the window lands on: the one under its centre, else the nearest (its own), else the primary.
+    const QScreen* s = QGuiApplication::screenAt(geometry().center());
+    if (!s) s = screen() ? screen() : QGuiApplication::primaryScreen();
+    if (!s || isMaximized() || isFullScreen()) return;
+    const QRect frame = frameGeometry();
+    const QRect fitted = fittedGeometry(frame, s->availableGeometry());
+    if (fitted == frame) return;
+    // The frame (title bar, borders; none before the first show) is outside geometry().
+    const QSize margins = frame.size() - size();
+    resize(fitted.size() - margins);
+    move(fitted.topLeft());
+}
+
+bool MainWindow::event(QEvent* event) {
+    const bool handled = QMainWindow::event(event);
+    // Before the first show the frame is unknown (geometry() == frameGeometry()): a window exactly the
+    // screen's size would put its status bar below the edge once the title bar is added.
+    const auto type = event->type();
+    if (!m_fittedWithFrame && isVisible() && (type == QEvent::Move || type == QEvent::Resize || type == QEvent::Show ||
+                                              type == QEvent::WindowActivate) && frameGeometry() != geometry()) {
+        m_fittedWithFrame = true;
+        fitOnScreen();
+    }
+    return handled;
 }
 
 void MainWindow::pauseForLoad() {
@@ -237,6 +315,7 @@ void MainWindow::resumeAfterFailedLoad() {
 void MainWindow::openFile(const QString& path) {
     pauseForLoad();
     m_loadingPath = path;
+    m_loadingDemo.clear();
     m_statusLabel->setText(tr("Loading %1…").arg(QFileInfo(path).fileName()));
     showLoadProgress(true);
     m_loader->loadFile(path);
@@ -245,9 +324,34 @@ void MainWindow::openFile(const QString& path) {
 void MainWindow::openDemo(const QString& name) {
     pauseForLoad();
     m_loadingPath.clear();
+    m_loadingDemo = name;
     m_statusLabel->setText(tr("Preparing the demo…"));
     showLoadProgress(true);
     m_loader->loadDemo(name);
+}
+
+bool MainWindow::closeDocument() {
+    if (!confirmDiscardEdits(*this)) return false;
+    m_viewState->setPlaying(false);
+    m_start->setMessage(QString());
+    m_document->setContent(nullptr);
+    m_statusLabel->setText(tr("No motion is open."));
+    return true;
+}
+
+QString MainWindow::statusText() const { return m_statusLabel->text(); }
+
+QString MainWindow::loadingName() const {
+    if (!m_loadingPath.isEmpty()) return QFileInfo(m_loadingPath).fileName();
+    return tr("the demo “%1”").arg(m_loadingDemo);
+}
+
+void MainWindow::updateCentre() {
+    const bool empty = !m_document->hasContent() && !m_loader->isRunning();
+    m_start->setVisible(empty);
+    m_view->setVisible(!empty);
+    m_timeline->setVisible(!empty);
+    m_events->setVisible(!empty);
 }
 
 bool MainWindow::isLoading() const { return m_loader->isRunning(); }
@@ -258,6 +362,7 @@ void MainWindow::showLoadProgress(bool on) {
     m_progress->setValue(0);
     m_progress->setVisible(on);
     m_cancel->setVisible(on);
+    if (m_start) updateCentre();
 }
 
 void MainWindow::onLoadEnded() { showLoadProgress(false); }
@@ -266,6 +371,7 @@ void MainWindow::onLoaded() {
     onLoadEnded();
     m_lastError.clear();
     if (!m_loadingPath.isEmpty()) m_recent->add(m_loadingPath);
+    m_start->setMessage(QString());
     m_document->setContent(m_loader->takeContent());
     m_statusLabel->setText(tr("%1 open.").arg(m_document->displayName()));
     // A demo walks at once (the classroom's first sight); a patient's file waits at its first frame.
@@ -277,11 +383,17 @@ void MainWindow::onLoadFailed(const QString& message) {
     onLoadEnded();
     resumeAfterFailedLoad();
     m_lastError = message;
-    m_statusLabel->setText(tr("Could not open the file; %1 stays open.").arg(m_document->displayName()));
+    // True with or without a document open, and naming the file that failed.
+    const QString name = loadingName();
+    const bool open = m_document->hasContent();
+    m_statusLabel->setText(open ? tr("Could not open %1; %2 stays open.").arg(name, m_document->displayName())
+                                : tr("Could not open %1; no motion is open.").arg(name));
+    m_start->setMessage(tr("Could not open %1: %2").arg(name, message));
     delete m_errorDialog;
-    m_errorDialog = new QMessageBox(QMessageBox::Critical, tr("Could not open the file"), message, QMessageBox::Ok, this);
+    m_errorDialog = new QMessageBox(QMessageBox::Critical, tr("Could not open %1").arg(name), message, QMessageBox::Ok, this);
     m_errorDialog->setObjectName(QStringLiteral("loadErrorDialog"));
-    m_errorDialog->setInformativeText(tr("The previous document stays open."));
+    m_errorDialog->setInformativeText(open ? tr("%1 stays open.").arg(m_document->displayName())
+                                           : tr("No motion is open: open another file, a recent one or a demo gait."));
     m_errorDialog->setTextInteractionFlags(Qt::TextSelectableByMouse);
     m_errorDialog->open();
 }
@@ -317,6 +429,8 @@ void MainWindow::closeEvent(QCloseEvent* event) {
         event->ignore();
         return;
     }
+    // The layout remembered is the working one, not presentation mode's.
+    if (auto* p = findChild<QAction*>(QStringLiteral("presentation")); p && p->isChecked()) p->trigger();
     QSettings settings;
     settings.setValue(QStringLiteral("window/geometry"), saveGeometry());
     settings.setValue(QStringLiteral("window/state"), saveState());

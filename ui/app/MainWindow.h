@@ -30,12 +30,15 @@ class JointEditor;
 class Playback;
 class RecentFiles;
 class SceneView;
+class StartPage;
 class TimelineWidget;
 class ViewState;
 
 class MainWindow : public QMainWindow {
     Q_OBJECT
 public:
+    /// The deviation table's least height, in rows, whatever layout was remembered.
+    static constexpr int kMinTableRows = 4;
     explicit MainWindow(QWidget* parent = nullptr);
     ~MainWindow() override;
 
@@ -43,6 +46,11 @@ public:
     void openFile(const QString& path);
     /// Starts baking a built-in demo ("normal").
     void openDemo(const QString& name = QStringLiteral("normal"));
+    /// View ▸ Reset layout: the docks and toolbars where the first start puts them, at their first sizes.
+    void resetLayout();
+    /// File ▸ Close: asks about unsaved edits, then shows the start page (no document). False when the
+    /// user cancelled.
+    bool closeDocument();
     bool isLoading() const;
     /// Loading, or computing the analysis of the open document.
     bool isBusy() const;
@@ -65,6 +73,10 @@ public:
     CycleView& cycleView() { return *m_cycles; }
     GaitEventStrip& eventStrip() { return *m_events; }
     FileInfoPanel& fileInfo() { return *m_info; }
+    /// What the centre shows while no document is open and none is loading (ui/app/StartPage.h).
+    StartPage& startPage() { return *m_start; }
+    /// The status bar's message (what the last load, save or close said).
+    QString statusText() const;
     /// The suit session and its panel (ui/acquisition).
     AcquisitionModel& acquisition() { return *m_acquisition; }
     AcquisitionPanel& acquisitionPanel() { return *m_acquisitionPanel; }
@@ -75,22 +87,34 @@ public:
 
 protected:
     void closeEvent(QCloseEvent* event) override;
+    /// Fits the window on its screen again once the window manager has framed it (title bar, borders).
+    bool event(QEvent* event) override;
     void dragEnterEvent(QDragEnterEvent* event) override;
     void dropEvent(QDropEvent* event) override;
 
 private:
     void createMenus();
     void createDocks();
+    /// The docks' first sizes (the table 330 px tall, the editor 340 px wide).
+    void applyDefaultDockSizes();
+    /// Each panel at least its minimum size hint, the deviation table at least kMinTableRows rows: a size
+    /// remembered from another screen or scale cannot squash a panel.
+    void applyMinimumPanelSizes();
     void onLoaded();
     void onLoadFailed(const QString& message);
     void onLoadEnded();
     void pauseForLoad();
-    /// Keeps the window within the available area of its screen (after restoring a remembered size).
+    /// Keeps the window within the available area of the screen it lands on (after restoring a remembered
+    /// size and place): moved and shrunk there (WindowReactions.h, fittedGeometry).
     void fitOnScreen();
     void resumeAfterFailedLoad();
     void showAnalysis();
     void updateTitle();
     void showLoadProgress(bool on);
+    /// The start page while there is no document and none is loading; the 3D view and the timeline otherwise.
+    void updateCentre();
+    /// "walk.bvh" or "the demo “normal”": what is loading, for the messages.
+    QString loadingName() const;
 
     // In this order: the view state observes the document before any view does.
     Document* m_document;
@@ -111,12 +135,16 @@ private:
     AcquisitionModel* m_acquisition;
     AcquisitionPanel* m_acquisitionPanel;
     RecentFiles* m_recent = nullptr;
+    StartPage* m_start = nullptr;
     QProgressBar* m_progress;
     QPushButton* m_cancel;
     QLabel* m_statusLabel;
     QMessageBox* m_errorDialog = nullptr;
     QString m_lastError;
     QString m_loadingPath;
+    QString m_loadingDemo;
+    QByteArray m_defaultState;  ///< saveState() of the first start's layout, for View ▸ Reset layout
+    bool m_fittedWithFrame = false;  ///< fitOnScreen() ran with the frame's size known
     bool m_resumeAfterLoad = false;  ///< playback was on when the running load started
 };
 

@@ -61,6 +61,11 @@ private:
     std::function<bool()> m_checked;
 };
 
+/// Makes `action`'s tooltip end with its shortcut in the platform's words ("Play / pause (Space)") and keeps
+/// it so when the shortcut, the text or the tooltip is set later. Idempotent. Every Reaction does it for
+/// its action; the window does it for any other action on its toolbars.
+void showShortcutInToolTip(QAction& action);
+
 /// A new action with `text`, added to `menu` (a QMenu or QToolBar), bound to a new R(action, args...).
 template <typename R, typename... Args>
 QAction* addReaction(QWidget* menu, const QString& text, Args&&... args) {

@@ -206,6 +206,13 @@ RecentFiles* populateFileMenu(QMenu& menu, QToolBar& tools, MainWindow& window) 
     exportBaked->setObjectName(QStringLiteral("exportBakedMotion"));
     exportBaked->setToolTip(QObject::tr("Write the motion as it plays (the gait's curve set baked, with every edit) to a BVH file"));
     exportBaked->setStatusTip(exportBaked->toolTip());
+    // File ▸ Close: back to the start page (ui/app/StartPage.h).
+    auto* close = new QAction(QObject::tr("&Close"), &menu);
+    close->setObjectName(QStringLiteral("closeDocument"));
+    close->setShortcut(QKeySequence::Close);
+    menu.addAction(close);
+    (new FunctionReaction(close, [&window] { window.closeDocument(); }, [&window] { return window.document().hasContent(); }))
+        ->updateWhen(&window.document(), &Document::contentReset);
     menu.addSeparator();
     QAction* quit = addReaction<QuitReaction>(&menu, QObject::tr("&Quit"), window);
     quit->setShortcut(QKeySequence::Quit);

@@ -17,6 +17,7 @@ void RecentFiles::add(const QString& path) {
     while (m_files.size() > kMax) m_files.removeLast();
     QSettings().setValue(QStringLiteral("recentFiles"), m_files);
     rebuildMenu();
+    emit changed();
 }
 
 void RecentFiles::rebuildMenu() {

@@ -18,6 +18,8 @@ public:
 
 signals:
     void openRequested(const QString& path);
+    /// The list changed (a file was added or moved to the front).
+    void changed();
 
 private:
     void rebuildMenu();
