@@ -50,8 +50,12 @@ TEST(GlWindowLayoutTest, ARememberedTableTwoRowsTallComesBackWithItsLeastRows) {
     {
         ui::MainWindow w;
         showAt(w);
+        // The table in a dock area of its own (in the bottom tabs, the gait cycles' least height keeps it
+        // tall), made as small as the layout lets it be.
         auto* table = w.findChild<QDockWidget*>(QStringLiteral("dockDeviations"));
-        w.resizeDocks({table}, {20}, Qt::Vertical);  // as small as the layout lets it be
+        w.addDockWidget(Qt::TopDockWidgetArea, table);
+        QApplication::processEvents();
+        w.resizeDocks({table}, {20}, Qt::Vertical);
         QApplication::processEvents();
         QSettings().setValue(QStringLiteral("window/state"), w.saveState());
     }
