@@ -103,3 +103,21 @@ TEST(GlWindowLayoutTest, PresentationGivesTheViewTheRoomAndLeavingRestoresEveryD
     EXPECT_EQ(dockSizes(w), before);
     EXPECT_EQ(w.sceneView().size(), viewBefore);
 }
+
+TEST(GlWindowLayoutTest, FullScreenTogglesAndComesBackToTheWindowAsItWas) {
+    ui::MainWindow w;
+    showAt(w);
+    auto* full = w.findChild<QAction*>(QStringLiteral("fullScreen"));
+    ASSERT_NE(full, nullptr);
+    EXPECT_EQ(full->shortcut(), QKeySequence(Qt::Key_F11));
+    EXPECT_FALSE(full->isChecked());
+    w.activateWindow();
+    ASSERT_TRUE(QTest::qWaitForWindowActive(&w));  // a window shortcut needs the active window
+    QTest::keyClick(&w, Qt::Key_F11);
+    EXPECT_TRUE(w.isFullScreen());
+    EXPECT_TRUE(full->isChecked());
+    QTest::keyClick(&w, Qt::Key_F11);
+    EXPECT_FALSE(w.isFullScreen());
+    EXPECT_FALSE(w.isMaximized());
+    EXPECT_FALSE(full->isChecked());
+}
