@@ -1041,6 +1041,30 @@
         <source>Copy c&amp;hart as image</source>
         <translation>将图表复制为图像(&amp;H)</translation>
     </message>
+    <message>
+        <source>&amp;Close</source>
+        <translation>关闭(&amp;C)</translation>
+    </message>
+    <message>
+        <source>Reset &amp;layout</source>
+        <translation>重置布局(&amp;L)</translation>
+    </message>
+    <message>
+        <source>Put the panels back where they were at the first start, at their first sizes</source>
+        <translation>将各面板恢复到首次启动时的位置和大小</translation>
+    </message>
+    <message>
+        <source>&amp;Presentation</source>
+        <translation>演示模式(&amp;P)</translation>
+    </message>
+    <message>
+        <source>For a classroom projector: the 3D view and the timeline alone, larger text, thicker lines</source>
+        <translation>用于课堂投影：只显示三维视图和时间轴，文字更大，线条更粗</translation>
+    </message>
+    <message>
+        <source>&amp;Full screen</source>
+        <translation>全屏(&amp;F)</translation>
+    </message>
 </context>
 <context>
     <name>kinema::cli</name>
@@ -2473,10 +2497,6 @@
         <translation>取消</translation>
     </message>
     <message>
-        <source>Loading cancelled; %1 stays open.</source>
-        <translation>已取消加载；%1 保持打开。</translation>
-    </message>
-    <message>
         <source>Deviations</source>
         <translation>偏差</translation>
     </message>
@@ -2549,18 +2569,6 @@
         <translation>已打开 %1。</translation>
     </message>
     <message>
-        <source>Could not open the file; %1 stays open.</source>
-        <translation>无法打开该文件；%1 保持打开。</translation>
-    </message>
-    <message>
-        <source>Could not open the file</source>
-        <translation>无法打开该文件</translation>
-    </message>
-    <message>
-        <source>The previous document stays open.</source>
-        <translation>之前的文档保持打开。</translation>
-    </message>
-    <message>
         <source>Could not save</source>
         <translation>无法保存</translation>
     </message>
@@ -2583,6 +2591,46 @@
     <message>
         <source>Live from %1.</source>
         <translation>正在实时采集：%1。</translation>
+    </message>
+    <message>
+        <source>Loading %1 cancelled; %2 stays open.</source>
+        <translation>已取消加载 %1；%2 仍保持打开。</translation>
+    </message>
+    <message>
+        <source>Loading %1 cancelled; no motion is open.</source>
+        <translation>已取消加载 %1；当前没有打开的运动数据。</translation>
+    </message>
+    <message>
+        <source>No motion is open.</source>
+        <translation>当前没有打开的运动数据。</translation>
+    </message>
+    <message>
+        <source>the demo “%1”</source>
+        <translation>示例“%1”</translation>
+    </message>
+    <message>
+        <source>Could not open %1; %2 stays open.</source>
+        <translation>无法打开 %1；%2 仍保持打开。</translation>
+    </message>
+    <message>
+        <source>Could not open %1; no motion is open.</source>
+        <translation>无法打开 %1；当前没有打开的运动数据。</translation>
+    </message>
+    <message>
+        <source>Could not open %1: %2</source>
+        <translation>无法打开 %1：%2</translation>
+    </message>
+    <message>
+        <source>Could not open %1</source>
+        <translation>无法打开 %1</translation>
+    </message>
+    <message>
+        <source>%1 stays open.</source>
+        <translation>%1 仍保持打开。</translation>
+    </message>
+    <message>
+        <source>No motion is open: open another file, a recent one or a demo gait.</source>
+        <translation>当前没有打开的运动数据：请打开其他文件、最近的文件或示例步态。</translation>
     </message>
 </context>
 <context>
@@ -2827,6 +2875,33 @@
     <message>
         <source> px</source>
         <translation> 像素</translation>
+    </message>
+</context>
+<context>
+    <name>kinema::ui::StartPage</name>
+    <message>
+        <source>No file opened yet.</source>
+        <translation>尚未打开过文件。</translation>
+    </message>
+    <message>
+        <source>No motion is open</source>
+        <translation>没有打开的运动数据</translation>
+    </message>
+    <message>
+        <source>Open a motion or gait curve set…</source>
+        <translation>打开运动数据或步态曲线集…</translation>
+    </message>
+    <message>
+        <source>Recent files</source>
+        <translation>最近的文件</translation>
+    </message>
+    <message>
+        <source>Demo gaits</source>
+        <translation>示例步态</translation>
+    </message>
+    <message>
+        <source>The demos are unavailable: %1</source>
+        <translation>示例不可用：%1</translation>
     </message>
 </context>
 <context>
