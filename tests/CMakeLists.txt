@@ -95,7 +95,7 @@ if(KINEMA_BUILD_UI)
   # kinema_cli: the program's table is checked against `kinema analyze` run in-process.
   # kinema_cli_render: the drawing commands (report, snapshot, animate) run in-process.
   kinema_test_suite(ui LIBS kinema_ui kinema_ui_scene_internals kinema_cli kinema_cli_render FILES
-    AcquisitionPanelTest.cpp AnalysisUpdaterTest.cpp ChartCursorKeysTest.cpp ChartCycleAxisTest.cpp ChartDenseCurveTest.cpp ChartMenuTest.cpp ChartViewTest.cpp ClinicalPipelineTest.cpp DeviationTableModelTest.cpp DocumentTest.cpp
+    AcquisitionPanelTest.cpp AnalysisUpdaterTest.cpp ChartCursorKeysTest.cpp ChartCycleAxisTest.cpp ChartDenseCurveTest.cpp DemoChart.h ChartMenuTest.cpp ChartViewTest.cpp ClinicalPipelineTest.cpp DeviationTableModelTest.cpp DocumentTest.cpp
     EditDuringAnalysisTest.cpp EditRangeTest.cpp FileLoaderTest.cpp GaitViewsTest.cpp GlImageExportTest.cpp ImageExportTest.cpp GlMainWindowTest.cpp GlReportTest.cpp GlSceneCameraTest.cpp
     GlSceneFramingTest.cpp GlSceneImageTest.cpp GlSceneMeshPartTest.cpp GlPanelReadabilityTest.cpp GlScreenshotTest.cpp GlStartPageTest.cpp GlTeachingWalkthroughTest.cpp GlWindowLayoutTest.cpp GlTranslationTest.cpp HelpReactionsTest.cpp ReactionTest.cpp
     PresentationTest.cpp SanitizerSupport.cpp StartPageTest.cpp ToolTipShortcutTest.cpp UiTestSupport.cpp UiTestSupport.h ViewStateTest.cpp WindowFitTest.cpp)

@@ -13,6 +13,7 @@
 #include <QUndoStack>
 #include <gtest/gtest.h>
 
+#include "DemoChart.h"
 #include "UiTestSupport.h"
 #include "ui/chart/ChartView.h"
 #include "ui/document/AnalysisUpdater.h"
@@ -38,24 +39,8 @@ void click(QWidget& w, QPointF at, Qt::KeyboardModifiers m = Qt::NoModifier) {
     sendMouse(w, QEvent::MouseButtonRelease, at, Qt::LeftButton, Qt::NoButton, m);
 }
 
-/// The normal demo (its curve set kept: a gait baked from a set), analysed, in a shown chart.
-struct DemoChart {
-    ui::Document doc;
-    ui::ViewState view{&doc};
-    ui::AnalysisUpdater updater{&doc};
-    ui::ChartView chart{&doc, &view};
-    DemoChart() {
-        view.setNormSet(ui::defaultNormSet());
-        updater.setNormSet(ui::defaultNormSet());
-        doc.setContent(test::demoContent());
-        chart.resize(1200, 700);
-        chart.show();
-    }
-    bool analysisCurrent() {
-        return test::waitUntil([&] { return doc.analysisIsCurrent() && !updater.isBusy(); });
-    }
-    double cycle() const { return doc.gaitCycleSeconds(); }
-    double dt() const { return doc.frameTimeSeconds(); }
+/// The demo chart with the cursor lines' and the edited keys' places.
+struct CursorChart : test::DemoChart {
     /// Where the cursor line of `side` is drawn, halfway down lane `lane`.
     QPointF linePoint(core::Side side, int lane = 1) const {
         const QRectF r = chart.plotRect(lane);
@@ -81,7 +66,7 @@ struct DemoChart {
 };
 
 TEST(ChartCursorTest, TheLockKeepsTheRightLineHalfACycleAfterTheLeftWhileDraggingEither) {
-    DemoChart f;
+    CursorChart f;
     ASSERT_TRUE(f.analysisCurrent());
     ASSERT_TRUE(f.chart.showsCycleCursors());
     f.chart.setCursorsLocked(false);
@@ -127,7 +112,7 @@ TEST(ChartCursorTest, TheLockKeepsTheRightLineHalfACycleAfterTheLeftWhileDraggin
 }
 
 TEST(ChartCursorTest, EachLineReadsTheExactAngleOfEachCurve) {
-    DemoChart f;
+    CursorChart f;
     ASSERT_TRUE(f.analysisCurrent());
     f.view.setFrame(static_cast<int>(std::lround(1.3 * f.cycle() / f.dt())));
     const auto analysis = f.doc.analysis();
@@ -149,7 +134,7 @@ TEST(ChartCursorTest, EachLineReadsTheExactAngleOfEachCurve) {
 }
 
 TEST(ChartKeysTest, CtrlCThenCtrlVPastesTheKeysShiftedToTheCurrentTimeInOneUndoStep) {
-    DemoChart f;
+    CursorChart f;
     ASSERT_TRUE(f.analysisCurrent());
     f.editLeftKnee();
     const core::Curve before = *f.chart.editedCurve();
@@ -195,7 +180,7 @@ TEST(ChartKeysTest, CtrlCThenCtrlVPastesTheKeysShiftedToTheCurrentTimeInOneUndoS
 }
 
 TEST(ChartKeysTest, CopiedKeysPasteOnlyOntoTheSameKindOfCurve) {
-    DemoChart f;
+    CursorChart f;
     ASSERT_TRUE(f.analysisCurrent());
     f.editLeftKnee();
     click(f.chart, f.keyPoint(1));
@@ -217,7 +202,7 @@ TEST(ChartKeysTest, CopiedKeysPasteOnlyOntoTheSameKindOfCurve) {
 }
 
 TEST(ChartKeysTest, DraggingAHandleTurnsTheTangentAltBreaksItUnifyAlignsItAndEscCancels) {
-    DemoChart f;
+    CursorChart f;
     ASSERT_TRUE(f.analysisCurrent());
     f.editLeftKnee();
     const std::size_t key = 2;

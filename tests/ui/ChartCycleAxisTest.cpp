@@ -9,6 +9,7 @@
 #include <QTest>
 #include <gtest/gtest.h>
 
+#include "DemoChart.h"
 #include "UiTestSupport.h"
 #include "support/TestData.h"
 #include "ui/chart/ChartView.h"
@@ -23,22 +24,10 @@ using namespace kinema;
 
 namespace {
 
-/// The normal demo (a gait baked from a curve set) in a shown chart, analysed.
-struct DemoChart {
-    ui::Document doc;
-    ui::ViewState view{&doc};
-    ui::AnalysisUpdater updater{&doc};
-    ui::ChartView chart{&doc, &view};
-    DemoChart() {
-        view.setNormSet(ui::defaultNormSet());
-        updater.setNormSet(ui::defaultNormSet());
-        doc.setContent(test::demoContent());
-        chart.resize(1200, 700);
-        chart.show();
-        updater.waitForIdle();
-    }
-    double cycle() const { return doc.gaitCycleSeconds(); }
-    int framesPerCycle() const { return static_cast<int>(std::lround(cycle() / doc.frameTimeSeconds())); }
+/// The demo chart, analysed, and its cycle in frames.
+struct DemoChart : test::DemoChart {
+    DemoChart() { analysisCurrent(); }
+    int framesPerCycle() const { return static_cast<int>(std::lround(cycle() / dt())); }
 };
 
 }  // namespace
