@@ -4,6 +4,7 @@
 #include <QString>
 
 #include "ui/scene/SceneAccess.h"
+#include "core/ClinicalAnalysis.h"
 #include "ui/scene/SceneImpl.h"
 
 namespace kinema::ui {
@@ -109,6 +110,7 @@ core::Bounds Scene::Impl::frameBounds(int f) const {
     core::Bounds b{glm::dvec3(1e300), glm::dvec3(-1e300)};
     const glm::dvec3* p = poses->positions(static_cast<std::size_t>(f));
     for (int j = 0; j < poses->jointCount(); ++j) {
+        if (sizes.hidden(j)) continue;
         b.min = glm::min(b.min, p[j]);
         b.max = glm::max(b.max, p[j]);
     }
@@ -209,7 +211,7 @@ void Scene::Impl::updateFrameGeometry() {
     }
     updateTrail();
     if (follow) {
-        const glm::dvec3 root = poses->position(f, 0);
+        const glm::dvec3 root = poses->position(f, pelvis);
         glm::dvec3 d = root - followAnchor;
         d.y = 0.0;
         vtkCamera* cam = renderer->GetActiveCamera();
@@ -220,33 +222,6 @@ void Scene::Impl::updateFrameGeometry() {
         cam->SetPosition(pos[0] + d.x, pos[1], pos[2] + d.z);
         followAnchor = root;
     }
-    renderer->ResetCameraClippingRange();
-}
-
-void Scene::Impl::placeCamera() {
-    if (!poses) return;
-    const core::Bounds b = follow ? frameBounds(frame) : motionBounds;
-    const glm::dvec3 centre = 0.5 * (b.min + b.max);
-    double radius = 0.5 * b.extent();
-    radius = std::max(radius, 0.55 * sizes.height);
-    const glm::dvec3 along = walkDirection;               // horizontal, unit
-    const glm::dvec3 across(along.z, 0.0, -along.x);      // horizontal, perpendicular
-    glm::dvec3 dir = along + glm::dvec3(0.0, 0.12, 0.0);  // in front of the figure, looking back at it
-    glm::dvec3 up(0.0, 1.0, 0.0);
-    if (preset == CameraPreset::Side) dir = across + glm::dvec3(0.0, 0.12, 0.0);
-    if (preset == CameraPreset::Top) {
-        dir = glm::dvec3(0.0, 1.0, 0.0);
-        up = glm::dvec3(0.0, 0.0, -1.0);
-    }
-    dir = glm::normalize(dir);
-    vtkCamera* cam = renderer->GetActiveCamera();
-    cam->SetViewAngle(30.0);
-    const double distance = radius / std::tan(glm::radians(15.0)) * 1.05;
-    const glm::dvec3 pos = centre + distance * dir;
-    cam->SetFocalPoint(centre.x, centre.y, centre.z);
-    cam->SetPosition(pos.x, pos.y, pos.z);
-    cam->SetViewUp(up.x, up.y, up.z);
-    followAnchor = poses->position(static_cast<std::size_t>(frame), 0);
     renderer->ResetCameraClippingRange();
 }
 
@@ -275,6 +250,15 @@ void Scene::setSkeleton(const core::Skeleton& skeleton, const core::PoseCache& p
     d.selected = -1;
     d.states.clear();
     d.trailJoints.clear();
+    // The pelvis (Follow tracks it) and the roots that carry no motion (not drawn, not framed).
+    d.roles = core::findRoles(skeleton, poses).roles;
+    d.pelvis = d.roles.has(core::Role::Pelvis) ? d.roles.joint(core::Role::Pelvis) : 0;
+    d.sizes.hiddenJoints.clear();
+    {
+        const core::Bounds all = d.frameBounds(0);
+        const double extent = std::max(all.extent(), 1e-9);
+        d.sizes.hiddenJoints = detail::motionlessRoots(skeleton, poses, d.pelvis, extent);
+    }
     // Bounds of the motion from up to 240 evenly spaced frames.
     const std::size_t n = poses.frameCount();
     const std::size_t stride = std::max<std::size_t>(1, n / 240);
@@ -292,16 +276,17 @@ void Scene::setSkeleton(const core::Skeleton& skeleton, const core::PoseCache& p
     d.sizes.jointRadius = 0.022 * height;
     d.sizes.boneRadius = 0.016 * height;
     d.sizes.floorY = d.motionBounds.min.y;
-    d.bones = detail::drawableBones(skeleton, poses.positions(0), height);
+    d.bones = detail::drawableBones(skeleton, poses.positions(0), d.sizes);
     // A motion that travels (walking) is followed; one that stays in place is framed whole.
     const glm::dvec3 travel = d.motionBounds.max - d.motionBounds.min;
     d.follow = std::max(travel.x, travel.z) > 1.5 * height;
     {
         const std::size_t last = poses.frameCount() ? poses.frameCount() - 1 : 0;
-        glm::dvec3 walk = poses.position(last, 0) - poses.position(0, 0);
+        glm::dvec3 walk = poses.position(last, d.pelvis) - poses.position(0, d.pelvis);
         walk.y = 0.0;
         d.walkDirection = glm::length(walk) > 0.5 * height ? glm::normalize(walk) : glm::dvec3(0.0, 0.0, 1.0);
     }
+    d.findBodyFrame();
     d.buildGrid();
     d.grid->VisibilityOn();
     d.body(d.model).setVisible(true, d.shadow);
@@ -447,6 +432,7 @@ int Scene::pickJoint(int x, int y) const {
     int best = -1;
     double bestDistance = 14.0;
     for (int j = 0; j < d.poses->jointCount(); ++j) {
+        if (d.sizes.hidden(j)) continue;
         d.renderer->SetWorldPoint(p[j].x, p[j].y, p[j].z, 1.0);
         d.renderer->WorldToDisplay();
         double dp[3];
@@ -486,6 +472,12 @@ void Scene::finish() {
 
 vtkRenderer* detail::SceneAccess::renderer(Scene& scene) {
     return scene.m_impl->renderer;
+}
+
+std::vector<std::pair<int, int>> detail::SceneAccess::drawnBones(const Scene& scene) {
+    std::vector<std::pair<int, int>> out;
+    for (const detail::Bone& b : scene.m_impl->bones) out.emplace_back(b.from, b.to);
+    return out;
 }
 
 void detail::SceneAccess::attach(Scene& scene, vtkRenderWindow* window) {

@@ -20,7 +20,10 @@ namespace kinema::ui {
 
 /// The three body models of the source paper.
 enum class BodyModel { Lines, Surfaces, Mesh };
-/// Camera directions; all look at the figure, Y up (the figure faces +Z in BVH convention).
+/// Camera directions named after the patient, whatever world direction the capture faces: Front looks at
+/// the patient's front (anterior), Side at the patient's left side, Top down with the anterior up on screen.
+/// The patient's axes are the pelvis's anatomical frame (the clinical angles' frame) at the frame shown when
+/// the preset is chosen; Y is up.
 enum class CameraPreset { Front, Side, Top };
 
 namespace detail {
@@ -50,7 +53,8 @@ public:
     /// Points the camera from `preset` and frames the figure (follow on) or the whole motion.
     void setCameraPreset(CameraPreset preset);
     CameraPreset cameraPreset() const;
-    /// Keeps the camera on the root joint as it moves (translation only).
+    /// Keeps the camera on the pelvis as it moves (translation only; the pelvis role's joint, not a root
+    /// that carries no motion).
     void setFollowRoot(bool follow);
     bool followRoot() const;
     /// Frames again from the current preset.

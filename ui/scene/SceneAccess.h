@@ -1,5 +1,9 @@
 #pragma once
-// Internal to ui/: lets SceneView attach a Scene's renderer to its widget's render window.
+// Internal to ui/: lets SceneView attach a Scene's renderer to its widget's render window, and the scene's
+// own tests look inside it.
+
+#include <utility>
+#include <vector>
 
 class vtkRenderer;
 class vtkRenderWindow;
@@ -12,6 +16,8 @@ struct SceneAccess {
     static vtkRenderer* renderer(Scene& scene);
     /// Puts the scene's renderer into `window` (the widget's), replacing any offscreen window.
     static void attach(Scene& scene, vtkRenderWindow* window);
+    /// The bones drawn, as (parent, child) joint indices (tests).
+    static std::vector<std::pair<int, int>> drawnBones(const Scene& scene);
 };
 
 }  // namespace detail

@@ -26,15 +26,34 @@
 
 namespace kinema::ui::detail {
 
-std::vector<Bone> drawableBones(const core::Skeleton& skeleton, const glm::dvec3* rest, double height) {
+std::vector<Bone> drawableBones(const core::Skeleton& skeleton, const glm::dvec3* rest, const FigureSizes& sizes) {
     std::vector<Bone> bones;
     for (int j = 0; j < skeleton.jointCount(); ++j) {
         const int p = skeleton.joint(j).parent;
-        if (p < 0) continue;
-        if (glm::length(rest[j] - rest[p]) < 1e-3 * height) continue;
+        if (p < 0 || sizes.hidden(p)) continue;
+        if (glm::length(rest[j] - rest[p]) < 1e-3 * sizes.height) continue;
         bones.push_back({p, j});
     }
     return bones;
+}
+
+std::vector<bool> motionlessRoots(const core::Skeleton& skeleton, const core::PoseCache& poses, int pelvis,
+                                  double height) {
+    std::vector<bool> hidden(static_cast<std::size_t>(skeleton.jointCount()), false);
+    const double tolerance = 1e-9 * height;
+    for (int r : skeleton.roots()) {
+        if (r == pelvis || skeleton.children(r).empty()) continue;
+        bool still = true;
+        const glm::dvec3 p0 = poses.position(0, r);
+        const glm::dquat q0 = poses.rotation(0, r);
+        for (std::size_t f = 1; f < poses.frameCount() && still; ++f) {
+            const glm::dquat q = poses.rotation(f, r);
+            still = glm::length(poses.position(f, r) - p0) <= tolerance &&
+                    std::abs(std::abs(glm::dot(q, q0)) - 1.0) <= 1e-12;
+        }
+        hidden[static_cast<std::size_t>(r)] = still;
+    }
+    return hidden;
 }
 
 vtkSmartPointer<vtkMatrix4x4> shadowMatrix(double floorY) {
@@ -150,7 +169,7 @@ public:
         m_points->SetNumberOfPoints(n);
         auto verts = vtkSmartPointer<vtkCellArray>::New();
         for (vtkIdType j = 0; j < n; ++j)
-            if (!skeleton.joint(static_cast<int>(j)).isEndSite) {
+            if (!skeleton.joint(static_cast<int>(j)).isEndSite && !sizes.hidden(static_cast<int>(j))) {
                 verts->InsertNextCell(1, &j);
                 m_vertJoints.push_back(static_cast<int>(j));
             }
@@ -283,7 +302,8 @@ public:
         const int n = skeleton.jointCount();
         m_radius.resize(static_cast<std::size_t>(n));
         for (int j = 0; j < n; ++j)
-            m_radius[static_cast<std::size_t>(j)] = skeleton.joint(j).isEndSite ? sizes.boneRadius : sizes.jointRadius;
+            m_radius[static_cast<std::size_t>(j)] =
+                sizes.hidden(j) ? 0.0 : skeleton.joint(j).isEndSite ? sizes.boneRadius : sizes.jointRadius;
         m_boneRadius = sizes.boneRadius;
         // The bone's side axis in the frame of the joint it starts at, so that its facets turn with it.
         for (const Bone& b : m_bones) {

@@ -18,6 +18,7 @@
 #include <vtkSmartPointer.h>
 #include <vtkUnsignedCharArray.h>
 
+#include "core/ForwardKinematics.h"
 #include "core/Skeleton.h"
 
 class vtkCellArray;
@@ -38,13 +39,24 @@ struct FigureSizes {
     double jointRadius = 0.02;
     double boneRadius = 0.012;
     double floorY = 0.0;
+    /// Per joint: drawn as nothing (a root that carries no motion, e.g. a game studio's `joint_Root` at the
+    /// origin above the hips); bones from it are not drawn either. Empty: every joint is drawn.
+    std::vector<bool> hiddenJoints;
+    bool hidden(int joint) const {
+        return static_cast<std::size_t>(joint) < hiddenJoints.size() && hiddenJoints[static_cast<std::size_t>(joint)];
+    }
 };
 
 using Rgb = std::array<std::uint8_t, 3>;
 
 /// The bones worth drawing: parent-child pairs apart by more than a tiny fraction of the height in
-/// the pose `positions` (world, file units).
-std::vector<Bone> drawableBones(const core::Skeleton& skeleton, const glm::dvec3* positions, double height);
+/// the pose `positions` (world, file units) whose parent is not one of `sizes.hiddenJoints`.
+std::vector<Bone> drawableBones(const core::Skeleton& skeleton, const glm::dvec3* positions, const FigureSizes& sizes);
+/// Per joint: a root that carries no motion (no channels, or a world position and rotation that stay the
+/// same, to 1e-9 of the height, over every frame of `poses`) and is not `pelvis` (the pelvis role's
+/// joint, never hidden: a capture standing still keeps its legs).
+std::vector<bool> motionlessRoots(const core::Skeleton& skeleton, const core::PoseCache& poses, int pelvis,
+                                  double height);
 
 /// A matrix that flattens geometry onto the floor plane y = floorY (the shadow of a light overhead).
 vtkSmartPointer<vtkMatrix4x4> shadowMatrix(double floorY);

@@ -26,6 +26,8 @@
 #include <vtkWindowToImageFilter.h>
 
 #include "core/Error.h"
+#include "core/JointRoles.h"
+#include "core/SegmentFrames.h"
 #include "core/SkeletonMetrics.h"
 #include "ui/scene/SceneBodies.h"
 
@@ -42,11 +44,17 @@ struct Scene::Impl {
     core::Skeleton skeleton;
     const core::PoseCache* poses = nullptr;
     std::vector<detail::Bone> bones;
+    core::JointRoleMap roles;  ///< from the names, completed from the shape (core::searchJointRoles)
+    /// The joint Follow and the walk direction track: the pelvis role's joint, else the first root.
+    int pelvis = 0;
     detail::FigureSizes sizes;
     core::Bounds motionBounds;
-    /// Horizontal unit direction the figure walks in (root's first to last frame), or +Z when it stays put:
-    /// Front looks at the figure against it and Side looks across it (a true sagittal view of a walk).
+    /// Horizontal unit direction the figure walks in (pelvis's first to last frame), or +Z when it stays put:
+    /// the camera presets' anterior when the pelvis frame is not known.
     glm::dvec3 walkDirection{0.0, 0.0, 1.0};
+    /// The pelvis's anatomical frame (core::calibrateFromMotion, the frames of the clinical angles): X anterior,
+    /// Y superior, Z to the patient's right, fixed to joint `pelvisFrame.joint` (-1: not found).
+    core::SegmentFrame pelvisFrame;
     std::array<std::unique_ptr<BodyActors>, 3> bodies;
     BodyModel model = BodyModel::Surfaces;
 
@@ -80,7 +88,14 @@ struct Scene::Impl {
     void updateColours();
     void updateFrameGeometry();
     void updateTrail();
+    /// The pelvis's segment frame from the motion (SceneCamera.cpp).
+    void findBodyFrame();
+    /// The patient's horizontal anterior and left (unit, world) at frame `f`: the pelvis frame's, else the
+    /// walk direction's.
+    void bodyAxes(int f, glm::dvec3& anterior, glm::dvec3& left) const;
+    /// Points the camera from `preset` at the patient (SceneCamera.cpp).
     void placeCamera();
+    /// Bounds of the drawn joints of frame `f` (hidden joints left out), file units.
     core::Bounds frameBounds(int f) const;
 };
 
