@@ -69,6 +69,16 @@ void ResetCameraReaction::updateEnabledState() { action()->setEnabled(m_document
 
 void ResetCameraReaction::onTriggered() { m_view.resetCamera(); }
 
+FramePathReaction::FramePathReaction(QAction* action, SceneView& view, Document& document)
+    : Reaction(action), m_view(view), m_document(document) {
+    updateOn(&document, &Document::contentReset);
+    updateEnabledState();
+}
+
+void FramePathReaction::updateEnabledState() { action()->setEnabled(m_document.hasContent()); }
+
+void FramePathReaction::onTriggered() { m_view.framePath(); }
+
 SceneOptionReaction::SceneOptionReaction(QAction* action, SceneView& view, Document& document, Option option)
     : Reaction(action), m_view(view), m_document(document), m_option(option) {
     action->setCheckable(true);
@@ -160,6 +170,9 @@ void populateViewMenu(QMenu& menu, QToolBar& tools, SceneView& view, ViewState& 
     follow->setIcon(QIcon(QStringLiteral(":/kinema/icons/follow.svg")));
     tools.addAction(follow);
     addReaction<ResetCameraReaction>(&menu, QObject::tr("&Reset camera"), view, doc)->setShortcut(QKeySequence(Qt::Key_R));
+    QAction* path = addReaction<FramePathReaction>(&menu, QObject::tr("Frame the whole &path"), view, doc);
+    path->setObjectName(QStringLiteral("framePath"));
+    path->setToolTip(QObject::tr("Turn Follow off and frame the whole path of the motion"));
     menu.addSeparator();
     addReaction<SceneOptionReaction>(&menu, QObject::tr("Floor &shadow"), view, doc, Option::Shadow);
     addReaction<SceneOptionReaction>(&menu, QObject::tr("&Trail of the selected joint"), view, doc, Option::Trails)

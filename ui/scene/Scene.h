@@ -50,15 +50,19 @@ public:
     void setBodyModel(BodyModel model);
     BodyModel bodyModel() const;
 
-    /// Points the camera from `preset` and frames the figure (follow on) or the whole motion.
+    /// Points the camera from `preset` and frames the figure at the frame shown: its joints fill most of the
+    /// view's height (or width).
     void setCameraPreset(CameraPreset preset);
     CameraPreset cameraPreset() const;
     /// Keeps the camera on the pelvis as it moves (translation only; the pelvis role's joint, not a root
     /// that carries no motion).
     void setFollowRoot(bool follow);
     bool followRoot() const;
-    /// Frames again from the current preset.
+    /// Frames the figure again from the current preset.
     void resetCamera();
+    /// Turns follow off and frames the whole motion's path (every joint over every frame) from the current
+    /// preset.
+    void framePath();
 
     /// Selected joint index, -1 for none (highlighted, shown in the caption).
     void setSelectedJoint(int joint);

@@ -93,8 +93,9 @@ struct Scene::Impl {
     /// The patient's horizontal anterior and left (unit, world) at frame `f`: the pelvis frame's, else the
     /// walk direction's.
     void bodyAxes(int f, glm::dvec3& anterior, glm::dvec3& left) const;
-    /// Points the camera from `preset` at the patient (SceneCamera.cpp).
-    void placeCamera();
+    /// Points the camera from `preset` at the patient and frames the figure at the frame shown, or the whole
+    /// motion's path (SceneCamera.cpp).
+    void placeCamera(bool wholePath = false);
     /// Bounds of the drawn joints of frame `f` (hidden joints left out), file units.
     core::Bounds frameBounds(int f) const;
 };

@@ -1,6 +1,7 @@
 #include "ui/scene/SceneView.h"
 
 #include <algorithm>
+#include <cmath>
 
 #include <QHBoxLayout>
 #include <QLabel>
@@ -59,6 +60,8 @@ SceneView::SceneView(Document* document, ViewState* viewState, QWidget* parent)
     m_vtk->setRenderWindow(window);
     detail::SceneAccess::attach(m_scene, window);
     vtkNew<vtkInteractorStyleTrackballCamera> style;
+    // VTK's trackball dollies by 1.1^(0.2 x MotionFactor x MouseWheelMotionFactor) a notch (1.21 by default).
+    style->SetMouseWheelMotionFactor(std::log(kWheelNotchZoom) / std::log(1.1) / (0.2 * style->GetMotionFactor()));
     m_vtk->interactor()->SetInteractorStyle(style);
     m_vtk->installEventFilter(this);
     layout->addWidget(m_vtk, 1);
@@ -155,6 +158,13 @@ void SceneView::setCameraPreset(CameraPreset preset) {
 void SceneView::resetCamera() {
     m_scene.resetCamera();
     render();
+}
+
+void SceneView::framePath() {
+    const bool wasFollowing = followRoot();
+    m_scene.framePath();
+    render();
+    if (wasFollowing) emit optionsChanged();
 }
 
 void SceneView::setFollowRoot(bool follow) {

@@ -22,6 +22,10 @@ class Document;
 class GaitModel;
 class ViewState;
 
+/// One notch of the mouse wheel moves the camera this many times nearer (forward) or farther (back): a tenth
+/// of the distance, gentle enough to go from the whole body to the legs in several notches.
+inline constexpr double kWheelNotchZoom = 1.1;
+
 /// Sets the OpenGL surface format the 3D view needs as the default; call before the QApplication is made.
 void useSceneSurfaceFormat();
 
@@ -45,8 +49,10 @@ public:
     void setBodyModel(BodyModel model);
     BodyModel bodyModel() const { return m_scene.bodyModel(); }
     void setCameraPreset(CameraPreset preset);
-    /// Frames again from the current camera preset.
+    /// Frames the figure again from the current camera preset.
     void resetCamera();
+    /// Turns follow off (emits optionsChanged when it was on) and frames the whole path of the motion.
+    void framePath();
     /// Keeps the camera on the root as it moves (a new walking capture turns it on); emits optionsChanged.
     void setFollowRoot(bool follow);
     bool followRoot() const { return m_scene.followRoot(); }
