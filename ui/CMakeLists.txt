@@ -51,7 +51,7 @@ kinema_ui_room(document LIBS kinema_io Qt5::Widgets Qt5::Concurrent FILES
   Vocabulary.h Vocabulary.cpp)
 
 kinema_ui_room(scene LIBS kinema_ui_document FILES
-  Scene.h Scene.cpp SceneImpl.h SceneCamera.cpp SceneOffscreen.cpp
+  Scene.h Scene.cpp SceneImpl.h SceneCamera.cpp SceneOffscreen.cpp SceneSelection.cpp
   SceneAccess.h
   SceneBodies.h SceneBodies.cpp
   SceneDocument.h SceneDocument.cpp

@@ -38,16 +38,7 @@ Scene::Impl::Impl() {
     // A plain background: a gradient is one more full-window pass, 2.5-3 ms a frame on llvmpipe at
     // 1280x800 (RenderBench), a third of the frame budget.
     renderer->SetBackground(0.89, 0.90, 0.925);
-    vtkNew<vtkSphereSource> sphere;
-    sphere->SetThetaResolution(24);
-    sphere->SetPhiResolution(16);
-    vtkNew<vtkPolyDataMapper> hm;
-    hm->SetInputConnection(sphere->GetOutputPort());
-    highlight->SetMapper(hm);
-    highlight->GetProperty()->SetColor(0xF0 / 255.0, 0xE4 / 255.0, 0x42 / 255.0);
-    highlight->GetProperty()->SetOpacity(0.55);
-    highlight->PickableOff();
-    highlight->VisibilityOff();
+    buildSelection();
     vtkNew<vtkPolyDataMapper> tm;
     tm->SetInputData(trailPoly);
     trail->SetMapper(tm);
@@ -77,7 +68,6 @@ Scene::Impl::Impl() {
         renderer->AddActor(c);
     }
     renderer->AddActor(grid);
-    renderer->AddActor(highlight);
     renderer->AddActor(trail);
     renderer->AddActor2D(caption);
     applyPixelScale();
@@ -159,6 +149,7 @@ void Scene::Impl::applyPixelScale() {
     grid->GetProperty()->SetLineWidth(std::max(1.0f, std::round(s)));
     trail->GetProperty()->SetLineWidth(3.0f * s);
     caption->GetTextProperty()->SetFontSize(static_cast<int>(std::lround(15.0 * pixelScale)));
+    label->GetTextProperty()->SetFontSize(static_cast<int>(std::lround(kLabelFontSize * pixelScale)));
     for (auto& b : bodies)
         if (b) b->setPixelScale(pixelScale);
 }
@@ -201,14 +192,7 @@ void Scene::Impl::updateFrameGeometry() {
     if (!poses) return;
     const auto f = static_cast<std::size_t>(frame);
     body(model).update(poses->positions(f), poses->rotations(f));
-    if (selected >= 0 && selected < poses->jointCount()) {
-        const glm::dvec3& p = poses->position(f, selected);
-        highlight->SetPosition(p.x, p.y, p.z);
-        highlight->SetScale(2.0 * sizes.jointRadius);
-        highlight->VisibilityOn();
-    } else {
-        highlight->VisibilityOff();
-    }
+    updateSelection();
     updateTrail();
     if (follow) {
         const glm::dvec3 root = poses->position(f, pelvis);
@@ -234,7 +218,8 @@ void Scene::clear() {
     m_impl->bodies = {};
     m_impl->poses = nullptr;
     m_impl->grid->VisibilityOff();
-    m_impl->highlight->VisibilityOff();
+    m_impl->ring->VisibilityOff();
+    m_impl->label->VisibilityOff();
     for (auto& c : m_impl->contacts) c->VisibilityOff();
     m_impl->trail->VisibilityOff();
     m_impl->caption->VisibilityOff();
@@ -364,15 +349,20 @@ void Scene::setTrailJoints(const std::vector<int>& joints, double seconds, doubl
     m_impl->updateTrail();
 }
 
-void Scene::setCaption(const std::string& text) {
-    // Courier (VTK's own) for Latin text; a font file with the glyphs for joint names or words in Chinese.
-    vtkTextProperty* font = m_impl->caption->GetTextProperty();
+void detail::setTextFont(vtkTextProperty* font, const std::string& text, bool courier) {
+    // VTK's own fonts for Latin text; a font file with the glyphs for joint names or words in Chinese.
     if (needsWideScriptFont(text) && !wideScriptFontFile().empty()) {
         font->SetFontFamily(VTK_FONT_FILE);
         font->SetFontFile(wideScriptFontFile().c_str());
-    } else {
+    } else if (courier) {
         font->SetFontFamilyToCourier();
+    } else {
+        font->SetFontFamilyToArial();
     }
+}
+
+void Scene::setCaption(const std::string& text) {
+    detail::setTextFont(m_impl->caption->GetTextProperty(), text, true);
     m_impl->caption->SetInput(text.c_str());
     m_impl->caption->SetVisibility(!text.empty());
 }
@@ -480,12 +470,23 @@ std::vector<std::pair<int, int>> detail::SceneAccess::drawnBones(const Scene& sc
     return out;
 }
 
+vtkActor* detail::SceneAccess::selectionRing(Scene& scene) {
+    return scene.m_impl->ring;
+}
+
+vtkTextActor* detail::SceneAccess::selectionLabel(Scene& scene) {
+    return scene.m_impl->label;
+}
+
 void detail::SceneAccess::attach(Scene& scene, vtkRenderWindow* window) {
     Scene::Impl& d = *scene.m_impl;
-    if (d.window) d.window->RemoveRenderer(d.renderer);
+    if (d.window) {
+        d.window->RemoveRenderer(d.renderer);
+        d.window->RemoveRenderer(d.overlay);
+    }
     d.ownWindow = nullptr;
     d.window = window;
-    if (window) window->AddRenderer(d.renderer);
+    if (window) d.addRenderers(window);
 }
 
 }  // namespace kinema::ui

@@ -5,7 +5,9 @@
 #include <utility>
 #include <vector>
 
+class vtkActor;
 class vtkRenderer;
+class vtkTextActor;
 class vtkRenderWindow;
 
 namespace kinema::ui {
@@ -18,6 +20,9 @@ struct SceneAccess {
     static void attach(Scene& scene, vtkRenderWindow* window);
     /// The bones drawn, as (parent, child) joint indices (tests).
     static std::vector<std::pair<int, int>> drawnBones(const Scene& scene);
+    /// The selected joint's ring (a camera-facing follower in the overlay layer) and its name label.
+    static vtkActor* selectionRing(Scene& scene);
+    static vtkTextActor* selectionLabel(Scene& scene);
 };
 
 }  // namespace detail

@@ -37,6 +37,7 @@ void Scene::Impl::findBodyFrame() {
     options.maxSampledFrames = kBodyFrameSampledFrames;
     const core::SegmentCalibration calibration = core::calibrateFromMotion(skeleton, roles, *poses, options);
     pelvisFrame = calibration.segment(core::Segment::Pelvis);
+    roles = calibration.roles;  // the sides the clinical angles use (swapped when the file's were)
 }
 
 void Scene::Impl::bodyAxes(int f, glm::dvec3& anterior, glm::dvec3& left) const {

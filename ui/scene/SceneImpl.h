@@ -10,6 +10,7 @@
 #include <vtkCamera.h>
 #include <vtkCellArray.h>
 #include <vtkCoordinate.h>
+#include <vtkFollower.h>
 #include <vtkImageData.h>
 #include <vtkNew.h>
 #include <vtkPoints.h>
@@ -36,6 +37,14 @@ namespace kinema::ui {
 using detail::BodyActors;
 using detail::Rgb;
 
+namespace detail {
+/// Sets `font` for `text`: a font file with Chinese glyphs when it needs them, else Courier or Arial (VTK's).
+void setTextFont(vtkTextProperty* font, const std::string& text, bool courier);
+}  // namespace detail
+
+/// The selection label's text size, points at pixel scale 1.
+inline constexpr double kLabelFontSize = 16.0;
+
 struct Scene::Impl {
     vtkNew<vtkRenderer> renderer;
     vtkSmartPointer<vtkRenderWindow> ownWindow;
@@ -59,7 +68,10 @@ struct Scene::Impl {
     BodyModel model = BodyModel::Surfaces;
 
     vtkNew<vtkActor> grid;
-    vtkNew<vtkActor> highlight;
+    /// Layer 1 over `renderer`, same camera: the selection ring and its label, never hidden by the figure.
+    vtkNew<vtkRenderer> overlay;
+    vtkNew<vtkFollower> ring;     ///< the selected joint's ring, facing the camera (SceneSelection.cpp)
+    vtkNew<vtkTextActor> label;   ///< the selected joint's name beside the ring
     std::array<vtkNew<vtkActor>, 2> contacts;  ///< the feet in contact: flat discs on the floor
     vtkNew<vtkActor> trail;
     vtkNew<vtkPolyData> trailPoly;
@@ -86,6 +98,16 @@ struct Scene::Impl {
     /// An image of width x height drawn as tiles x tiles parts (renderOffscreen).
     QImage renderTiles(int width, int height, int tiles);
     void updateColours();
+    /// The selection ring and label (SceneSelection.cpp): built once, placed at the selected joint each frame.
+    void buildSelection();
+    void updateSelection();
+    /// Before the overlay draws (its StartEvent): the label just right of the ring, vertically centred on the
+    /// joint, in this render's display pixels (so also in each tile of a large image).
+    static void placeLabel(vtkObject* caller, unsigned long event, void* impl, void* callData);
+    /// The name the label shows for `joint`: "Left knee (LeftLeg)" for a clinical joint, else its file name.
+    std::string shownName(int joint) const;
+    /// Puts `renderer` and the overlay into `window` (two layers).
+    void addRenderers(vtkRenderWindow* window);
     void updateFrameGeometry();
     void updateTrail();
     /// The pelvis's segment frame from the motion (SceneCamera.cpp).

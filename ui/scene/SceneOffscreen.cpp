@@ -72,8 +72,11 @@ QImage Scene::renderOffscreen(int width, int height) {
         d.ownWindow = vtkSmartPointer<vtkRenderWindow>::New();
         d.ownWindow->SetOffScreenRendering(1);
         d.ownWindow->SetMultiSamples(0);
-        if (d.window) d.window->RemoveRenderer(d.renderer);
-        d.ownWindow->AddRenderer(d.renderer);
+        if (d.window) {
+            d.window->RemoveRenderer(d.renderer);
+            d.window->RemoveRenderer(d.overlay);
+        }
+        d.addRenderers(d.ownWindow);
         d.window = d.ownWindow;
     }
     d.renderer->ResetCameraClippingRange();
