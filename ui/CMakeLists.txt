@@ -56,6 +56,7 @@ kinema_ui_room(scene LIBS kinema_ui_document FILES
   SceneBodies.h SceneBodies.cpp
   SceneDocument.h SceneDocument.cpp
   SceneMeshBody.cpp
+  SceneTrunk.h SceneTrunk.cpp
   SceneVersion.h SceneVersion.cpp
   SceneView.h SceneView.cpp)
 target_link_libraries(kinema_ui_scene PRIVATE ${VTK_LIBRARIES})

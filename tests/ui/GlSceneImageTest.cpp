@@ -61,7 +61,9 @@ void compareWithBaseline(ui::BodyModel model, const std::string& name) {
     scene.setCameraPreset(ui::CameraPreset::Front);
     scene.showFrame(40);
     scene.setJointStates(fixedStates(c.bvh.skeleton.jointCount()));
-    scene.setSelectedJoint(c.bvh.skeleton.find("LeftUpLeg"));
+    const int selected = c.bvh.skeleton.find("LeftKnee");  // its ring and name are part of the image
+    ASSERT_GE(selected, 0);
+    scene.setSelectedJoint(selected);
     const QImage image = scene.renderOffscreen(kWidth, kHeight);
     ASSERT_EQ(image.width(), kWidth);
     const auto outDir = test::scratchDir("ui-images-" + name);

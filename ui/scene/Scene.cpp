@@ -80,10 +80,10 @@ BodyActors& Scene::Impl::body(BodyModel m) {
         const glm::dquat* r0 = poses->rotations(0);
         switch (m) {
             case BodyModel::Lines:
-                slot = detail::makeLineBody(skeleton, bones, sizes);
+                slot = detail::makeLineBody(skeleton, bones, sizes, p0, r0);
                 break;
             case BodyModel::Surfaces:
-                slot = detail::makeSurfaceBody(skeleton, bones, sizes);
+                slot = detail::makeSurfaceBody(skeleton, bones, sizes, p0, r0);
                 break;
             case BodyModel::Mesh:
                 slot = detail::makeMeshBody(skeleton, bones, sizes, p0, r0);
@@ -272,6 +272,7 @@ void Scene::setSkeleton(const core::Skeleton& skeleton, const core::PoseCache& p
         d.walkDirection = glm::length(walk) > 0.5 * height ? glm::normalize(walk) : glm::dvec3(0.0, 0.0, 1.0);
     }
     d.findBodyFrame();
+    d.sizes.roles = d.roles;
     d.buildGrid();
     d.grid->VisibilityOn();
     d.body(d.model).setVisible(true, d.shadow);
@@ -476,6 +477,14 @@ vtkActor* detail::SceneAccess::selectionRing(Scene& scene) {
 
 vtkTextActor* detail::SceneAccess::selectionLabel(Scene& scene) {
     return scene.m_impl->label;
+}
+
+vtkPolyData* detail::SceneAccess::headShape(Scene& scene) {
+    return scene.m_impl->poses ? scene.m_impl->body(scene.m_impl->model).headShape() : nullptr;
+}
+
+vtkPolyData* detail::SceneAccess::torsoShape(Scene& scene) {
+    return scene.m_impl->poses ? scene.m_impl->body(scene.m_impl->model).torsoShape() : nullptr;
 }
 
 void detail::SceneAccess::attach(Scene& scene, vtkRenderWindow* window) {

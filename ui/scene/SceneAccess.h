@@ -6,6 +6,7 @@
 #include <vector>
 
 class vtkActor;
+class vtkPolyData;
 class vtkRenderer;
 class vtkTextActor;
 class vtkRenderWindow;
@@ -23,6 +24,9 @@ struct SceneAccess {
     /// The selected joint's ring (a camera-facing follower in the overlay layer) and its name label.
     static vtkActor* selectionRing(Scene& scene);
     static vtkTextActor* selectionLabel(Scene& scene);
+    /// The shown body model's head and torso shapes (SceneTrunk.h); null when it has none.
+    static vtkPolyData* headShape(Scene& scene);
+    static vtkPolyData* torsoShape(Scene& scene);
 };
 
 }  // namespace detail

@@ -2,6 +2,8 @@
 
 #include "ui/scene/SceneBodies.h"
 
+#include "ui/scene/SceneTrunk.h"
+
 #include <algorithm>
 #include <cmath>
 
@@ -162,8 +164,9 @@ void styleShadow(vtkActor* actor, double floorY) {
 // Stick figure: joints as round points, bones as tubes of constant pixel width, one actor.
 class LineBody : public BodyActors {
 public:
-    LineBody(const core::Skeleton& skeleton, std::vector<Bone> bones, const FigureSizes& sizes)
-        : m_bones(std::move(bones)) {
+    LineBody(const core::Skeleton& skeleton, std::vector<Bone> bones, const FigureSizes& sizes, const glm::dvec3* p0,
+             const glm::dquat* r0)
+        : m_bones(std::move(bones)), m_trunk(skeleton, sizes, p0, r0, false) {
         const vtkIdType n = skeleton.jointCount();
         m_points->SetDataTypeToFloat();
         m_points->SetNumberOfPoints(n);
@@ -211,16 +214,21 @@ public:
     void addTo(vtkRenderer* r) override {
         r->AddActor(m_actor);
         r->AddActor(m_shadow);
+        m_trunk.addTo(r);
     }
     void removeFrom(vtkRenderer* r) override {
         r->RemoveActor(m_actor);
         r->RemoveActor(m_shadow);
+        m_trunk.removeFrom(r);
     }
     void setVisible(bool visible, bool shadow) override {
         m_actor->SetVisibility(visible);
         m_shadow->SetVisibility(visible && shadow);
+        m_trunk.setVisible(visible, shadow);
     }
-    void update(const glm::dvec3* positions, const glm::dquat*) override {
+    vtkPolyData* headShape() override { return m_trunk.hasHead() ? m_trunk.head.poly.Get() : nullptr; }
+    void update(const glm::dvec3* positions, const glm::dquat* rotations) override {
+        m_trunk.update(positions, rotations);
         auto* data = static_cast<vtkFloatArray*>(m_points->GetData())->GetPointer(0);
         for (vtkIdType j = 0; j < m_points->GetNumberOfPoints(); ++j) {
             data[3 * j] = static_cast<float>(positions[j].x);
@@ -241,10 +249,12 @@ public:
         for (int j : m_vertJoints) put(c[static_cast<std::size_t>(j)]);
         for (const Bone& b : m_bones) put(c[static_cast<std::size_t>(b.from)]);
         m_colours->Modified();
+        m_trunk.setColours(c);
     }
 
 private:
     std::vector<Bone> m_bones;
+    Trunk m_trunk;
     std::vector<int> m_vertJoints;
     vtkNew<vtkPoints> m_points;
     vtkNew<vtkPolyData> m_poly;
@@ -296,14 +306,19 @@ glm::dvec3 perpendicular(const glm::dvec3& x, const glm::dvec3& hint) {
 // an overhead light casts: a disc per joint and a band per bone on the floor, one more small mesh.
 class SurfaceBody : public BodyActors {
 public:
-    SurfaceBody(const core::Skeleton& skeleton, std::vector<Bone> bones, const FigureSizes& sizes)
-        : m_bones(std::move(bones)), m_sphere(unitSphere()), m_cylinder(unitCylinder()),
+    SurfaceBody(const core::Skeleton& skeleton, std::vector<Bone> bones, const FigureSizes& sizes, const glm::dvec3* p0,
+                const glm::dquat* r0)
+        : m_trunk(skeleton, sizes, p0, r0, true), m_sphere(unitSphere()), m_cylinder(unitCylinder()),
           m_floorY(sizes.floorY + 1e-4) {
-        const int n = skeleton.jointCount();
-        m_radius.resize(static_cast<std::size_t>(n));
+        // The torso and the head replace the spheres and capsules inside them.
+        for (const Bone& b : bones)
+            if (!m_trunk.coversBone(b.from, b.to)) m_bones.push_back(b);
+        int n = skeleton.jointCount();
         for (int j = 0; j < n; ++j)
-            m_radius[static_cast<std::size_t>(j)] =
-                sizes.hidden(j) ? 0.0 : skeleton.joint(j).isEndSite ? sizes.boneRadius : sizes.jointRadius;
+            if (!sizes.hidden(j) && !m_trunk.coversJoint(j)) {
+                m_joints.push_back(j);
+                m_radius.push_back(skeleton.joint(j).isEndSite ? sizes.boneRadius : sizes.jointRadius);
+            }
         m_boneRadius = sizes.boneRadius;
         // The bone's side axis in the frame of the joint it starts at, so that its facets turn with it.
         for (const Bone& b : m_bones) {
@@ -314,6 +329,7 @@ public:
 
         const auto sp = static_cast<vtkIdType>(m_sphere.points.size());
         const auto cp = static_cast<vtkIdType>(m_cylinder.points.size());
+        n = static_cast<int>(m_joints.size());
         auto triangles = vtkSmartPointer<vtkCellArray>::New();
         for (vtkIdType j = 0; j < n; ++j) appendTriangles(triangles, m_sphere, j * sp);
         for (vtkIdType i = 0; i < static_cast<vtkIdType>(m_bones.size()); ++i)
@@ -342,16 +358,22 @@ public:
     void addTo(vtkRenderer* r) override {
         r->AddActor(m_mesh.actor);
         r->AddActor(m_shadow.actor);
+        m_trunk.addTo(r);
     }
     void removeFrom(vtkRenderer* r) override {
         r->RemoveActor(m_mesh.actor);
         r->RemoveActor(m_shadow.actor);
+        m_trunk.removeFrom(r);
     }
     void setVisible(bool visible, bool shadow) override {
         m_mesh.actor->SetVisibility(visible);
         m_shadow.actor->SetVisibility(visible && shadow);
+        m_trunk.setVisible(visible, shadow);
     }
+    vtkPolyData* headShape() override { return m_trunk.hasHead() ? m_trunk.head.poly.Get() : nullptr; }
+    vtkPolyData* torsoShape() override { return m_trunk.hasTorso() ? m_trunk.torso.poly.Get() : nullptr; }
     void update(const glm::dvec3* positions, const glm::dquat* rotations) override {
+        m_trunk.update(positions, rotations);
         float* pts = m_mesh.pointData();
         float* nrm = m_mesh.normalData();
         auto put = [](float* out, const glm::dvec3& v) {
@@ -361,7 +383,7 @@ public:
         };
         std::size_t k = 0;
         for (std::size_t j = 0; j < m_radius.size(); ++j) {
-            const glm::dvec3 c = positions[j];
+            const glm::dvec3 c = positions[m_joints[j]];
             const double r = m_radius[j];
             for (std::size_t v = 0; v < m_sphere.points.size(); ++v, ++k) {
                 put(pts + 3 * k, c + r * glm::dvec3(m_sphere.points[v]));
@@ -390,9 +412,10 @@ public:
         auto fill = [&out](const Rgb& rgb, std::size_t count) {
             for (std::size_t v = 0; v < count; ++v, out += 3) std::copy(rgb.begin(), rgb.end(), out);
         };
-        for (std::size_t j = 0; j < m_radius.size(); ++j) fill(c[j], m_sphere.points.size());
+        for (std::size_t j = 0; j < m_radius.size(); ++j) fill(c[static_cast<std::size_t>(m_joints[j])], m_sphere.points.size());
         for (const Bone& b : m_bones) fill(c[static_cast<std::size_t>(b.from)], m_cylinder.points.size());
         m_mesh.colours->Modified();
+        m_trunk.setColours(c);
     }
 
 private:
@@ -410,7 +433,7 @@ private:
             out += 3;
         };
         for (std::size_t j = 0; j < m_radius.size(); ++j) {
-            const glm::dvec3 c = positions[j];
+            const glm::dvec3 c = positions[m_joints[j]];
             const double r = m_radius[j];
             put(c.x, c.z);
             for (vtkIdType k = 0; k < kDisc; ++k) {
@@ -432,11 +455,13 @@ private:
         m_shadow.points->Modified();
     }
 
+    Trunk m_trunk;
     std::vector<Bone> m_bones;
     TriangleShape m_sphere;
     TriangleShape m_cylinder;
     double m_floorY = 0.0;
-    std::vector<double> m_radius;
+    std::vector<int> m_joints;     ///< the joints drawn as spheres
+    std::vector<double> m_radius;  ///< their radii
     double m_boneRadius = 1.0;
     std::vector<glm::dvec3> m_boneSide;
     PosedMesh m_mesh;
@@ -446,13 +471,15 @@ private:
 }  // namespace
 
 std::unique_ptr<BodyActors> makeLineBody(const core::Skeleton& skeleton, std::vector<Bone> bones,
-                                         const FigureSizes& sizes) {
-    return std::make_unique<LineBody>(skeleton, std::move(bones), sizes);
+                                         const FigureSizes& sizes, const glm::dvec3* positions0,
+                                         const glm::dquat* rotations0) {
+    return std::make_unique<LineBody>(skeleton, std::move(bones), sizes, positions0, rotations0);
 }
 
 std::unique_ptr<BodyActors> makeSurfaceBody(const core::Skeleton& skeleton, std::vector<Bone> bones,
-                                            const FigureSizes& sizes) {
-    return std::make_unique<SurfaceBody>(skeleton, std::move(bones), sizes);
+                                            const FigureSizes& sizes, const glm::dvec3* positions0,
+                                            const glm::dquat* rotations0) {
+    return std::make_unique<SurfaceBody>(skeleton, std::move(bones), sizes, positions0, rotations0);
 }
 
 }  // namespace kinema::ui::detail

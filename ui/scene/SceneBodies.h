@@ -19,6 +19,7 @@
 #include <vtkUnsignedCharArray.h>
 
 #include "core/ForwardKinematics.h"
+#include "core/JointRoles.h"
 #include "core/Skeleton.h"
 
 class vtkCellArray;
@@ -42,6 +43,8 @@ struct FigureSizes {
     /// Per joint: drawn as nothing (a root that carries no motion, e.g. a game studio's `joint_Root` at the
     /// origin above the hips); bones from it are not drawn either. Empty: every joint is drawn.
     std::vector<bool> hiddenJoints;
+    /// The joints' roles (pelvis, hips, shoulders, head...): where the head and the torso go (SceneTrunk.h).
+    core::JointRoleMap roles;
     bool hidden(int joint) const {
         return static_cast<std::size_t>(joint) < hiddenJoints.size() && hiddenJoints[static_cast<std::size_t>(joint)];
     }
@@ -120,14 +123,22 @@ public:
     /// Multiplies the widths drawn in pixels (lines, points) by `scale` (Scene::setPixelScale); models drawn
     /// in file units ignore it.
     virtual void setPixelScale(double /*scale*/) {}
+    /// The head's and the torso's shapes (tests): null when the model has none.
+    virtual vtkPolyData* headShape() { return nullptr; }
+    virtual vtkPolyData* torsoShape() { return nullptr; }
 };
 
+/// The stick figure with a round head; `positions0`, `rotations0`: the first frame (world), for the head.
 std::unique_ptr<BodyActors> makeLineBody(const core::Skeleton& skeleton, std::vector<Bone> bones,
-                                         const FigureSizes& sizes);
+                                         const FigureSizes& sizes, const glm::dvec3* positions0,
+                                         const glm::dquat* rotations0);
+/// Capsules and spheres, with one head and one torso (SceneTrunk.h) instead of the spine's capsules.
 std::unique_ptr<BodyActors> makeSurfaceBody(const core::Skeleton& skeleton, std::vector<Bone> bones,
-                                            const FigureSizes& sizes);
+                                            const FigureSizes& sizes, const glm::dvec3* positions0,
+                                            const glm::dquat* rotations0);
 /// The segmented mannequin: one generated part per bone, in the parent joint's frame, shaped after the
-/// pose (positions, rotations: world) of the first frame.
+/// pose (positions, rotations: world) of the first frame; one head and one torso (SceneTrunk.h) instead of
+/// the head's and the spine's parts.
 std::unique_ptr<BodyActors> makeMeshBody(const core::Skeleton& skeleton, std::vector<Bone> bones,
                                          const FigureSizes& sizes, const glm::dvec3* positions0,
                                          const glm::dquat* rotations0);

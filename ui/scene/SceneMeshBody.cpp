@@ -24,6 +24,7 @@
 
 #include "core/Error.h"
 #include "ui/scene/SceneBodies.h"
+#include "ui/scene/SceneTrunk.h"
 
 namespace kinema::ui::detail {
 namespace {
@@ -155,8 +156,10 @@ class MeshBody : public BodyActors {
 public:
     MeshBody(const core::Skeleton& skeleton, std::vector<Bone> bones, const FigureSizes& sizes,
              const glm::dvec3* positions0, const glm::dquat* rotations0)
-        : m_floorY(sizes.floorY + 1e-4), m_colours(static_cast<std::size_t>(skeleton.jointCount()), Rgb{180, 180, 180}) {
+        : m_trunk(skeleton, sizes, positions0, rotations0, true), m_floorY(sizes.floorY + 1e-4),
+          m_colours(static_cast<std::size_t>(skeleton.jointCount()), Rgb{180, 180, 180}) {
         for (const Bone& b : bones) {
+            if (m_trunk.coversBone(b.from, b.to)) continue;  // one head and one torso instead
             const core::Joint& from = skeleton.joint(b.from);
             const core::Joint& to = skeleton.joint(b.to);
             // The child's offset in the parent's frame at the first frame (position channels may move it).
@@ -172,16 +175,22 @@ public:
 
     void addTo(vtkRenderer* r) override {
         for (vtkActor* a : actors()) r->AddActor(a);
+        m_trunk.addTo(r);
     }
     void removeFrom(vtkRenderer* r) override {
         for (vtkActor* a : actors()) r->RemoveActor(a);
+        m_trunk.removeFrom(r);
     }
     void setVisible(bool visible, bool shadow) override {
         m_generated.actor->SetVisibility(visible);
         m_user.actor->SetVisibility(visible && m_userPoints > 0);
         m_shadow.actor->SetVisibility(visible && shadow);
+        m_trunk.setVisible(visible, shadow);
     }
+    vtkPolyData* headShape() override { return m_trunk.hasHead() ? m_trunk.head.poly.Get() : nullptr; }
+    vtkPolyData* torsoShape() override { return m_trunk.hasTorso() ? m_trunk.torso.poly.Get() : nullptr; }
     void update(const glm::dvec3* positions, const glm::dquat* rotations) override {
+        m_trunk.update(positions, rotations);
         float* gp = m_generated.pointData();
         float* gn = m_generated.normalData();
         float* up = m_user.pointData();
@@ -221,6 +230,7 @@ public:
             for (std::size_t v = 0; v < part->shape.points.size(); ++v, out += 3) std::copy(rgb.begin(), rgb.end(), out);
         }
         m_generated.colours->Modified();
+        m_trunk.setColours(c);
     }
     void loadPart(int joint, const std::string& path) override {
         TriangleShape shape = triangulated(readPart(path));
@@ -228,6 +238,7 @@ public:
                                      [joint](const MeshPart& p) { return p.user && p.joint == joint; }),
                       m_parts.end());
         m_parts.push_back({joint, true, std::move(shape)});
+        if (joint == m_trunk.headJoint()) m_trunk.setHeadReplaced(true);
         rebuild();
     }
 
@@ -268,6 +279,7 @@ private:
         setColours(m_colours);
     }
 
+    Trunk m_trunk;
     double m_floorY;
     std::vector<MeshPart> m_parts;
     std::vector<const MeshPart*> m_drawn;
