@@ -88,7 +88,7 @@ if(KINEMA_BUILD_UI)
   # kinema_cli: the program's table is checked against `kinema analyze` run in-process.
   # kinema_cli_render: the drawing commands (report, snapshot, animate) run in-process.
   kinema_test_suite(ui LIBS kinema_ui kinema_ui_scene_internals kinema_cli kinema_cli_render FILES
-    AcquisitionPanelTest.cpp AnalysisUpdaterTest.cpp ChartCursorKeysTest.cpp ChartMenuTest.cpp ChartViewTest.cpp ClinicalPipelineTest.cpp DeviationTableModelTest.cpp DocumentTest.cpp
+    AcquisitionPanelTest.cpp AnalysisUpdaterTest.cpp ChartCursorKeysTest.cpp GlBodyPartTest.cpp ChartMenuTest.cpp ChartViewTest.cpp ClinicalPipelineTest.cpp DeviationTableModelTest.cpp DocumentTest.cpp
     EditDuringAnalysisTest.cpp EditRangeTest.cpp FileLoaderTest.cpp GaitViewsTest.cpp GlImageExportTest.cpp ImageExportTest.cpp GlMainWindowTest.cpp GlReportTest.cpp GlSceneCameraTest.cpp
     GlSceneFramingTest.cpp GlSceneImageTest.cpp GlSceneMeshPartTest.cpp GlSceneSelectionTest.cpp GlSceneStaticRootTest.cpp GlSceneTrunkTest.cpp GlSceneZoomTest.cpp GlScreenshotTest.cpp GlTeachingWalkthroughTest.cpp GlTranslationTest.cpp HelpReactionsTest.cpp ReactionTest.cpp
     SanitizerSupport.cpp UiTestSupport.cpp UiTestSupport.h ViewStateTest.cpp WindowFitTest.cpp)

@@ -119,7 +119,7 @@ TEST_P(GlSceneMeshPartTest, APartIsReadAndPosedWithItsJoint) {
     const double height = 168.6;  // the demo skeleton's rest height in its units (cm)
     const double before = f.top();
     ASSERT_LT(before, f.headY() + 0.2 * height) << "the generated head part is smaller than the cube";
-    const float half = static_cast<float>(0.3 * height);
+    const float half = static_cast<float>(0.1 * height);  // 34 cm across, near the head segment's 18 cm: not rescaled
     const auto file = test::scratchDir("ui-mesh-parts-" + GetParam().substr(1)) / ("cube" + GetParam());
     const Cube cube(half);
     if (GetParam() == ".obj") writeObj(file, cube);
@@ -137,7 +137,7 @@ TEST(GlSceneMeshPartReplace, AUsersPartHidesTheGeneratedPartOfItsJoint) {
     const double before = f.top();  // the generated head part reaches highest
     const auto dir = test::scratchDir("ui-mesh-parts-replace");
     const auto file = dir / "tiny.obj";
-    writeObj(file, Cube(1.0f));
+    writeObj(file, Cube(3.0f));  // 6 cm across on an 18 cm head segment: small, not rescaled
     f.scene.loadMeshPart(f.head, file.string());
     const QImage image = f.scene.renderOffscreen(320, 240);
     image.save(QString::fromStdString((dir / "tiny-head.png").string()));

@@ -3,15 +3,27 @@
 #include <QActionGroup>
 #include <QDir>
 #include <QFileDialog>
+#include <QFileInfo>
+#include <QLocale>
+#include <QMainWindow>
 #include <QMenu>
 #include <QMessageBox>
+#include <QStatusBar>
 #include <QToolBar>
+
+#include <cmath>
 
 #include "ui/document/Document.h"
 #include "ui/scene/SceneView.h"
 #include "ui/document/ViewState.h"
 
 namespace kinema::ui {
+namespace {
+
+/// How long the status bar keeps what Load body part did, milliseconds.
+constexpr int kStatusMessageMs = 15000;
+
+}  // namespace
 
 BodyModelReaction::BodyModelReaction(QAction* action, SceneView& view, BodyModel model)
     : Reaction(action), m_view(view), m_model(model) {
@@ -41,12 +53,33 @@ void LoadBodyPartReaction::onTriggered() {
     const QString path = QFileDialog::getOpenFileName(&m_view, tr("Load body part"), QDir::homePath(),
                                                       tr("Meshes (*.obj *.stl *.3ds);;All files (*)"));
     if (path.isEmpty()) return;
+    attach(path);
+}
+
+QString LoadBodyPartReaction::attach(const QString& path) {
+    const int joint = m_viewState.selectedJoint();
+    if (joint < 0) return {};
+    QString message;
     try {
-        m_view.scene().loadMeshPart(joint, path.toStdString());
+        const Scene::MeshPartFit fit = m_view.scene().loadMeshPart(joint, path.toStdString());
         m_view.setBodyModel(BodyModel::Mesh);
+        const QString file = QFileInfo(path).fileName();
+        const QString where = QString::fromStdString(m_view.scene().jointLabel(joint));
+        if (fit.scale == 1.0) {
+            message = tr("Attached %1 to %2.").arg(file, where);
+        } else {
+            const QLocale locale;
+            const QString ratio = fit.sizeRatio >= 1.0 ? locale.toString(static_cast<qlonglong>(std::llround(fit.sizeRatio)))
+                                                       : locale.toString(fit.sizeRatio, 'g', 2);
+            message = tr("Attached %1 to %2, scaled ×%3: it was %4 times the size of the segment (other units?).")
+                          .arg(file, where, locale.toString(fit.scale, 'g', 6), ratio);
+        }
     } catch (const std::exception& e) {
         QMessageBox::critical(&m_view, tr("Load body part"), QString::fromStdString(e.what()));
+        return {};
     }
+    if (auto* window = qobject_cast<QMainWindow*>(m_view.window())) window->statusBar()->showMessage(message, kStatusMessageMs);
+    return message;
 }
 
 CameraPresetReaction::CameraPresetReaction(QAction* action, SceneView& view, Document& document, CameraPreset preset)

@@ -31,12 +31,17 @@ private:
 };
 
 /// View ▸ Load body part for the selected joint: asks for an OBJ/STL/3DS file and attaches it to the
-/// segment that starts at the selected joint (then shows the mesh body). Enabled while a joint is selected.
+/// segment that starts at the selected joint (then shows the mesh body), and says so in the window's status
+/// bar: "Attached thigh.obj to Left hip (LeftUpLeg)", with the scale when the part's size was far from the
+/// segment's. Enabled while a joint is selected.
 class LoadBodyPartReaction : public Reaction {
     Q_OBJECT
 public:
     LoadBodyPartReaction(QAction* action, SceneView& view, ViewState& viewState);
     void updateEnabledState() override;
+    /// Attaches the part in `path` to the selected joint and returns the sentence shown in the status bar;
+    /// an error is shown in a message box (and an empty string returned).
+    QString attach(const QString& path);
 
 protected:
     void onTriggered() override;

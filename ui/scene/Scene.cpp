@@ -406,12 +406,19 @@ void Scene::setGridVisible(bool visible) {
     m_impl->grid->SetVisibility(visible && m_impl->poses);
 }
 
-void Scene::loadMeshPart(int joint, const std::string& path) {
+Scene::MeshPartFit Scene::loadMeshPart(int joint, const std::string& path) {
     Impl& d = *m_impl;
     if (!d.poses || joint < 0 || joint >= d.skeleton.jointCount()) throw Error("no joint selected");
-    d.body(BodyModel::Mesh).loadPart(joint, path);
+    const auto [scale, ratio] = d.body(BodyModel::Mesh).loadPart(joint, path);
     d.body(BodyModel::Mesh).setVisible(d.model == BodyModel::Mesh, d.shadow);
     d.updateFrameGeometry();
+    return {scale, ratio};
+}
+
+std::string Scene::jointLabel(int joint) const {
+    const Impl& d = *m_impl;
+    if (!d.poses || joint < 0 || joint >= d.skeleton.jointCount()) return {};
+    return d.shownName(joint);
 }
 
 int Scene::pickJoint(int x, int y) const {

@@ -87,10 +87,20 @@ public:
     /// text) by `scale` (1: as on screen), so that an image larger than the screen looks as the view does.
     void setPixelScale(double scale);
 
+    /// How a user's part was fitted to its segment.
+    struct MeshPartFit {
+        double scale = 1.0;      ///< the factor applied (1, or a power of ten)
+        double sizeRatio = 1.0;  ///< the file's largest extent / the segment's length, before scaling
+    };
     /// Attaches a user's mesh (OBJ, STL, 3DS; coordinates in the joint's local frame, file units) to
-    /// the segment that starts at `joint`, replacing the generated part there. Throws kinema::Error
-    /// when the file cannot be read.
-    void loadMeshPart(int joint, const std::string& path);
+    /// the segment that starts at `joint`, replacing the generated part there. A part more than about three
+    /// times larger or smaller than the segment (sqrt(10)) is scaled by the power of ten nearest to fit it
+    /// (a part in millimetres on a skeleton in metres: x0.001). Throws kinema::Error when the file cannot be
+    /// read.
+    MeshPartFit loadMeshPart(int joint, const std::string& path);
+    /// The name shown for `joint` beside its selection ring: "Left knee (LeftLeg)" for a clinical joint,
+    /// else its name in the file.
+    std::string jointLabel(int joint) const;
 
     /// The joint drawn nearest to display point (x, y) (pixels, origin top-left) within a few pixels
     /// of its drawn size, or -1.

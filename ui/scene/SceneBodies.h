@@ -6,6 +6,7 @@
 #include <cstdint>
 #include <memory>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include <glm/glm.hpp>
@@ -118,8 +119,10 @@ public:
     virtual void update(const glm::dvec3* positions, const glm::dquat* rotations) = 0;
     /// One colour per joint; a bone takes the colour of the joint it starts at (whose rotation moves it).
     virtual void setColours(const std::vector<Rgb>& jointColours) = 0;
-    /// Attaches a user's part to the segment starting at `joint` (mesh model only). Throws kinema::Error.
-    virtual void loadPart(int /*joint*/, const std::string& /*path*/) {}
+    /// Attaches a user's part to the segment starting at `joint` (mesh model only), scaled by a power of ten
+    /// when its size is far from the segment's; returns {scale applied, part size / segment length before}.
+    /// Throws kinema::Error.
+    virtual std::pair<double, double> loadPart(int /*joint*/, const std::string& /*path*/) { return {1.0, 1.0}; }
     /// Multiplies the widths drawn in pixels (lines, points) by `scale` (Scene::setPixelScale); models drawn
     /// in file units ignore it.
     virtual void setPixelScale(double /*scale*/) {}

@@ -3,7 +3,9 @@
 
 #include <algorithm>
 #include <cctype>
+#include <cmath>
 #include <filesystem>
+#include <map>
 
 #include <vtkActor.h>
 #include <vtkActorCollection.h>
@@ -156,9 +158,11 @@ class MeshBody : public BodyActors {
 public:
     MeshBody(const core::Skeleton& skeleton, std::vector<Bone> bones, const FigureSizes& sizes,
              const glm::dvec3* positions0, const glm::dquat* rotations0)
-        : m_trunk(skeleton, sizes, positions0, rotations0, true), m_floorY(sizes.floorY + 1e-4),
+        : m_trunk(skeleton, sizes, positions0, rotations0, true), m_height(sizes.height), m_floorY(sizes.floorY + 1e-4),
           m_colours(static_cast<std::size_t>(skeleton.jointCount()), Rgb{180, 180, 180}) {
         for (const Bone& b : bones) {
+            const double length = glm::length(positions0[b.to] - positions0[b.from]);
+            m_segmentLength[b.from] = std::max(m_segmentLength[b.from], length);
             if (m_trunk.coversBone(b.from, b.to)) continue;  // one head and one torso instead
             const core::Joint& from = skeleton.joint(b.from);
             const core::Joint& to = skeleton.joint(b.to);
@@ -232,14 +236,29 @@ public:
         m_generated.colours->Modified();
         m_trunk.setColours(c);
     }
-    void loadPart(int joint, const std::string& path) override {
+    std::pair<double, double> loadPart(int joint, const std::string& path) override {
         TriangleShape shape = triangulated(readPart(path));
+        // A part far from its segment's size was most likely written in other units (millimetres for a
+        // skeleton in centimetres or metres...): scale it by the power of ten that brings it nearest.
+        glm::vec3 lo(1e30f), hi(-1e30f);
+        for (const glm::vec3& p : shape.points) {
+            lo = glm::min(lo, p);
+            hi = glm::max(hi, p);
+        }
+        const double size = std::max({hi.x - lo.x, hi.y - lo.y, hi.z - lo.z});
+        const auto known = m_segmentLength.find(joint);
+        const double segment = known != m_segmentLength.end() && known->second > 0.0 ? known->second : m_height * 0.1;
+        const double ratio = size > 0.0 ? size / segment : 1.0;
+        const double scale = std::pow(10.0, -std::round(std::log10(ratio)));
+        if (scale != 1.0)
+            for (glm::vec3& p : shape.points) p *= static_cast<float>(scale);
         m_parts.erase(std::remove_if(m_parts.begin(), m_parts.end(),
                                      [joint](const MeshPart& p) { return p.user && p.joint == joint; }),
                       m_parts.end());
         m_parts.push_back({joint, true, std::move(shape)});
         if (joint == m_trunk.headJoint()) m_trunk.setHeadReplaced(true);
         rebuild();
+        return {scale, ratio};
     }
 
 private:
@@ -280,6 +299,8 @@ private:
     }
 
     Trunk m_trunk;
+    std::map<int, double> m_segmentLength;  ///< per joint: its longest bone at the first frame, file units
+    double m_height = 1.0;
     double m_floorY;
     std::vector<MeshPart> m_parts;
     std::vector<const MeshPart*> m_drawn;
