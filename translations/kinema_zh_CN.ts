@@ -1041,6 +1041,14 @@
         <source>Copy c&amp;hart as image</source>
         <translation>将图表复制为图像(&amp;H)</translation>
     </message>
+    <message>
+        <source>Frame the whole &amp;path</source>
+        <translation>框选整条路径(&amp;P)</translation>
+    </message>
+    <message>
+        <source>Turn Follow off and frame the whole path of the motion</source>
+        <translation>关闭跟随，并框选动作的整条路径</translation>
+    </message>
 </context>
 <context>
     <name>kinema::cli</name>
@@ -2464,6 +2472,14 @@
     <message>
         <source>Meshes (*.obj *.stl *.3ds);;All files (*)</source>
         <translation>网格模型 (*.obj *.stl *.3ds);;所有文件 (*)</translation>
+    </message>
+    <message>
+        <source>Attached %1 to %2.</source>
+        <translation>已将 %1 附加到 %2。</translation>
+    </message>
+    <message>
+        <source>Attached %1 to %2, scaled ×%3: it was %4 times the size of the segment (other units?).</source>
+        <translation>已将 %1 附加到 %2，并缩放 ×%3：它是该节段大小的 %4 倍（单位不同？）。</translation>
     </message>
 </context>
 <context>
