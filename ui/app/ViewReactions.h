@@ -31,12 +31,17 @@ private:
 };
 
 /// View ▸ Load body part for the selected joint: asks for an OBJ/STL/3DS file and attaches it to the
-/// segment that starts at the selected joint (then shows the mesh body). Enabled while a joint is selected.
+/// segment that starts at the selected joint (then shows the mesh body), and says so in the window's status
+/// bar: "Attached thigh.obj to Left hip (LeftUpLeg)", with the scale when the part's size was far from the
+/// segment's. Enabled while a joint is selected.
 class LoadBodyPartReaction : public Reaction {
     Q_OBJECT
 public:
     LoadBodyPartReaction(QAction* action, SceneView& view, ViewState& viewState);
     void updateEnabledState() override;
+    /// Attaches the part in `path` to the selected joint and returns the sentence shown in the status bar;
+    /// an error is shown in a message box (and an empty string returned).
+    QString attach(const QString& path);
 
 protected:
     void onTriggered() override;
@@ -67,6 +72,21 @@ class ResetCameraReaction : public Reaction {
     Q_OBJECT
 public:
     ResetCameraReaction(QAction* action, SceneView& view, Document& document);
+    void updateEnabledState() override;
+
+protected:
+    void onTriggered() override;
+
+private:
+    SceneView& m_view;
+    Document& m_document;
+};
+
+/// View ▸ Frame path: turns Follow off and frames the whole motion's path; enabled while a motion is open.
+class FramePathReaction : public Reaction {
+    Q_OBJECT
+public:
+    FramePathReaction(QAction* action, SceneView& view, Document& document);
     void updateEnabledState() override;
 
 protected:
@@ -125,7 +145,7 @@ private:
     int m_delta;
 };
 
-/// Fills the View menu (body models, body part, cameras, follow, reset, shadow, trail) and puts the body
+/// Fills the View menu (body models, body part, cameras, follow, reset, frame path, shadow, trail) and puts the body
 /// models, the cameras and follow on `tools`. The window adds the panels' toggles.
 void populateViewMenu(QMenu& menu, QToolBar& tools, SceneView& view, ViewState& viewState);
 /// Fills the Playback menu (play / pause, step forward, step back).

@@ -4,6 +4,7 @@
 #include <QString>
 
 #include "ui/scene/SceneAccess.h"
+#include "core/ClinicalAnalysis.h"
 #include "ui/scene/SceneImpl.h"
 
 namespace kinema::ui {
@@ -37,16 +38,7 @@ Scene::Impl::Impl() {
     // A plain background: a gradient is one more full-window pass, 2.5-3 ms a frame on llvmpipe at
     // 1280x800 (RenderBench), a third of the frame budget.
     renderer->SetBackground(0.89, 0.90, 0.925);
-    vtkNew<vtkSphereSource> sphere;
-    sphere->SetThetaResolution(24);
-    sphere->SetPhiResolution(16);
-    vtkNew<vtkPolyDataMapper> hm;
-    hm->SetInputConnection(sphere->GetOutputPort());
-    highlight->SetMapper(hm);
-    highlight->GetProperty()->SetColor(0xF0 / 255.0, 0xE4 / 255.0, 0x42 / 255.0);
-    highlight->GetProperty()->SetOpacity(0.55);
-    highlight->PickableOff();
-    highlight->VisibilityOff();
+    buildSelection();
     vtkNew<vtkPolyDataMapper> tm;
     tm->SetInputData(trailPoly);
     trail->SetMapper(tm);
@@ -76,7 +68,6 @@ Scene::Impl::Impl() {
         renderer->AddActor(c);
     }
     renderer->AddActor(grid);
-    renderer->AddActor(highlight);
     renderer->AddActor(trail);
     renderer->AddActor2D(caption);
     applyPixelScale();
@@ -89,10 +80,10 @@ BodyActors& Scene::Impl::body(BodyModel m) {
         const glm::dquat* r0 = poses->rotations(0);
         switch (m) {
             case BodyModel::Lines:
-                slot = detail::makeLineBody(skeleton, bones, sizes);
+                slot = detail::makeLineBody(skeleton, bones, sizes, p0, r0);
                 break;
             case BodyModel::Surfaces:
-                slot = detail::makeSurfaceBody(skeleton, bones, sizes);
+                slot = detail::makeSurfaceBody(skeleton, bones, sizes, p0, r0);
                 break;
             case BodyModel::Mesh:
                 slot = detail::makeMeshBody(skeleton, bones, sizes, p0, r0);
@@ -109,6 +100,7 @@ core::Bounds Scene::Impl::frameBounds(int f) const {
     core::Bounds b{glm::dvec3(1e300), glm::dvec3(-1e300)};
     const glm::dvec3* p = poses->positions(static_cast<std::size_t>(f));
     for (int j = 0; j < poses->jointCount(); ++j) {
+        if (sizes.hidden(j)) continue;
         b.min = glm::min(b.min, p[j]);
         b.max = glm::max(b.max, p[j]);
     }
@@ -157,6 +149,7 @@ void Scene::Impl::applyPixelScale() {
     grid->GetProperty()->SetLineWidth(std::max(1.0f, std::round(s)));
     trail->GetProperty()->SetLineWidth(3.0f * s);
     caption->GetTextProperty()->SetFontSize(static_cast<int>(std::lround(15.0 * pixelScale)));
+    label->GetTextProperty()->SetFontSize(static_cast<int>(std::lround(kLabelFontSize * pixelScale)));
     for (auto& b : bodies)
         if (b) b->setPixelScale(pixelScale);
 }
@@ -199,17 +192,10 @@ void Scene::Impl::updateFrameGeometry() {
     if (!poses) return;
     const auto f = static_cast<std::size_t>(frame);
     body(model).update(poses->positions(f), poses->rotations(f));
-    if (selected >= 0 && selected < poses->jointCount()) {
-        const glm::dvec3& p = poses->position(f, selected);
-        highlight->SetPosition(p.x, p.y, p.z);
-        highlight->SetScale(2.0 * sizes.jointRadius);
-        highlight->VisibilityOn();
-    } else {
-        highlight->VisibilityOff();
-    }
+    updateSelection();
     updateTrail();
     if (follow) {
-        const glm::dvec3 root = poses->position(f, 0);
+        const glm::dvec3 root = poses->position(f, pelvis);
         glm::dvec3 d = root - followAnchor;
         d.y = 0.0;
         vtkCamera* cam = renderer->GetActiveCamera();
@@ -223,33 +209,6 @@ void Scene::Impl::updateFrameGeometry() {
     renderer->ResetCameraClippingRange();
 }
 
-void Scene::Impl::placeCamera() {
-    if (!poses) return;
-    const core::Bounds b = follow ? frameBounds(frame) : motionBounds;
-    const glm::dvec3 centre = 0.5 * (b.min + b.max);
-    double radius = 0.5 * b.extent();
-    radius = std::max(radius, 0.55 * sizes.height);
-    const glm::dvec3 along = walkDirection;               // horizontal, unit
-    const glm::dvec3 across(along.z, 0.0, -along.x);      // horizontal, perpendicular
-    glm::dvec3 dir = along + glm::dvec3(0.0, 0.12, 0.0);  // in front of the figure, looking back at it
-    glm::dvec3 up(0.0, 1.0, 0.0);
-    if (preset == CameraPreset::Side) dir = across + glm::dvec3(0.0, 0.12, 0.0);
-    if (preset == CameraPreset::Top) {
-        dir = glm::dvec3(0.0, 1.0, 0.0);
-        up = glm::dvec3(0.0, 0.0, -1.0);
-    }
-    dir = glm::normalize(dir);
-    vtkCamera* cam = renderer->GetActiveCamera();
-    cam->SetViewAngle(30.0);
-    const double distance = radius / std::tan(glm::radians(15.0)) * 1.05;
-    const glm::dvec3 pos = centre + distance * dir;
-    cam->SetFocalPoint(centre.x, centre.y, centre.z);
-    cam->SetPosition(pos.x, pos.y, pos.z);
-    cam->SetViewUp(up.x, up.y, up.z);
-    followAnchor = poses->position(static_cast<std::size_t>(frame), 0);
-    renderer->ResetCameraClippingRange();
-}
-
 Scene::Scene() : m_impl(std::make_unique<Impl>()) {}
 Scene::~Scene() = default;
 
@@ -259,7 +218,8 @@ void Scene::clear() {
     m_impl->bodies = {};
     m_impl->poses = nullptr;
     m_impl->grid->VisibilityOff();
-    m_impl->highlight->VisibilityOff();
+    m_impl->ring->VisibilityOff();
+    m_impl->label->VisibilityOff();
     for (auto& c : m_impl->contacts) c->VisibilityOff();
     m_impl->trail->VisibilityOff();
     m_impl->caption->VisibilityOff();
@@ -275,6 +235,15 @@ void Scene::setSkeleton(const core::Skeleton& skeleton, const core::PoseCache& p
     d.selected = -1;
     d.states.clear();
     d.trailJoints.clear();
+    // The pelvis (Follow tracks it) and the roots that carry no motion (not drawn, not framed).
+    d.roles = core::findRoles(skeleton, poses).roles;
+    d.pelvis = d.roles.has(core::Role::Pelvis) ? d.roles.joint(core::Role::Pelvis) : 0;
+    d.sizes.hiddenJoints.clear();
+    {
+        const core::Bounds all = d.frameBounds(0);
+        const double extent = std::max(all.extent(), 1e-9);
+        d.sizes.hiddenJoints = detail::motionlessRoots(skeleton, poses, d.pelvis, extent);
+    }
     // Bounds of the motion from up to 240 evenly spaced frames.
     const std::size_t n = poses.frameCount();
     const std::size_t stride = std::max<std::size_t>(1, n / 240);
@@ -292,16 +261,18 @@ void Scene::setSkeleton(const core::Skeleton& skeleton, const core::PoseCache& p
     d.sizes.jointRadius = 0.022 * height;
     d.sizes.boneRadius = 0.016 * height;
     d.sizes.floorY = d.motionBounds.min.y;
-    d.bones = detail::drawableBones(skeleton, poses.positions(0), height);
+    d.bones = detail::drawableBones(skeleton, poses.positions(0), d.sizes);
     // A motion that travels (walking) is followed; one that stays in place is framed whole.
     const glm::dvec3 travel = d.motionBounds.max - d.motionBounds.min;
     d.follow = std::max(travel.x, travel.z) > 1.5 * height;
     {
         const std::size_t last = poses.frameCount() ? poses.frameCount() - 1 : 0;
-        glm::dvec3 walk = poses.position(last, 0) - poses.position(0, 0);
+        glm::dvec3 walk = poses.position(last, d.pelvis) - poses.position(0, d.pelvis);
         walk.y = 0.0;
         d.walkDirection = glm::length(walk) > 0.5 * height ? glm::normalize(walk) : glm::dvec3(0.0, 0.0, 1.0);
     }
+    d.findBodyFrame();
+    d.sizes.roles = d.roles;
     d.buildGrid();
     d.grid->VisibilityOn();
     d.body(d.model).setVisible(true, d.shadow);
@@ -379,15 +350,20 @@ void Scene::setTrailJoints(const std::vector<int>& joints, double seconds, doubl
     m_impl->updateTrail();
 }
 
-void Scene::setCaption(const std::string& text) {
-    // Courier (VTK's own) for Latin text; a font file with the glyphs for joint names or words in Chinese.
-    vtkTextProperty* font = m_impl->caption->GetTextProperty();
+void detail::setTextFont(vtkTextProperty* font, const std::string& text, bool courier) {
+    // VTK's own fonts for Latin text; a font file with the glyphs for joint names or words in Chinese.
     if (needsWideScriptFont(text) && !wideScriptFontFile().empty()) {
         font->SetFontFamily(VTK_FONT_FILE);
         font->SetFontFile(wideScriptFontFile().c_str());
-    } else {
+    } else if (courier) {
         font->SetFontFamilyToCourier();
+    } else {
+        font->SetFontFamilyToArial();
     }
+}
+
+void Scene::setCaption(const std::string& text) {
+    detail::setTextFont(m_impl->caption->GetTextProperty(), text, true);
     m_impl->caption->SetInput(text.c_str());
     m_impl->caption->SetVisibility(!text.empty());
 }
@@ -430,12 +406,19 @@ void Scene::setGridVisible(bool visible) {
     m_impl->grid->SetVisibility(visible && m_impl->poses);
 }
 
-void Scene::loadMeshPart(int joint, const std::string& path) {
+Scene::MeshPartFit Scene::loadMeshPart(int joint, const std::string& path) {
     Impl& d = *m_impl;
     if (!d.poses || joint < 0 || joint >= d.skeleton.jointCount()) throw Error("no joint selected");
-    d.body(BodyModel::Mesh).loadPart(joint, path);
+    const auto [scale, ratio] = d.body(BodyModel::Mesh).loadPart(joint, path);
     d.body(BodyModel::Mesh).setVisible(d.model == BodyModel::Mesh, d.shadow);
     d.updateFrameGeometry();
+    return {scale, ratio};
+}
+
+std::string Scene::jointLabel(int joint) const {
+    const Impl& d = *m_impl;
+    if (!d.poses || joint < 0 || joint >= d.skeleton.jointCount()) return {};
+    return d.shownName(joint);
 }
 
 int Scene::pickJoint(int x, int y) const {
@@ -447,6 +430,7 @@ int Scene::pickJoint(int x, int y) const {
     int best = -1;
     double bestDistance = 14.0;
     for (int j = 0; j < d.poses->jointCount(); ++j) {
+        if (d.sizes.hidden(j)) continue;
         d.renderer->SetWorldPoint(p[j].x, p[j].y, p[j].z, 1.0);
         d.renderer->WorldToDisplay();
         double dp[3];
@@ -488,12 +472,37 @@ vtkRenderer* detail::SceneAccess::renderer(Scene& scene) {
     return scene.m_impl->renderer;
 }
 
+std::vector<std::pair<int, int>> detail::SceneAccess::drawnBones(const Scene& scene) {
+    std::vector<std::pair<int, int>> out;
+    for (const detail::Bone& b : scene.m_impl->bones) out.emplace_back(b.from, b.to);
+    return out;
+}
+
+vtkActor* detail::SceneAccess::selectionRing(Scene& scene) {
+    return scene.m_impl->ring;
+}
+
+vtkTextActor* detail::SceneAccess::selectionLabel(Scene& scene) {
+    return scene.m_impl->label;
+}
+
+vtkPolyData* detail::SceneAccess::headShape(Scene& scene) {
+    return scene.m_impl->poses ? scene.m_impl->body(scene.m_impl->model).headShape() : nullptr;
+}
+
+vtkPolyData* detail::SceneAccess::torsoShape(Scene& scene) {
+    return scene.m_impl->poses ? scene.m_impl->body(scene.m_impl->model).torsoShape() : nullptr;
+}
+
 void detail::SceneAccess::attach(Scene& scene, vtkRenderWindow* window) {
     Scene::Impl& d = *scene.m_impl;
-    if (d.window) d.window->RemoveRenderer(d.renderer);
+    if (d.window) {
+        d.window->RemoveRenderer(d.renderer);
+        d.window->RemoveRenderer(d.overlay);
+    }
     d.ownWindow = nullptr;
     d.window = window;
-    if (window) window->AddRenderer(d.renderer);
+    if (window) d.addRenderers(window);
 }
 
 }  // namespace kinema::ui

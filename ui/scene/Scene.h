@@ -20,7 +20,10 @@ namespace kinema::ui {
 
 /// The three body models of the source paper.
 enum class BodyModel { Lines, Surfaces, Mesh };
-/// Camera directions; all look at the figure, Y up (the figure faces +Z in BVH convention).
+/// Camera directions named after the patient, whatever world direction the capture faces: Front looks at
+/// the patient's front (anterior), Side at the patient's left side, Top down with the anterior up on screen.
+/// The patient's axes are the pelvis's anatomical frame (the clinical angles' frame) at the frame shown when
+/// the preset is chosen; Y is up.
 enum class CameraPreset { Front, Side, Top };
 
 namespace detail {
@@ -47,14 +50,19 @@ public:
     void setBodyModel(BodyModel model);
     BodyModel bodyModel() const;
 
-    /// Points the camera from `preset` and frames the figure (follow on) or the whole motion.
+    /// Points the camera from `preset` and frames the figure at the frame shown: its joints fill most of the
+    /// view's height (or width).
     void setCameraPreset(CameraPreset preset);
     CameraPreset cameraPreset() const;
-    /// Keeps the camera on the root joint as it moves (translation only).
+    /// Keeps the camera on the pelvis as it moves (translation only; the pelvis role's joint, not a root
+    /// that carries no motion).
     void setFollowRoot(bool follow);
     bool followRoot() const;
-    /// Frames again from the current preset.
+    /// Frames the figure again from the current preset.
     void resetCamera();
+    /// Turns follow off and frames the whole motion's path (every joint over every frame) from the current
+    /// preset.
+    void framePath();
 
     /// Selected joint index, -1 for none (highlighted, shown in the caption).
     void setSelectedJoint(int joint);
@@ -79,10 +87,20 @@ public:
     /// text) by `scale` (1: as on screen), so that an image larger than the screen looks as the view does.
     void setPixelScale(double scale);
 
+    /// How a user's part was fitted to its segment.
+    struct MeshPartFit {
+        double scale = 1.0;      ///< the factor applied (1, or a power of ten)
+        double sizeRatio = 1.0;  ///< the file's largest extent / the segment's length, before scaling
+    };
     /// Attaches a user's mesh (OBJ, STL, 3DS; coordinates in the joint's local frame, file units) to
-    /// the segment that starts at `joint`, replacing the generated part there. Throws kinema::Error
-    /// when the file cannot be read.
-    void loadMeshPart(int joint, const std::string& path);
+    /// the segment that starts at `joint`, replacing the generated part there. A part more than about three
+    /// times larger or smaller than the segment (sqrt(10)) is scaled by the power of ten nearest to fit it
+    /// (a part in millimetres on a skeleton in metres: x0.001). Throws kinema::Error when the file cannot be
+    /// read.
+    MeshPartFit loadMeshPart(int joint, const std::string& path);
+    /// The name shown for `joint` beside its selection ring: "Left knee (LeftLeg)" for a clinical joint,
+    /// else its name in the file.
+    std::string jointLabel(int joint) const;
 
     /// The joint drawn nearest to display point (x, y) (pixels, origin top-left) within a few pixels
     /// of its drawn size, or -1.

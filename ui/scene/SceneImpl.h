@@ -10,6 +10,7 @@
 #include <vtkCamera.h>
 #include <vtkCellArray.h>
 #include <vtkCoordinate.h>
+#include <vtkFollower.h>
 #include <vtkImageData.h>
 #include <vtkNew.h>
 #include <vtkPoints.h>
@@ -26,6 +27,8 @@
 #include <vtkWindowToImageFilter.h>
 
 #include "core/Error.h"
+#include "core/JointRoles.h"
+#include "core/SegmentFrames.h"
 #include "core/SkeletonMetrics.h"
 #include "ui/scene/SceneBodies.h"
 
@@ -33,6 +36,14 @@ namespace kinema::ui {
 
 using detail::BodyActors;
 using detail::Rgb;
+
+namespace detail {
+/// Sets `font` for `text`: a font file with Chinese glyphs when it needs them, else Courier or Arial (VTK's).
+void setTextFont(vtkTextProperty* font, const std::string& text, bool courier);
+}  // namespace detail
+
+/// The selection label's text size, points at pixel scale 1.
+inline constexpr double kLabelFontSize = 16.0;
 
 struct Scene::Impl {
     vtkNew<vtkRenderer> renderer;
@@ -42,16 +53,25 @@ struct Scene::Impl {
     core::Skeleton skeleton;
     const core::PoseCache* poses = nullptr;
     std::vector<detail::Bone> bones;
+    core::JointRoleMap roles;  ///< from the names, completed from the shape (core::searchJointRoles)
+    /// The joint Follow and the walk direction track: the pelvis role's joint, else the first root.
+    int pelvis = 0;
     detail::FigureSizes sizes;
     core::Bounds motionBounds;
-    /// Horizontal unit direction the figure walks in (root's first to last frame), or +Z when it stays put:
-    /// Front looks at the figure against it and Side looks across it (a true sagittal view of a walk).
+    /// Horizontal unit direction the figure walks in (pelvis's first to last frame), or +Z when it stays put:
+    /// the camera presets' anterior when the pelvis frame is not known.
     glm::dvec3 walkDirection{0.0, 0.0, 1.0};
+    /// The pelvis's anatomical frame (core::calibrateFromMotion, the frames of the clinical angles): X anterior,
+    /// Y superior, Z to the patient's right, fixed to joint `pelvisFrame.joint` (-1: not found).
+    core::SegmentFrame pelvisFrame;
     std::array<std::unique_ptr<BodyActors>, 3> bodies;
     BodyModel model = BodyModel::Surfaces;
 
     vtkNew<vtkActor> grid;
-    vtkNew<vtkActor> highlight;
+    /// Layer 1 over `renderer`, same camera: the selection ring and its label, never hidden by the figure.
+    vtkNew<vtkRenderer> overlay;
+    vtkNew<vtkFollower> ring;     ///< the selected joint's ring, facing the camera (SceneSelection.cpp)
+    vtkNew<vtkTextActor> label;   ///< the selected joint's name beside the ring
     std::array<vtkNew<vtkActor>, 2> contacts;  ///< the feet in contact: flat discs on the floor
     vtkNew<vtkActor> trail;
     vtkNew<vtkPolyData> trailPoly;
@@ -78,9 +98,27 @@ struct Scene::Impl {
     /// An image of width x height drawn as tiles x tiles parts (renderOffscreen).
     QImage renderTiles(int width, int height, int tiles);
     void updateColours();
+    /// The selection ring and label (SceneSelection.cpp): built once, placed at the selected joint each frame.
+    void buildSelection();
+    void updateSelection();
+    /// Before the overlay draws (its StartEvent): the label just right of the ring, vertically centred on the
+    /// joint, in this render's display pixels (so also in each tile of a large image).
+    static void placeLabel(vtkObject* caller, unsigned long event, void* impl, void* callData);
+    /// The name the label shows for `joint`: "Left knee (LeftLeg)" for a clinical joint, else its file name.
+    std::string shownName(int joint) const;
+    /// Puts `renderer` and the overlay into `window` (two layers).
+    void addRenderers(vtkRenderWindow* window);
     void updateFrameGeometry();
     void updateTrail();
-    void placeCamera();
+    /// The pelvis's segment frame from the motion (SceneCamera.cpp).
+    void findBodyFrame();
+    /// The patient's horizontal anterior and left (unit, world) at frame `f`: the pelvis frame's, else the
+    /// walk direction's.
+    void bodyAxes(int f, glm::dvec3& anterior, glm::dvec3& left) const;
+    /// Points the camera from `preset` at the patient and frames the figure at the frame shown, or the whole
+    /// motion's path (SceneCamera.cpp).
+    void placeCamera(bool wholePath = false);
+    /// Bounds of the drawn joints of frame `f` (hidden joints left out), file units.
     core::Bounds frameBounds(int f) const;
 };
 
