@@ -16,6 +16,8 @@
 #include "ui/app/WindowReactions.h"
 #include "ui/chart/ChartView.h"
 #include "ui/panels/TimelineWidget.h"
+#include "ui/scene/Scene.h"
+#include "ui/scene/SceneView.h"
 
 using namespace kinema;
 
@@ -38,6 +40,7 @@ TEST(PresentationTest, PresentationCollapsesToTheViewAndLeavingRestoresEverythin
     const QFont fontBefore = QApplication::font();
     ASSERT_GT(fontBefore.pointSizeF(), 0.0);
     ASSERT_FALSE(w.chartView().isLarge());
+    w.sceneView().scene().setPixelScale(1.25);  // not the default: leaving must bring back this one
 
     auto* present = w.findChild<QAction*>(QStringLiteral("presentation"));
     ASSERT_NE(present, nullptr);
@@ -49,12 +52,14 @@ TEST(PresentationTest, PresentationCollapsesToTheViewAndLeavingRestoresEverythin
     EXPECT_TRUE(w.timeline().isVisibleTo(&w));
     EXPECT_DOUBLE_EQ(QApplication::font().pointSizeF(), fontBefore.pointSizeF() * ui::kPresentationFontScale);
     EXPECT_TRUE(w.chartView().isLarge());
+    EXPECT_DOUBLE_EQ(w.sceneView().scene().pixelScale(), ui::kPresentationPixelScale);
 
     present->trigger();
     EXPECT_FALSE(present->isChecked());
     EXPECT_EQ(shownDocks(w), before);
     EXPECT_EQ(QApplication::font(), fontBefore);
     EXPECT_FALSE(w.chartView().isLarge());
+    EXPECT_DOUBLE_EQ(w.sceneView().scene().pixelScale(), 1.25);
     EXPECT_FALSE(QSettings().value(QStringLiteral("chart/large")).toBool());
 }
 

@@ -16,7 +16,6 @@ namespace kinema::ui {
 
 namespace {
 /// The 3D view's line scale outside presentation mode (the view draws at 1: as on screen).
-constexpr double kNormalPixelScale = 1.0;
 }  // namespace
 
 QRect fittedGeometry(const QRect& window, const QRect& available) {
@@ -52,6 +51,7 @@ void PresentationReaction::enter() {
     m_state = m_window.saveState();
     m_font = QApplication::font();
     m_chartLarge = m_window.chartView().isLarge();
+    m_pixelScale = m_window.sceneView().scene().pixelScale();
     m_on = true;
     for (QDockWidget* d : m_window.findChildren<QDockWidget*>()) d->hide();
     for (QToolBar* t : m_window.findChildren<QToolBar*>()) t->hide();
@@ -71,7 +71,7 @@ void PresentationReaction::leave() {
     QApplication::setFont(m_font);
     m_window.restoreState(m_state);
     m_window.chartView().setLarge(m_chartLarge);
-    m_window.sceneView().scene().setPixelScale(kNormalPixelScale);
+    m_window.sceneView().scene().setPixelScale(m_pixelScale);
     m_window.sceneView().render();
 }
 

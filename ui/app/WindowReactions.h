@@ -49,6 +49,7 @@ private:
     QByteArray m_state;     ///< the window's dock and toolbar state before
     QFont m_font;           ///< the application font before
     bool m_chartLarge = false;
+    double m_pixelScale = 1.0;  ///< the 3D view's pixel scale before
 };
 
 /// View ▸ Full screen (F11): checkable, checked while the window is full screen; leaving restores the

@@ -397,6 +397,8 @@ void Scene::setShadowVisible(bool visible) {
     if (m_impl->poses) m_impl->body(m_impl->model).setVisible(true, visible);
 }
 
+double Scene::pixelScale() const { return m_impl->pixelScale; }
+
 void Scene::setPixelScale(double scale) {
     m_impl->pixelScale = std::clamp(scale, 0.25, 16.0);
     m_impl->applyPixelScale();

@@ -86,6 +86,7 @@ public:
     /// Multiplies what is drawn in pixels (the stick figure's lines and points, the grid, trails, the caption's
     /// text) by `scale` (1: as on screen), so that an image larger than the screen looks as the view does.
     void setPixelScale(double scale);
+    double pixelScale() const;
 
     /// How a user's part was fitted to its segment.
     struct MeshPartFit {
