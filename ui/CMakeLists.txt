@@ -66,7 +66,7 @@ kinema_ui_room(panels LIBS kinema_ui_document FILES
   DeviationTableModel.h DeviationTableModel.cpp
   FileInfoPanel.h FileInfoPanel.cpp
   JointEditor.h JointEditor.cpp
-  TimelineWidget.h TimelineWidget.cpp)
+  FrameSlider.h FrameSlider.cpp TimelineWidget.h TimelineWidget.cpp)
 
 kinema_ui_room(chart LIBS kinema_ui_document FILES
   ChartView.h ChartView.cpp

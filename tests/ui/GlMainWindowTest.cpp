@@ -102,7 +102,7 @@ TEST(GlMainWindowTest, MovingTheSliderSetsTheFrameAndTheSceneAndCaptionFollow) {
     EXPECT_EQ(slider.maximum(), win.w.document().frameCount() - 1);
     QSignalSpy frames(&state, &ui::ViewState::frameChanged);
     slider.setFocus();
-    QTest::keyClick(&slider, Qt::Key_PageUp);  // as the user pages the slider (a page forward)
+    QTest::keyClick(&slider, Qt::Key_PageDown);  // as the user pages the slider (one second forward)
     ASSERT_EQ(frames.count(), 1);
     const int frame = slider.value();
     EXPECT_GT(frame, 0);
@@ -110,9 +110,7 @@ TEST(GlMainWindowTest, MovingTheSliderSetsTheFrameAndTheSceneAndCaptionFollow) {
     EXPECT_EQ(win.w.sceneView().scene().currentFrame(), frame);
     EXPECT_EQ(win.w.sceneView().caption(), win.w.document().analysis()->caption(win.w.document().skeleton(), knee, frame));
     EXPECT_NE(win.w.sceneView().caption(), atStart);
-    auto* label = win.w.timeline().findChild<QLabel*>(QStringLiteral("frameLabel"));
-    ASSERT_NE(label, nullptr);
-    EXPECT_TRUE(label->text().startsWith(QStringLiteral("frame %1 /").arg(frame + 1))) << label->text().toStdString();
+    EXPECT_EQ(win.w.timeline().frameField().value(), frame + 1);  // 1-based, as every text a person reads
     slider.setValue(40);
     EXPECT_EQ(state.frame(), 40);
     EXPECT_EQ(win.w.sceneView().scene().currentFrame(), 40);

@@ -1,6 +1,7 @@
 #include "ui/app/ViewReactions.h"
 
 #include <QActionGroup>
+#include <QApplication>
 #include <QDir>
 #include <QFileDialog>
 #include <QMenu>
@@ -126,6 +127,44 @@ void StepReaction::updateEnabledState() {
 
 void StepReaction::onTriggered() { m_viewState.stepFrames(m_delta); }
 
+namespace {
+/// True when the focused widget or one of its parents has an enabled action of its own on `key` (the chart's
+/// Home: Frame all): that one applies there, and two enabled actions on one key would both be ambiguous.
+bool focusClaims(const QKeySequence& key, const QAction* mine) {
+    if (key.isEmpty()) return false;
+    for (QWidget* w = QApplication::focusWidget(); w; w = w->parentWidget())
+        for (const QAction* a : w->actions())
+            if (a != mine && a->isEnabled() && a->shortcut() == key && a->shortcutContext() != Qt::WindowShortcut &&
+                a->shortcutContext() != Qt::ApplicationShortcut)
+                return true;
+    return false;
+}
+}  // namespace
+
+JumpReaction::JumpReaction(QAction* action, ViewState& viewState, Jump jump)
+    : Reaction(action), m_viewState(viewState), m_jump(jump) {
+    updateOn(&viewState.document(), &Document::contentReset);
+    updateOn(&viewState, &ViewState::frameChanged);
+    if (auto* app = qobject_cast<QApplication*>(QCoreApplication::instance()))
+        updateOn(app, &QApplication::focusChanged);
+    updateEnabledState();
+}
+
+void JumpReaction::updateEnabledState() {
+    const int frame = m_viewState.frame(), last = m_viewState.frameCount() - 1;
+    const bool backwards = m_jump == Jump::Start || m_jump == Jump::SecondBack;
+    action()->setEnabled(last > 0 && (backwards ? frame > 0 : frame < last) && !focusClaims(action()->shortcut(), action()));
+}
+
+void JumpReaction::onTriggered() {
+    switch (m_jump) {
+    case Jump::Start: m_viewState.goToStart(); break;
+    case Jump::End: m_viewState.goToEnd(); break;
+    case Jump::SecondBack: m_viewState.stepSeconds(-1.0); break;
+    case Jump::SecondForward: m_viewState.stepSeconds(1.0); break;
+    }
+}
+
 void populateViewMenu(QMenu& menu, QToolBar& tools, SceneView& view, ViewState& viewState) {
     Document& doc = viewState.document();
     auto* models = new QActionGroup(&menu);
@@ -176,6 +215,18 @@ void populatePlaybackMenu(QMenu& menu, ViewState& viewState) {
     QAction* back = addReaction<StepReaction>(&menu, QObject::tr("Step &back"), viewState, -1);
     back->setObjectName(QStringLiteral("playbackStepBack"));
     back->setShortcut(QKeySequence(Qt::Key_Comma));
+    menu.addSeparator();
+    using Jump = JumpReaction::Jump;
+    const struct { Jump jump; QString text, name; Qt::Key key; } jumps[] = {
+        {Jump::SecondBack, QObject::tr("Back one &second"), QStringLiteral("playbackSecondBack"), Qt::Key_PageUp},
+        {Jump::SecondForward, QObject::tr("Forward one seco&nd"), QStringLiteral("playbackSecondForward"), Qt::Key_PageDown},
+        {Jump::Start, QObject::tr("Go to s&tart"), QStringLiteral("playbackGoToStart"), Qt::Key_Home},
+        {Jump::End, QObject::tr("Go to &end"), QStringLiteral("playbackGoToEnd"), Qt::Key_End}};
+    for (const auto& j : jumps) {
+        QAction* a = addReaction<JumpReaction>(&menu, j.text, viewState, j.jump);
+        a->setObjectName(j.name);
+        a->setShortcut(QKeySequence(j.key));
+    }
 }
 
 }  // namespace kinema::ui

@@ -125,6 +125,23 @@ private:
     int m_delta;
 };
 
+/// Playback ▸ Go to start (Home) / end (End), Back / Forward one second (PageUp / PageDown): moves the
+/// view state's frame (playback goes on from there); enabled when that moves the frame.
+class JumpReaction : public Reaction {
+    Q_OBJECT
+public:
+    enum class Jump { Start, End, SecondBack, SecondForward };
+    JumpReaction(QAction* action, ViewState& viewState, Jump jump);
+    void updateEnabledState() override;
+
+protected:
+    void onTriggered() override;
+
+private:
+    ViewState& m_viewState;
+    Jump m_jump;
+};
+
 /// Fills the View menu (body models, body part, cameras, follow, reset, shadow, trail) and puts the body
 /// models, the cameras and follow on `tools`. The window adds the panels' toggles.
 void populateViewMenu(QMenu& menu, QToolBar& tools, SceneView& view, ViewState& viewState);

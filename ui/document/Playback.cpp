@@ -36,21 +36,25 @@ void Playback::restartClock() {
 }
 
 void Playback::tick() {
-    const int count = m_viewState->frameCount();
-    if (!m_viewState->isPlaying() || count < 2) return;
+    const FrameRange play = m_viewState->playRange();
+    if (!m_viewState->isPlaying() || play.count() < 2) return;
     const double t = m_viewState->document().frameTimeSeconds();
     const double frameTime = t > 0.0 ? t : 1.0 / 30.0;
     const double elapsed = static_cast<double>(m_clock.nsecsElapsed()) * 1e-9;
     int next = static_cast<int>(std::floor(m_startFrame + elapsed * m_speed / frameTime));
     m_ticking = true;
-    if (next >= count) {
+    if (next > play.last) {
         if (!m_viewState->loops()) {
-            m_viewState->setFrame(count - 1);
+            m_viewState->setFrame(play.last);
             m_ticking = false;
             m_viewState->setPlaying(false);
             return;
         }
-        next %= count;
+        // From a frame after the range (set while playing), the range's first; else as far into the
+        // range as the time has gone past its end.
+        next = next - play.last - 1 < play.count() && m_startFrame <= play.last
+                   ? play.first + (next - play.last - 1)
+                   : play.first;
         m_startFrame = next;
         m_clock.start();
     }

@@ -1,7 +1,8 @@
 #pragma once
 // Playback on the wall clock, driven by the view state: while ViewState::isPlaying(), a 15 ms timer sets
 // the frame that the elapsed time x speed has reached (frames are skipped rather than slowed when drawing
-// is slower than the motion). At the end it starts again at frame 0 or stops (ViewState::loops()). A frame
+// is slower than the motion). It plays the selected range when there is one (ViewState::playRange()): at
+// its end it starts again at its first frame or stops (ViewState::loops()). A frame
 // set by anyone else while playing (the slider, a table click) goes on from there; a speed change goes
 // on from the current frame. It lives beside the view state, not in the timeline widget, so that any view
 // (the chart, the live suit) may start and stop playback and no widget is needed to play.

@@ -1,6 +1,7 @@
 #include "ui/document/ViewState.h"
 
 #include <algorithm>
+#include <cmath>
 
 #include "ui/document/Document.h"
 
@@ -36,10 +37,24 @@ void ViewState::stepFrames(int delta) {
     setFrame(m_frame + delta);
 }
 
+void ViewState::stepSeconds(double seconds) {
+    setFrame(m_frame + static_cast<int>(std::lround(seconds * framesPerSecond())));
+}
+
+int ViewState::framesPerSecond() const {
+    const double t = m_document->frameTimeSeconds();
+    return t > 0.0 ? std::max(1, static_cast<int>(std::lround(1.0 / t))) : 1;
+}
+
+FrameRange ViewState::playRange() const {
+    return m_range.isEmpty() ? FrameRange{0, frameCount() - 1} : m_range;
+}
+
 void ViewState::setPlaying(bool playing) {
-    if (playing && frameCount() < 2) playing = false;
+    const FrameRange play = playRange();
+    if (playing && play.count() < 2) playing = false;
     if (playing == m_playing) return;
-    if (playing && m_frame >= frameCount() - 1) setFrame(0);
+    if (playing && (m_frame >= play.last || !play.contains(m_frame))) setFrame(play.first);
     m_playing = playing;
     emit playbackChanged();
 }

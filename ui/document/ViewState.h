@@ -67,15 +67,26 @@ public:
     void setFrame(int frame);
     /// Stops playback and moves `delta` frames (clamped): the step buttons and keys.
     void stepFrames(int delta);
+    /// Moves `seconds` (negative: back) in whole frames of the document's frame time, clamped; playback
+    /// goes on from there (PageUp / PageDown).
+    void stepSeconds(double seconds);
+    /// The first and the last frame (Home / End); playback goes on from there.
+    void goToStart() { setFrame(0); }
+    void goToEnd() { setFrame(frameCount() - 1); }
+    /// Whole frames in one second of the motion (at least 1): the frames PageUp / PageDown move.
+    int framesPerSecond() const;
 
     bool isPlaying() const { return m_playing; }
     /// Starts or stops playback. Starting needs at least two frames; from the last frame it starts at 0.
+    /// With a selected range, playback stays within it: from its last frame or from outside it, it
+    /// starts at the range's first frame.
     void setPlaying(bool playing);
     void togglePlaying() { setPlaying(!m_playing); }
     /// Speed factor, kMinSpeed to kMaxSpeed (clamped).
     double speed() const { return m_speed; }
     void setSpeed(double factor);
-    /// Whether playback starts again at frame 0 after the last frame (else it stops there).
+    /// Whether playback starts again at frame 0 (the range's first) after the last frame (the range's
+    /// last), else it stops there.
     bool loops() const { return m_loop; }
     void setLoop(bool loop);
 
@@ -91,12 +102,18 @@ public:
     void selectDof(const core::DofId& dof);
     void clearSelection() { setSelection({}); }
 
-    /// The chosen range of frames (empty: none), within the document's frames.
+    /// The selected range of frames (0-based; empty: none), within the document's frames: set on the
+    /// timeline (Shift+drag, its In / Out buttons); playback loops in it, and edits and exports may
+    /// offer it. selectedRange() and range() are the same.
     FrameRange range() const { return m_range; }
+    FrameRange selectedRange() const { return m_range; }
     /// Chooses frames [range.first, range.last], clamped to the document's frames; an empty range (or one
-    /// outside the frames) clears it. Emits rangeChanged when it changed.
+    /// outside the frames) clears it. Emits rangeChanged when it changed. The same as setSelectedRange().
     void setRange(FrameRange range);
+    void setSelectedRange(FrameRange range) { setRange(range); }
     void clearRange() { setRange({}); }
+    /// The frames playback runs over: the selected range, or all frames without one.
+    FrameRange playRange() const;
 
     /// The norm set the analysis compares with (null until one is chosen).
     std::shared_ptr<const core::NormSet> normSet() const { return m_normSet; }
@@ -108,6 +125,7 @@ signals:
     /// Playing, speed or loop changed.
     void playbackChanged();
     void selectionChanged();
+    /// The selected range changed (selectedRange()).
     void rangeChanged();
     void normSetChanged();
 
