@@ -32,12 +32,15 @@ JointEditor::JointEditor(Document* document, ViewState* viewState, QWidget* pare
     m_beyond->setObjectName(QStringLiteral("allowBeyond"));
     m_beyond->setToolTip(tr("Off: values are limited to the norm set's range"));
     layout->addWidget(m_beyond);
-    auto* hint = new QLabel(tr("<small>Type a value, turn the wheel, or drag a label up/down. Edits go to the "
-                               "edit layer (Edit ▸ Undo); captured data is never changed.</small>"), this);
+    auto* hint = new QLabel(tr("<small>Type a value, turn the wheel, or drag a label up/down (Shift: fine). Edits "
+                               "go to the edit layer (Edit ▸ Undo); captured data is never changed.</small>"), this);
     hint->setWordWrap(true);
     layout->addWidget(hint);
     layout->addStretch(1);
-    connect(m_beyond, &QCheckBox::toggled, this, [this] { applyRanges(); });
+    connect(m_beyond, &QCheckBox::toggled, this, [this] {
+        clearNotes();
+        applyRanges();
+    });
     connect(document, &Document::contentReset, this, [this] { setJoint(-1); });
     connect(document, &Document::framesChanged, this, [this](int first, int last) {
         if (m_frame >= first && m_frame <= last) refresh();
@@ -63,6 +66,7 @@ void JointEditor::setFrame(int frame) {
     if (frame == m_frame) return;
     m_frame = frame;
     ++m_gesture;
+    clearNotes();
     refresh();
 }
 
@@ -70,6 +74,7 @@ void JointEditor::rebuild() {
     for (auto& f : m_fields) {
         delete f.label;
         delete f.spin;
+        delete f.note;
     }
     m_fields.clear();
     m_clinical = false;
@@ -119,17 +124,31 @@ void JointEditor::rebuild() {
         f.spin = new QDoubleSpinBox(this);
         f.spin->setObjectName(QStringLiteral("dofField%1").arg(i));
         f.spin->setDecimals(1);
+        f.spin->setRange(-kTypingLimitDeg, kTypingLimitDeg);
         f.spin->setSingleStep(kStepDeg);
         f.spin->setSuffix(QStringLiteral("°"));
         f.spin->setKeyboardTracking(false);
         f.spin->setAccelerated(true);
         f.label->setCursor(Qt::SizeVerCursor);
         f.label->installEventFilter(this);
+        f.note = new QLabel(this);
+        f.note->setObjectName(QStringLiteral("dofNote%1").arg(i));
+        f.note->setWordWrap(true);
         m_grid->addWidget(f.label, static_cast<int>(i), 0);
         m_grid->addWidget(f.spin, static_cast<int>(i), 1);
+        m_grid->addWidget(f.note, static_cast<int>(i), 2);
+        m_grid->setColumnStretch(2, 1);
         const int index = static_cast<int>(i);
         connect(f.spin, qOverload<double>(&QDoubleSpinBox::valueChanged), this, [this, index](double v) {
-            if (!m_updating) onValueEdited(index, v);
+            if (m_updating) return;
+            Field& edited = m_fields[static_cast<std::size_t>(index)];
+            const double c = clamped(index, v);
+            if (c != v) {
+                m_updating = true;
+                edited.spin->setValue(c);
+                m_updating = false;
+            }
+            if (c != edited.spin->property("current").toDouble()) onValueEdited(index, c);
         });
         connect(f.spin, &QDoubleSpinBox::editingFinished, this, [this] { ++m_gesture; });
     }
@@ -162,12 +181,46 @@ void JointEditor::applyRanges() {
         const double v = f.spin->property("current").toDouble();
         const bool limited = m_clinical && !m_beyond->isChecked();
         // Keep a value that is already outside the norm visible as it is.
-        const double lo = limited ? std::min(f.minDeg, v) : -360.0;
-        const double hi = limited ? std::max(f.maxDeg, v) : 360.0;
-        f.spin->setRange(lo, hi);
+        f.lowDeg = limited ? std::min(f.minDeg, v) : -kWidestDeg;
+        f.highDeg = limited ? std::max(f.maxDeg, v) : kWidestDeg;
         f.spin->setValue(core::withoutNegativeZero(v));  // the box rounds to 0.1 anyway: no "-0.0"
     }
     m_updating = false;
+}
+
+std::pair<double, double> JointEditor::fieldLimits(int i) const {
+    const Field& f = m_fields[static_cast<std::size_t>(i)];
+    return {f.lowDeg, f.highDeg};
+}
+
+namespace {
+/// "145" for a whole number of degrees, else "12.5" (the field's 0.1°).
+QString degreesNumber(double deg) { return localNumber(deg, deg == std::round(deg) ? 0 : 1); }
+}  // namespace
+
+double JointEditor::clamped(int fieldIndex, double value) {
+    Field& f = m_fields[static_cast<std::size_t>(fieldIndex)];
+    const double c = std::clamp(value, f.lowDeg, f.highDeg);
+    if (c == value) {
+        f.note->clear();
+        return value;
+    }
+    const bool limited = m_clinical && !m_beyond->isChecked();
+    const double normLimit = value > f.highDeg ? f.maxDeg : f.minDeg;
+    if (limited && c == normLimit)
+        f.note->setText(tr("clamped to %1°, the limit of %2 %3")
+                            .arg(degreesNumber(c), shownJointSide(m_clinicalJoint, m_side), shownDofName(m_clinicalJoint, f.slotOrColumn)));
+    else if (limited)
+        f.note->setText(tr("kept at %1°: already beyond %2°, the limit of %3 %4")
+                            .arg(degreesNumber(c), degreesNumber(normLimit), shownJointSide(m_clinicalJoint, m_side),
+                                 shownDofName(m_clinicalJoint, f.slotOrColumn)));
+    else
+        f.note->setText(tr("clamped to %1°, the widest angle here").arg(degreesNumber(c)));
+    return c;
+}
+
+void JointEditor::clearNotes() {
+    for (auto& f : m_fields) f.note->clear();
 }
 
 void JointEditor::onValueEdited(int fieldIndex, double value) {
@@ -205,12 +258,22 @@ bool JointEditor::eventFilter(QObject* watched, QEvent* event) {
             m_dragField = static_cast<int>(i);
             m_dragY = e->pos().y();
             m_dragStart = m_fields[i].spin->value();
+            m_dragFine = e->modifiers() & Qt::ShiftModifier;
             ++m_gesture;
             return true;
         }
         if (event->type() == QEvent::MouseMove && m_dragField == static_cast<int>(i)) {
-            const double v = m_dragStart + std::round((m_dragY - e->pos().y()) / 4.0) * kStepDeg;
-            m_fields[i].spin->setValue(v);
+            const bool fine = e->modifiers() & Qt::ShiftModifier;
+            if (fine != m_dragFine) {  // Shift pressed or let go: go on from here, without a jump
+                m_dragFine = fine;
+                m_dragY = e->pos().y();
+                m_dragStart = m_fields[i].spin->value();
+            }
+            const Field& f = m_fields[i];
+            const double span = m_clinical && !m_beyond->isChecked() ? f.maxDeg - f.minDeg : 2.0 * kWidestDeg;
+            const double degPerPx = span / kDragRangePx * (fine ? kFineDragFactor : 1.0);
+            const double v = m_dragStart + (m_dragY - e->pos().y()) * degPerPx;
+            f.spin->setValue(std::round(v * 10.0) / 10.0);  // the field's 0.1°
             return true;
         }
         if (event->type() == QEvent::MouseButtonRelease && m_dragField == static_cast<int>(i)) {
