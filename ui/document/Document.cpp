@@ -14,6 +14,7 @@ namespace kinema::ui {
 
 Document::Document(QObject* parent) : QObject(parent) {
     connect(&m_undo, &QUndoStack::cleanChanged, this, [this](bool clean) { emit modifiedChanged(!clean); });
+    connect(&m_undo, &QUndoStack::indexChanged, this, &Document::saveStateChanged);
 }
 
 Document::~Document() {
@@ -33,6 +34,7 @@ void Document::setContent(std::unique_ptr<DocumentContent> content) {
     m_content = std::move(content);
     emit contentReset();
     emit modifiedChanged(false);
+    emit saveStateChanged();
 }
 
 void Document::setLiveFrame(int frame, const std::vector<double>& row) {
@@ -186,6 +188,12 @@ core::EditRegion Document::dofCurveEdit(core::DofId dof, int first,
 void Document::markSaved(const QString& savedPath) {
     m_savedPath = savedPath;
     m_undo.setClean();
+    emit saveStateChanged();
+}
+
+std::optional<int> Document::stepsFromSaved() const {
+    if (m_undo.cleanIndex() < 0) return std::nullopt;
+    return m_undo.index() - m_undo.cleanIndex();
 }
 
 }  // namespace kinema::ui

@@ -156,9 +156,15 @@ public:
     void setReportFields(const ReportFields& fields) { m_reportFields = fields; }
 
     QUndoStack* undoStack() { return &m_undo; }
-    /// True when there are edits not yet saved.
+    /// True when the effective motion differs from the state last saved (or as opened, before a save):
+    /// the undo stack is not at its clean index. The one notion of "modified": the window title's `*`, the
+    /// close prompt, Save's enabled state and File info all read it.
     bool isModified() const { return !m_undo.isClean(); }
-    /// Marks the current state as saved, with the file it went to.
+    /// Undo steps from the state last saved (as opened before a save) to now: positive, edits made since;
+    /// negative, edits undone since; 0 exactly when !isModified(). None when that state is out of reach (an
+    /// edit made after undoing past it).
+    std::optional<int> stepsFromSaved() const;
+    /// Marks the current state as saved, with the file it went to; emits saveStateChanged().
     void markSaved(const QString& savedPath);
     /// Where the effective motion was last saved (empty until the first save).
     QString savedPath() const { return m_savedPath; }
@@ -176,6 +182,9 @@ signals:
     /// job reading them must be done before this returns.
     void aboutToEdit();
     void modifiedChanged(bool modified);
+    /// isModified(), stepsFromSaved() or savedPath() may have changed: an edit, an undo, a redo, a save
+    /// (emitted after the undo stack moved, unlike framesChanged, which an undo emits before).
+    void saveStateChanged();
 
 private:
     std::unique_ptr<DocumentContent> m_content;

@@ -1,5 +1,6 @@
 #include "ui/panels/FileInfoPanel.h"
 
+#include <QFileInfo>
 #include <QLocale>
 
 #include "core/SkeletonMetrics.h"
@@ -13,7 +14,25 @@ FileInfoPanel::FileInfoPanel(QWidget* parent) : QTextBrowser(parent) {
     setOpenLinks(false);
 }
 
+QString FileInfoPanel::savedStateText(const Document& doc) {
+    const QString savedAs = QFileInfo(doc.savedPath()).fileName();
+    const std::optional<int> steps = doc.stepsFromSaved();
+    if (!doc.isModified()) return savedAs.isEmpty() ? QString() : tr("yes, as %1").arg(savedAs);
+    if (!steps) return savedAs.isEmpty() ? tr("no: changed since opened") : tr("no: changed since saved as %1").arg(savedAs);
+    if (*steps < 0) return savedAs.isEmpty() ? tr("no: %n edit(s) undone since opened", "", -*steps)
+                                             : tr("no: %n edit(s) undone since saved as %1", "", -*steps).arg(savedAs);
+    return savedAs.isEmpty() ? tr("no: %n edit(s) not saved yet", "", *steps)
+                             : tr("no: %n edit(s) since saved as %1", "", *steps).arg(savedAs);
+}
+
 void FileInfoPanel::showDocument(const Document& doc) {
+    if (m_followed != &doc) {
+        if (m_followed) disconnect(m_followed, nullptr, this, nullptr);
+        m_followed = &doc;
+        connect(&doc, &Document::saveStateChanged, this, [this] {
+            if (m_followed) showDocument(*m_followed);
+        });
+    }
     if (!doc.hasContent()) {
         setHtml(QString());
         return;
@@ -37,6 +56,8 @@ void FileInfoPanel::showDocument(const Document& doc) {
     row(tr("Units"), QString::fromStdString(h.explanation));
     row(tr("Edits"), doc.edits().empty() ? tr("none (captured data as read)")
                                          : tr("%1 values on %2 frames").arg(doc.edits().size()).arg(doc.edits().editedFrameCount()));
+    const QString saved = savedStateText(doc);
+    if (!saved.isEmpty()) row(tr("Saved"), saved);
     if (!doc.savedPath().isEmpty()) row(tr("Saved as"), doc.savedPath());
     html += QStringLiteral("</table>");
     if (!doc.warnings().empty()) {
