@@ -69,3 +69,13 @@ TEST(FileInfoPanelTest, AfterUndoingPastASaveItSaysNotSavedAsTheTitleDoes) {
     EXPECT_TRUE(e.doc.isModified());
     EXPECT_NE(e.text().find("no: changed since saved as edited.bvh"), std::string::npos) << e.text();
 }
+
+// "3 values on 1 frames": counts through tr("%n value(s)", "", n) with English's plural forms.
+TEST(FileInfoPanelTest, CountsUseEnglishPluralForms) {
+    Edited e;
+    e.edit(10, {{e.column, 40.0}});
+    EXPECT_NE(e.text().find("1 value on 1 frame"), std::string::npos) << e.text();
+    const int other = e.column + 1;
+    e.edit(20, {{e.column, 41.0}, {other, 5.0}});
+    EXPECT_NE(e.text().find("3 values on 2 frames"), std::string::npos) << e.text();
+}

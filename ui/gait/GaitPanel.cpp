@@ -98,9 +98,9 @@ void GaitPanel::refresh() {
         return;
     }
     QStringList lines;
-    lines << tr("<b>%1</b>: %2 cycles (%3 left, %4 right); events %5.")
+    lines << tr("<b>%1</b>: %2 (%3 left, %4 right); events %5.")
                  .arg(vocabulary(core::toString(a->detection.locomotion)).toHtmlEscaped())
-                 .arg(a->cycles.size())
+                 .arg(tr("%n cycle(s)", "", static_cast<int>(a->cycles.size())))
                  .arg(a->cycleCount(core::Side::Left))
                  .arg(a->cycleCount(core::Side::Right))
                  .arg(m_model->eventsSource().toHtmlEscaped());

@@ -55,7 +55,9 @@ void FileInfoPanel::showDocument(const Document& doc) {
     row(tr("Duration"), tr("%1 s").arg(localNumber(doc.capturedMotion().durationSeconds(), 2)));
     row(tr("Units"), QString::fromStdString(h.explanation));
     row(tr("Edits"), doc.edits().empty() ? tr("none (captured data as read)")
-                                         : tr("%1 values on %2 frames").arg(doc.edits().size()).arg(doc.edits().editedFrameCount()));
+                                         : tr("%1 on %2", "3 values on 2 frames")
+                                               .arg(tr("%n value(s)", "", static_cast<int>(doc.edits().size())),
+                                                    tr("%n frame(s)", "", static_cast<int>(doc.edits().editedFrameCount()))));
     const QString saved = savedStateText(doc);
     if (!saved.isEmpty()) row(tr("Saved"), saved);
     if (!doc.savedPath().isEmpty()) row(tr("Saved as"), doc.savedPath());
