@@ -273,3 +273,42 @@ TEST(TimelineTest, ThePlaybackMenuGoesToTheEndsAndBySecond) {
     start->trigger();
     EXPECT_EQ(state.frame(), 0);
 }
+
+// Home is also the chart's Frame all (a shortcut of the chart while it has the focus): there the Playback
+// menu's Go to start stands aside, else both would be ambiguous and neither would run.
+TEST(TimelineTest, GoToStartStandsAsideWhereTheFocusedWidgetHasItsOwnHome) {
+    ui::Document doc;
+    ui::ViewState state(&doc);
+    QWidget window;
+    QMenu menu;
+    ui::populatePlaybackMenu(menu, state);
+    window.addActions(menu.actions());
+    auto* own = new QWidget(&window);
+    own->setFocusPolicy(Qt::StrongFocus);
+    auto* frameAll = new QAction(QStringLiteral("Frame all"), own);
+    frameAll->setShortcut(QKeySequence(Qt::Key_Home));
+    frameAll->setShortcutContext(Qt::WidgetWithChildrenShortcut);
+    own->addAction(frameAll);
+    int framedAll = 0;
+    QObject::connect(frameAll, &QAction::triggered, [&] { ++framedAll; });
+    auto* other = new QWidget(&window);
+    other->setFocusPolicy(Qt::StrongFocus);
+    other->move(0, 50);
+    window.resize(200, 100);
+    window.show();
+    ASSERT_TRUE(QTest::qWaitForWindowExposed(&window));
+    doc.setContent(test::demoContent());
+    state.setFrame(50);
+    auto* start = menu.findChild<QAction*>(QStringLiteral("playbackGoToStart"));
+    other->setFocus();
+    QTest::keyClick(other, Qt::Key_Home);
+    EXPECT_EQ(state.frame(), 0);  // the window's Home
+    state.setFrame(50);
+    own->setFocus();
+    EXPECT_FALSE(start->isEnabled());
+    QTest::keyClick(own, Qt::Key_Home);
+    EXPECT_EQ(framedAll, 1);  // the focused widget's own Home, not ambiguous
+    EXPECT_EQ(state.frame(), 50);
+    other->setFocus();
+    EXPECT_TRUE(start->isEnabled());
+}
