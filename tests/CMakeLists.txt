@@ -91,7 +91,7 @@ if(KINEMA_BUILD_UI)
     AcquisitionPanelTest.cpp AnalysisUpdaterTest.cpp ChartCursorKeysTest.cpp ChartMenuTest.cpp ChartViewTest.cpp ClinicalPipelineTest.cpp DeviationTableModelTest.cpp DocumentTest.cpp
     EditDuringAnalysisTest.cpp EditRangeTest.cpp FileLoaderTest.cpp GaitViewsTest.cpp GlImageExportTest.cpp ImageExportTest.cpp GlMainWindowTest.cpp GlReportTest.cpp GlSceneCameraTest.cpp
     GlSceneFramingTest.cpp GlSceneImageTest.cpp GlSceneMeshPartTest.cpp GlScreenshotTest.cpp GlTeachingWalkthroughTest.cpp GlTranslationTest.cpp HelpReactionsTest.cpp ReactionTest.cpp
-    TimelineTest.cpp JointEditorTest.cpp FileInfoPanelTest.cpp GlSaveStateTest.cpp
+    TimelineTest.cpp JointEditorTest.cpp FileInfoPanelTest.cpp GlSaveStateTest.cpp FrameNumberingTest.cpp
     SanitizerSupport.cpp UiTestSupport.cpp UiTestSupport.h ViewStateTest.cpp WindowFitTest.cpp)
 endif()
 

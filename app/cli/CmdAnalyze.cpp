@@ -233,7 +233,7 @@ void addAnalyzeCommand(CLI::App& app, Commands& commands) {
         }
         std::snprintf(line, sizeof line,
                       "frames:     %zu-%zu (%.3f-%.3f s), %zu leading reference frames excluded\n",
-                      rep.firstFrame, rep.lastFrame - 1, static_cast<double>(rep.firstFrame) * ft,
+                      rep.firstFrame + 1, rep.lastFrame, static_cast<double>(rep.firstFrame) * ft,  // 1-based, as the program
                       static_cast<double>(rep.lastFrame - 1) * ft, o->from >= 0.0 ? std::size_t{0} : skipped);
         out << line;
         std::snprintf(line, sizeof line,
@@ -253,7 +253,7 @@ void addAnalyzeCommand(CLI::App& app, Commands& commands) {
                 std::string(core::dofName(r.dof.joint, r.dof.slot)).c_str(), core::withoutNegativeZero(r.minDeg),
                 core::withoutNegativeZero(r.maxDeg), core::withoutNegativeZero(r.rangeDeg),
                 fmt(r.normal.minDeg).c_str(), fmt(r.normal.maxDeg).c_str(), r.framesOutsidePct,
-                r.worstExceedanceDeg, any ? std::to_string(r.worstFrame).c_str() : "-",
+                r.worstExceedanceDeg, any ? std::to_string(r.worstFrame + 1).c_str() : "-",  // 1-based, as the program
                 any ? fmt(r.worstTimeSeconds, 9).substr(0).c_str() : "-", r.episodes.size(),
                 std::string(core::toString(r.severity)).c_str(),
                 r.normal.isZero() ? " (0,0 +- tolerance)" : "");

@@ -168,8 +168,8 @@ void printTable(std::ostream& out, const io::GaitSession& in, const std::string&
     out << line;
     out << "events:     " << in.eventsSource << "\n";
     for (const core::GaitSpan& s : g.detection.excluded) {
-        std::snprintf(line, sizeof line, "left out:   frames %zu-%zu (%.2f-%.2f s): %s\n", s.first,
-                      s.last > s.first ? s.last - 1 : s.first, static_cast<double>(s.first) * ft,
+        std::snprintf(line, sizeof line, "left out:   frames %zu-%zu (%.2f-%.2f s): %s\n", s.first + 1,  // 1-based
+                      s.last > s.first ? s.last : s.first + 1, static_cast<double>(s.first) * ft,
                       static_cast<double>(s.last) * ft, s.reason.c_str());
         out << line;
     }
@@ -184,7 +184,8 @@ void printTable(std::ostream& out, const io::GaitSession& in, const std::string&
     out << line;
     for (const core::GaitCycle& c : g.cycles) {
         std::snprintf(line, sizeof line, "  %-6s %9.1f %9.1f %9.1f %10.3f %9.1f %10.2f\n",
-                      std::string(core::toString(c.side)).c_str(), c.start, c.footOff, c.end, (c.end - c.start) * ft,
+                      std::string(core::toString(c.side)).c_str(), c.start + 1.0, c.footOff + 1.0, c.end + 1.0,  // 1-based
+                      (c.end - c.start) * ft,
                       c.footOffPercent(), c.confidence);
         out << line;
     }

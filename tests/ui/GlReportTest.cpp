@@ -158,7 +158,7 @@ TEST(GlReport, EditedDataIsMarkedOnEveryPageThatShowsItAndNowhereElse) {
         const QString text = squeezed(pdfText(pdf, i + 1));
         EXPECT_EQ(text.contains(QStringLiteral("edited"), Qt::CaseInsensitive), shows) << title.toStdString() << "\n" << text.toStdString();
         if (shows) {
-            EXPECT_TRUE(text.contains(QStringLiteral("left knee edited: frames 20–59"))) << title.toStdString();
+            EXPECT_TRUE(text.contains(QStringLiteral("left knee edited: frames 21–60"))) << title.toStdString();  // rows 20..59: frames 21–60 (1-based)
             ++marked;
         }
     }

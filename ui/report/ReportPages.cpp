@@ -186,8 +186,8 @@ std::vector<Page> planPages(const Context& ctx) {
             for (const core::FrameRange& r : frames.ranges())
                 page.edits << QObject::tr("%1 %2 edited: frames %3–%4 (%5–%6)")
                                   .arg(sideName(side), page.title.toLower())
-                                  .arg(r.first)
-                                  .arg(r.last)
+                                  .arg(r.first + 1)  // 1-based, as every frame a person reads
+                                  .arg(r.last + 1)
                                   .arg(seconds(static_cast<double>(r.first) * ft), seconds(static_cast<double>(r.last) * ft));
         }
         for (const QString& e : page.edits) allEdits.push_back(e);
@@ -282,8 +282,8 @@ void paintSummary(QPainter& p, const Context& ctx, const QRectF& body) {
                             .arg(static_cast<double>(frames) * ft, 0, 'f', 2)
                             .arg(QObject::tr("%n frame(s)", "", static_cast<int>(frames)))
                             .arg(ft > 0.0 ? 1.0 / ft : 0.0, 0, 'f', 1)
-                            .arg(report.firstFrame)
-                            .arg(report.lastFrame > 0 ? report.lastFrame - 1 : 0);
+                            .arg(report.firstFrame + 1)  // 1-based, as the deviation panel's caption
+                            .arg(report.lastFrame);
     if (a.clinical().leadingReferenceFrames > 0 && report.firstFrame > 0)
         recording += QObject::tr(" (the first %n frame(s) are a reference pose)", "", static_cast<int>(report.firstFrame));
     const core::NormSet& norms = a.norms();
