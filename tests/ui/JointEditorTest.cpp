@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include <QCheckBox>
+#include <QCoreApplication>
 #include <QDoubleSpinBox>
 #include <QLabel>
 #include <QTest>
@@ -70,6 +71,11 @@ TEST(JointEditorTest, AValueTypedBeyondTheLimitIsClampedToItAndSaidSo) {
               QStringLiteral("clamped to %1°, the limit of left knee flexion").arg(QLocale().toString(max, 'f', 0)).toStdString());
     EXPECT_TRUE(k.editor.fieldNote(0)->isVisible());
     EXPECT_TRUE(k.doc.isModified());  // the clamped value is the edit
+    // The analysis of the edit arrives (the fields are rebuilt): the note stays.
+    k.doc.setAnalysis(k.doc.analysis());
+    QCoreApplication::processEvents();  // new children of a shown widget show on the next event round
+    EXPECT_TRUE(k.editor.fieldNote(0)->text().startsWith(QStringLiteral("clamped to "))) << k.editor.fieldNote(0)->text().toStdString();
+    EXPECT_TRUE(k.editor.fieldNote(0)->isVisible());
 
     // A value within the range: taken as typed, the note goes.
     k.type(QLocale().toString(max - 20.0, 'f', 1));

@@ -71,12 +71,16 @@ struct Shown {
         opt.sliderPosition = opt.sliderValue = frame;
         return bar().style()->subControlRect(QStyle::CC_Slider, &opt, QStyle::SC_SliderHandle, &bar());
     }
-    /// True when the handle at `frame` is centred under `p` (within a pixel and the frames one pixel covers).
+    /// True when the handle at `frame` is centred under `p`: within half the pixels of one frame and a
+    /// pixel, or one of the frames that one pixel covers.
     bool under(int frame, QPoint p) {
         const auto [l, r] = groove();
-        const int perPixel = frames() / std::max(1, r - l) + 1;
+        const double pixelsPerFrame = static_cast<double>(r - l) / std::max(1, frames() - 1);
+        const int perPixel = static_cast<int>(1.0 / pixelsPerFrame) + 1;
         for (int f = frame - perPixel; f <= frame + perPixel; ++f)
-            if (std::abs(handleAt(f).center().x() - p.x()) <= 1) return true;
+            if (std::abs(handleAt(f).center().x() - p.x()) <= pixelsPerFrame / 2.0 + 1.0 &&
+                (f == frame || pixelsPerFrame < 1.0))
+                return true;
         return false;
     }
 };

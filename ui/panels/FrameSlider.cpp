@@ -19,6 +19,12 @@ constexpr int kRangeAlpha = 90;  ///< the range band over the groove: see-throug
 FrameSlider::FrameSlider(ViewState* viewState, QWidget* parent)
     : QSlider(Qt::Horizontal, parent), m_viewState(viewState) {
     setFocusPolicy(Qt::StrongFocus);
+    // The range in the highlight colour; the groove's own fill up to the handle (Fusion's) in a neutral
+    // one, so that the two never look alike.
+    QPalette p = palette();
+    m_rangeColour = p.color(QPalette::Highlight);
+    p.setColor(QPalette::Highlight, p.color(QPalette::Mid));
+    setPalette(p);
     connect(viewState, &ViewState::rangeChanged, this, qOverload<>(&QWidget::update));
 }
 
@@ -113,12 +119,12 @@ void FrameSlider::paintEvent(QPaintEvent* event) {
     QPainter p(this);
     const QRect groove = grooveRect();
     const int x0 = xOf(range.first), x1 = xOf(range.last);
-    const int h = std::max(groove.height(), height() / 2);
+    const int h = std::max(groove.height() + 4, height() - 4);
     const QRect band(x0, groove.center().y() - h / 2, std::max(2, x1 - x0), h);
-    QColor fill = palette().color(QPalette::Highlight);
+    QColor fill = m_rangeColour;
     fill.setAlpha(kRangeAlpha);
     p.fillRect(band, fill);
-    p.setPen(QPen(palette().color(QPalette::Highlight), 2));
+    p.setPen(QPen(m_rangeColour, 2));
     p.drawLine(band.topLeft(), band.bottomLeft());
     p.drawLine(band.topRight(), band.bottomRight());
 }

@@ -5,6 +5,7 @@
 // one. Keys: Left / Right one frame, PageUp / PageDown one second back / forward, Home / End the first /
 // last frame. The selected range is drawn over the groove.
 
+#include <QColor>
 #include <QSlider>
 
 namespace kinema::ui {
@@ -37,6 +38,7 @@ private:
     Drag m_drag = Drag::None;
     int m_anchor = 0;     ///< the frame a range drag started at
     bool m_moved = false; ///< the range drag went over another frame than its anchor
+    QColor m_rangeColour; ///< the palette's highlight, before the groove's fill was made neutral
 };
 
 }  // namespace kinema::ui

@@ -8,6 +8,7 @@
 #include <QGridLayout>
 #include <QLabel>
 #include <QMouseEvent>
+#include <QStringList>
 #include <QVBoxLayout>
 
 #include "core/ClinicalEdit.h"
@@ -71,11 +72,15 @@ void JointEditor::setFrame(int frame) {
 }
 
 void JointEditor::rebuild() {
+    // A new analysis (after each edit) rebuilds the fields of the same joint: its notes stay.
+    QStringList notes;
     for (auto& f : m_fields) {
+        notes << (m_notesJoint == m_joint ? f.note->text() : QString());
         delete f.label;
         delete f.spin;
         delete f.note;
     }
+    m_notesJoint = m_joint;
     m_fields.clear();
     m_clinical = false;
     m_channelJoint = -1;
@@ -131,12 +136,19 @@ void JointEditor::rebuild() {
         f.spin->setAccelerated(true);
         f.label->setCursor(Qt::SizeVerCursor);
         f.label->installEventFilter(this);
-        f.note = new QLabel(this);
+        f.note = new QLabel(i < static_cast<std::size_t>(notes.size()) ? notes[static_cast<int>(i)] : QString(), this);
         f.note->setObjectName(QStringLiteral("dofNote%1").arg(i));
         f.note->setWordWrap(true);
-        m_grid->addWidget(f.label, static_cast<int>(i), 0);
-        m_grid->addWidget(f.spin, static_cast<int>(i), 1);
-        m_grid->addWidget(f.note, static_cast<int>(i), 2);
+        QFont noteFont = f.note->font();
+        noteFont.setItalic(true);
+        f.note->setFont(noteFont);
+        f.note->setVisible(!f.note->text().isEmpty());
+        // The note right under its field, over the whole width (a dock is narrow); column 2 takes the
+        // width left so that the label and the field keep theirs.
+        const int row = 2 * static_cast<int>(i);
+        m_grid->addWidget(f.label, row, 0);
+        m_grid->addWidget(f.spin, row, 1);
+        m_grid->addWidget(f.note, row + 1, 0, 1, 3);
         m_grid->setColumnStretch(2, 1);
         const int index = static_cast<int>(i);
         connect(f.spin, qOverload<double>(&QDoubleSpinBox::valueChanged), this, [this, index](double v) {
@@ -203,8 +215,10 @@ double JointEditor::clamped(int fieldIndex, double value) {
     const double c = std::clamp(value, f.lowDeg, f.highDeg);
     if (c == value) {
         f.note->clear();
+        f.note->hide();
         return value;
     }
+    f.note->show();
     const bool limited = m_clinical && !m_beyond->isChecked();
     const double normLimit = value > f.highDeg ? f.maxDeg : f.minDeg;
     if (limited && c == normLimit)
@@ -220,7 +234,10 @@ double JointEditor::clamped(int fieldIndex, double value) {
 }
 
 void JointEditor::clearNotes() {
-    for (auto& f : m_fields) f.note->clear();
+    for (auto& f : m_fields) {
+        f.note->clear();
+        f.note->hide();
+    }
 }
 
 void JointEditor::onValueEdited(int fieldIndex, double value) {

@@ -93,6 +93,7 @@ private:
     int m_dragY = 0;
     double m_dragStart = 0.0;
     bool m_dragFine = false;  ///< the drag's Shift state at its anchor
+    int m_notesJoint = -1;    ///< the joint the fields' notes are about
     QLabel* m_title;
     QCheckBox* m_beyond;
     QGridLayout* m_grid;

@@ -7,6 +7,7 @@
 #include <QComboBox>
 #include <QDoubleSpinBox>
 #include <QHBoxLayout>
+#include <QVBoxLayout>
 #include <QLabel>
 #include <QSignalBlocker>
 #include <QSpinBox>
@@ -25,10 +26,18 @@ constexpr int kTimeDecimals = 3;  ///< the time field: milliseconds, finer than 
 }  // namespace
 
 TimelineWidget::TimelineWidget(ViewState* viewState, QWidget* parent) : QWidget(parent), m_viewState(viewState) {
-    auto* row = new QHBoxLayout(this);
-    row->setContentsMargins(6, 2, 6, 2);
-    row->setSpacing(4);
-    auto button = [this, row](QStyle::StandardPixmap icon, const QString& tip, const QString& name) {
+    // Two rows: the buttons and the bar over the whole width, then the fields, the range, loop and speed.
+    auto* rows = new QVBoxLayout(this);
+    rows->setContentsMargins(6, 2, 6, 2);
+    rows->setSpacing(0);
+    auto* top = new QHBoxLayout;
+    auto* bottom = new QHBoxLayout;
+    top->setSpacing(4);
+    bottom->setSpacing(4);
+    rows->addLayout(top);
+    rows->addLayout(bottom);
+    QHBoxLayout* row = top;
+    auto button = [this, &row](QStyle::StandardPixmap icon, const QString& tip, const QString& name) {
         auto* b = new QToolButton(this);
         b->setIcon(style()->standardIcon(icon));
         b->setToolTip(tip);
@@ -57,6 +66,7 @@ TimelineWidget::TimelineWidget(ViewState* viewState, QWidget* parent) : QWidget(
     row->addWidget(m_slider, 1);
     m_needMotion.push_back(m_slider);
     connect(m_slider, &QSlider::valueChanged, viewState, &ViewState::setFrame);
+    row = bottom;
 
     m_frameField = new QSpinBox(this);
     m_frameField->setObjectName(QStringLiteral("frameField"));
@@ -89,9 +99,11 @@ TimelineWidget::TimelineWidget(ViewState* viewState, QWidget* parent) : QWidget(
     auto* in = button(QStyle::SP_ArrowRight, tr("The selected range starts at this frame"), QStringLiteral("rangeIn"));
     in->setText(tr("In"));
     in->setToolButtonStyle(Qt::ToolButtonTextOnly);
+    in->setAutoRaise(false);
     auto* out = button(QStyle::SP_ArrowLeft, tr("The selected range ends at this frame"), QStringLiteral("rangeOut"));
     out->setText(tr("Out"));
     out->setToolButtonStyle(Qt::ToolButtonTextOnly);
+    out->setAutoRaise(false);
     connect(in, &QToolButton::clicked, viewState, [viewState] {
         const FrameRange r = viewState->range();
         const int f = viewState->frame();
@@ -109,6 +121,7 @@ TimelineWidget::TimelineWidget(ViewState* viewState, QWidget* parent) : QWidget(
     m_clearRange = button(QStyle::SP_DialogCloseButton, tr("Clear the selected range"), QStringLiteral("clearRange"));
     connect(m_clearRange, &QToolButton::clicked, viewState, &ViewState::clearRange);
 
+    row->addStretch(1);
     m_loop = new QCheckBox(tr("Loop"), this);
     m_loop->setObjectName(QStringLiteral("loop"));
     m_loop->setToolTip(tr("Start again at the first frame (of the range) after the last"));
