@@ -610,10 +610,6 @@
         <translation>第 %1-%2 帧（从 0 起计；%3-%4 秒）</translation>
     </message>
     <message>
-        <source>%1, %2, %3 frames at %4 fps, %5, %6 view</source>
-        <translation>%1，%2，%3 帧，%4 fps，%5，%6视图</translation>
-    </message>
-    <message>
         <source>frame %1 (0-based) of %2, %3 s</source>
         <translation>第 %1 帧（从 0 起计，共 %2 帧），%3 秒</translation>
     </message>
@@ -636,10 +632,6 @@
     <message>
         <source>Gait: spatio-temporal parameters and scores</source>
         <translation>步态：时空参数和评分</translation>
-    </message>
-    <message>
-        <source>%1 cycles left, %2 right; events %3.</source>
-        <translation>左侧 %1 个周期，右侧 %2 个；事件%3。</translation>
     </message>
     <message>
         <source>Normative band: %1 (%2).</source>
@@ -756,18 +748,6 @@
     <message>
         <source>%1 (%2 only)</source>
         <translation>%1（仅%2侧）</translation>
-    </message>
-    <message>
-        <source>%1 s, %2 frames at %3 Hz; frames %4–%5 analysed</source>
-        <translation>%1 秒，%2 帧，%3 Hz；已分析第 %4–%5 帧</translation>
-    </message>
-    <message>
-        <source> (the first %1 frames are a reference pose)</source>
-        <translation>（前 %1 帧为参考姿势）</translation>
-    </message>
-    <message>
-        <source>%1 cycles left, %2 right; events %3</source>
-        <translation>左侧 %1 个周期，右侧 %2 个；事件%3</translation>
     </message>
     <message>
         <source>; walking speed %1 m/s</source>
@@ -1040,6 +1020,50 @@
     <message>
         <source>Copy c&amp;hart as image</source>
         <translation>将图表复制为图像(&amp;H)</translation>
+    </message>
+    <message>
+        <source>Back one &amp;second</source>
+        <translation>后退一秒(&amp;S)</translation>
+    </message>
+    <message>
+        <source>Forward one seco&amp;nd</source>
+        <translation>前进一秒(&amp;N)</translation>
+    </message>
+    <message>
+        <source>Go to s&amp;tart</source>
+        <translation>转到开头(&amp;T)</translation>
+    </message>
+    <message>
+        <source>Go to &amp;end</source>
+        <translation>转到结尾(&amp;E)</translation>
+    </message>
+    <message>
+        <source>%1, %2, %3 at %4 fps, %5, %6 view</source>
+        <translation>%1，%2，%3，%4 fps，%5，%6视图</translation>
+    </message>
+    <message>
+        <source>%1 left, %2 right; events %3.</source>
+        <translation>左侧 %1，右侧 %2 个；事件%3。</translation>
+    </message>
+    <message numerus="yes">
+        <source>%n cycle(s)</source>
+        <translation>
+            <numerusform>%n 个周期</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>%1 s, %2 at %3 Hz; frames %4–%5 analysed</source>
+        <translation>%1 秒，%2，%3 Hz；已分析第 %4–%5 帧</translation>
+    </message>
+    <message numerus="yes">
+        <source> (the first %n frame(s) are a reference pose)</source>
+        <translation>
+            <numerusform>（前 %n 帧为参考姿势）</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>%1 left, %2 right; events %3</source>
+        <translation>左侧 %1，右侧 %2 个；事件%3</translation>
     </message>
 </context>
 <context>
@@ -2201,16 +2225,69 @@
         <translation>无（与读取的采集数据相同）</translation>
     </message>
     <message>
-        <source>%1 values on %2 frames</source>
-        <translation>%2 帧上的 %1 个数值</translation>
-    </message>
-    <message>
         <source>Saved as</source>
         <translation>已另存为</translation>
     </message>
     <message>
         <source>Reader warnings</source>
         <translation>读取警告</translation>
+    </message>
+    <message>
+        <source>yes, as %1</source>
+        <translation>是，保存为 %1</translation>
+    </message>
+    <message>
+        <source>no: changed since opened</source>
+        <translation>否：打开后已更改</translation>
+    </message>
+    <message>
+        <source>no: changed since saved as %1</source>
+        <translation>否：保存为 %1 后已更改</translation>
+    </message>
+    <message numerus="yes">
+        <source>no: %n edit(s) undone since opened</source>
+        <translation>
+            <numerusform>否：打开后撤销了 %n 处编辑</numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <source>no: %n edit(s) undone since saved as %1</source>
+        <translation>
+            <numerusform>否：保存为 %1 后撤销了 %n 处编辑</numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <source>no: %n edit(s) not saved yet</source>
+        <translation>
+            <numerusform>否：%n 处编辑尚未保存</numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <source>no: %n edit(s) since saved as %1</source>
+        <translation>
+            <numerusform>否：保存为 %1 后又有 %n 处编辑</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>%1 on %2</source>
+        <comment>3 values on 2 frames</comment>
+        <translation>%2上的 %1</translation>
+    </message>
+    <message numerus="yes">
+        <source>%n value(s)</source>
+        <translation>
+            <numerusform>%n 个数值</numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <source>%n frame(s)</source>
+        <translation>
+            <numerusform>%n 帧</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>Saved</source>
+        <translation>已保存</translation>
     </message>
 </context>
 <context>
@@ -2327,10 +2404,6 @@
         <translation>没有步态分析。</translation>
     </message>
     <message>
-        <source>&lt;b&gt;%1&lt;/b&gt;: %2 cycles (%3 left, %4 right); events %5.</source>
-        <translation>&lt;b&gt;%1&lt;/b&gt;：%2 个周期（左 %3，右 %4）；事件%5。</translation>
-    </message>
-    <message>
         <source>Left out: frames %1–%2, %3.</source>
         <translation>已排除：第 %1–%2 帧，%3。</translation>
     </message>
@@ -2386,6 +2459,16 @@
         <source>The change is beyond the minimal clinically important difference (%1°)</source>
         <translation>变化超过最小临床重要差异（%1°）</translation>
     </message>
+    <message>
+        <source>&lt;b&gt;%1&lt;/b&gt;: %2 (%3 left, %4 right); events %5.</source>
+        <translation>&lt;b&gt;%1&lt;/b&gt;：%2（左 %3，右 %4）；事件%5。</translation>
+    </message>
+    <message numerus="yes">
+        <source>%n cycle(s)</source>
+        <translation>
+            <numerusform>%n 个周期</numerusform>
+        </translation>
+    </message>
 </context>
 <context>
     <name>kinema::ui::JointEditor</name>
@@ -2396,10 +2479,6 @@
     <message>
         <source>Off: values are limited to the norm set&apos;s range</source>
         <translation>关闭时：数值限制在常模集的范围内</translation>
-    </message>
-    <message>
-        <source>&lt;small&gt;Type a value, turn the wheel, or drag a label up/down. Edits go to the edit layer (Edit ▸ Undo); captured data is never changed.&lt;/small&gt;</source>
-        <translation>&lt;small&gt;输入数值、转动滚轮，或上下拖动标签。编辑写入编辑层（编辑 ▸ 撤销）；采集数据永远不会被修改。&lt;/small&gt;</translation>
     </message>
     <message>
         <source>Click a joint in the 3D view or the table to edit it.</source>
@@ -2425,6 +2504,22 @@
     <message>
         <source>Edit %1 %2 at frame %3</source>
         <translation>在第 %3 帧编辑 %1 %2</translation>
+    </message>
+    <message>
+        <source>&lt;small&gt;Type a value, turn the wheel, or drag a label up/down (Shift: fine). Edits go to the edit layer (Edit ▸ Undo); captured data is never changed.&lt;/small&gt;</source>
+        <translation>&lt;small&gt;输入数值、转动滚轮，或上下拖动标签（按住 Shift：精细）。编辑写入编辑层（编辑 ▸ 撤销）；采集数据永远不会被修改。&lt;/small&gt;</translation>
+    </message>
+    <message>
+        <source>clamped to %1°, the limit of %2 %3</source>
+        <translation>已限制为 %1°，即%2%3的界限</translation>
+    </message>
+    <message>
+        <source>kept at %1°: already beyond %2°, the limit of %3 %4</source>
+        <translation>保持为 %1°：已超出%3%4的界限 %2°</translation>
+    </message>
+    <message>
+        <source>clamped to %1°, the widest angle here</source>
+        <translation>已限制为 %1°，即此处的最大角度</translation>
     </message>
 </context>
 <context>
@@ -2832,16 +2927,8 @@
 <context>
     <name>kinema::ui::TimelineWidget</name>
     <message>
-        <source>Step back one frame</source>
-        <translation>后退一帧</translation>
-    </message>
-    <message>
         <source>Play / pause (Space)</source>
         <translation>播放/暂停（空格）</translation>
-    </message>
-    <message>
-        <source>Step forward one frame</source>
-        <translation>前进一帧</translation>
     </message>
     <message>
         <source>Loop</source>
@@ -2854,6 +2941,92 @@
     <message>
         <source>frame %1 / %2   %3 s / %4 s</source>
         <translation>第 %1 / %2 帧   %3 秒 / %4 秒</translation>
+    </message>
+    <message>
+        <source>Go to the first frame (Home)</source>
+        <translation>转到第一帧 (Home)</translation>
+    </message>
+    <message>
+        <source>Step back one frame (,)</source>
+        <translation>后退一帧 (,)</translation>
+    </message>
+    <message>
+        <source>Step forward one frame (.)</source>
+        <translation>前进一帧 (.)</translation>
+    </message>
+    <message>
+        <source>Go to the last frame (End)</source>
+        <translation>转到最后一帧 (End)</translation>
+    </message>
+    <message>
+        <source>Click to go to a frame, drag to scrub; Shift+drag selects a range of frames.
+Home / End: first / last frame; PageUp / PageDown: one second back / forward.</source>
+        <translation>单击转到某一帧，拖动以浏览；Shift+拖动选择帧范围。
+Home / End：第一帧 / 最后一帧；PageUp / PageDown：后退 / 前进一秒。</translation>
+    </message>
+    <message>
+        <source>Frame number (the first frame is 1): type one and press Enter</source>
+        <translation>帧号（第一帧为 1）：输入后按回车</translation>
+    </message>
+    <message>
+        <source>frame </source>
+        <translation>第 </translation>
+    </message>
+    <message>
+        <source>Time in seconds (the first frame is at 0 s): type one and press Enter</source>
+        <translation>时间（秒，第一帧为 0 秒）：输入后按回车</translation>
+    </message>
+    <message>
+        <source> s</source>
+        <translation> 秒</translation>
+    </message>
+    <message>
+        <source>The selected range starts at this frame</source>
+        <translation>选定范围从此帧开始</translation>
+    </message>
+    <message>
+        <source>In</source>
+        <translation>起点</translation>
+    </message>
+    <message>
+        <source>The selected range ends at this frame</source>
+        <translation>选定范围到此帧结束</translation>
+    </message>
+    <message>
+        <source>Out</source>
+        <translation>终点</translation>
+    </message>
+    <message>
+        <source>The selected range: playback loops in it. Shift+drag on the bar, or In / Out.</source>
+        <translation>选定范围：播放在其中循环。在进度条上 Shift+拖动，或使用起点 / 终点。</translation>
+    </message>
+    <message>
+        <source>Clear the selected range</source>
+        <translation>清除选定范围</translation>
+    </message>
+    <message>
+        <source>Start again at the first frame (of the range) after the last</source>
+        <translation>播放到最后一帧后从（范围的）第一帧重新开始</translation>
+    </message>
+    <message>
+        <source>no motion</source>
+        <translation>无动作</translation>
+    </message>
+    <message>
+        <source>/ %1 s</source>
+        <translation>/ %1 秒</translation>
+    </message>
+    <message>
+        <source>no motion open</source>
+        <translation>未打开动作</translation>
+    </message>
+    <message>
+        <source>no range</source>
+        <translation>无范围</translation>
+    </message>
+    <message>
+        <source>range %1–%2 (%3 s)</source>
+        <translation>范围 %1–%2（%3 秒）</translation>
     </message>
 </context>
 <context>
