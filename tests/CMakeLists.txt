@@ -108,13 +108,16 @@ if(KINEMA_BUILD_UI)
     DocumentTest.cpp
     EditDuringAnalysisTest.cpp
     EditRangeTest.cpp
+    FileInfoPanelTest.cpp
     FileLoaderTest.cpp
+    FrameNumberingTest.cpp
     GaitViewsTest.cpp
     GlBodyPartTest.cpp
     GlImageExportTest.cpp
     GlMainWindowTest.cpp
     GlPanelReadabilityTest.cpp
     GlReportTest.cpp
+    GlSaveStateTest.cpp
     GlSceneCameraTest.cpp
     GlSceneFramingTest.cpp
     GlSceneImageTest.cpp
@@ -130,10 +133,12 @@ if(KINEMA_BUILD_UI)
     GlWindowLayoutTest.cpp
     HelpReactionsTest.cpp
     ImageExportTest.cpp
+    JointEditorTest.cpp
     PresentationTest.cpp
     ReactionTest.cpp
     SanitizerSupport.cpp
     StartPageTest.cpp
+    TimelineTest.cpp
     ToolTipShortcutTest.cpp
     UiTestSupport.cpp
     UiTestSupport.h
