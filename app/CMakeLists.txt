@@ -15,6 +15,7 @@ set(KINEMA_CLI_SOURCES
   CmdNorms.cpp
   CmdPositions.cpp
   CmdRecord.cpp
+  DesktopStart.h DesktopStart.cpp
   FrameSelection.h FrameSelection.cpp
   Translate.h Translate.cpp)
 list(TRANSFORM KINEMA_CLI_SOURCES PREPEND cli/)

@@ -78,6 +78,12 @@ kinema_test_suite(suit LIBS kinema_io FILES
   SuitTransportTest.cpp SuitAcquisitionTest.cpp SuitRecorderTest.cpp)
 kinema_test_suite(cli LIBS kinema_cli FILES
   AnglesCliTest.cpp BakeFitCliTest.cpp FoundationCliTest.cpp GaitCliTest.cpp SuitCliTest.cpp SuitRecordCliTest.cpp)
+if(KINEMA_BUILD_UI)
+  # `kinema WORD` that is not a command, run as the real program (tests/cli/DesktopStartCliTest.cpp).
+  target_sources(kinema_cli_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/cli/DesktopStartCliTest.cpp)
+  target_compile_definitions(kinema_cli_tests PRIVATE KINEMA_EXECUTABLE="$<TARGET_FILE:kinema>")
+  add_dependencies(kinema_cli_tests kinema)
+endif()
 kinema_test_suite(realdata LIBS kinema_cli LABELS real-data FILES
   AnalyzeTextTest.cpp AngleInvarianceTest.cpp BlenderReferenceTest.cpp FitBakeRealTest.cpp
   FlavourEquivalenceTest.cpp GaitDemosTest.cpp GaitEventsRealTest.cpp GaitSyntheticTest.cpp RealFilesInfoTest.cpp ReparameteriseTest.cpp RoundTripTest.cpp

@@ -47,6 +47,15 @@ bool isCliCommand(const std::string& firstArg, const std::vector<Registrar>& mor
     return false;
 }
 
+std::vector<std::pair<std::string, std::string>> commandList(const std::vector<Registrar>& more) {
+    CLI::App app;
+    Commands commands;
+    registerAll(app, commands, more);
+    std::vector<std::pair<std::string, std::string>> list;
+    for (const auto& [sub, action] : commands.actions) list.emplace_back(sub->get_name(), sub->get_description());
+    return list;
+}
+
 int runCli(const std::vector<std::string>& args, std::ostream& out, std::ostream& err,
            const std::vector<Registrar>& more) {
     CLI::App app{"Kinema: clinical joint angles from motion capture (BVH)", "kinema"};

@@ -39,6 +39,9 @@ int runCli(const std::vector<std::string>& args, std::ostream& out, std::ostream
 /// True when `firstArg` names a command of the command line (so main() should not start the GUI).
 bool isCliCommand(const std::string& firstArg, const std::vector<Registrar>& more = {});
 
+/// Every command's name and one-line description, in the order of `kinema --help`.
+std::vector<std::pair<std::string, std::string>> commandList(const std::vector<Registrar>& more = {});
+
 // One function per command (app/cli/Cmd<Name>.cpp).
 void addInfoCommand(CLI::App& app, Commands& commands);
 void addPositionsCommand(CLI::App& app, Commands& commands);

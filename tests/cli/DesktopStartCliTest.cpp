@@ -1,0 +1,99 @@
+// `kinema WORD` when WORD is not a command, run as a user would: the real program in a child process,
+// without a display. A word that is neither a command nor a file is a usage error with the list of
+// commands, a missing file says so, and with no display the program says so in one line instead of
+// reaching Qt's xcb plug-in (which aborts with SIGABRT and a core dump).
+
+#include <gtest/gtest.h>
+
+#include <sys/wait.h>
+
+#include <cstdlib>
+#include <fstream>
+#include <sstream>
+
+#include "io/Bvh.h"
+#include "io/DemoGaits.h"
+#include "support/TestData.h"
+
+namespace {
+
+struct ProgramRun {
+    bool signalled = false;  ///< the program died of a signal (SIGABRT: Qt's "could not connect to display")
+    int code = -1;
+    std::string out, err;
+};
+
+std::string slurp(const std::filesystem::path& p) {
+    std::ifstream in(p, std::ios::binary);
+    std::ostringstream s;
+    s << in.rdbuf();
+    return s.str();
+}
+
+/// Runs the program with `args` (shell words, quoted by the caller) without DISPLAY, WAYLAND_DISPLAY and
+/// QT_QPA_PLATFORM, in `dir`, with core dumps off (a failing run leaves no core file behind).
+ProgramRun runWithoutDisplay(const std::filesystem::path& dir, const std::string& args) {
+    const std::string command = "cd '" + dir.string() + "' && ulimit -c 0 && env -u DISPLAY -u WAYLAND_DISPLAY "
+                                "-u QT_QPA_PLATFORM '" KINEMA_EXECUTABLE "' " + args + " > out.txt 2> err.txt";
+    const int status = std::system(command.c_str());
+    ProgramRun r;
+    r.signalled = WIFSIGNALED(status) || (WIFEXITED(status) && WEXITSTATUS(status) >= 128);
+    r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+    r.out = slurp(dir / "out.txt");
+    r.err = slurp(dir / "err.txt");
+    return r;
+}
+
+std::size_t lineCount(const std::string& s) {
+    std::size_t n = 0;
+    for (char c : s) n += c == '\n';
+    return n;
+}
+
+TEST(DesktopStartCli, AnUnknownWordIsAUsageErrorWithTheListOfCommands) {
+    const auto dir = kinema::test::scratchDir("DesktopStartUnknownWord");
+    const ProgramRun r = runWithoutDisplay(dir, "nosuchcmd");
+    EXPECT_FALSE(r.signalled) << r.err;
+    EXPECT_EQ(r.code, 2) << r.err;
+    EXPECT_NE(r.err.find("'nosuchcmd' is neither a command nor a file"), std::string::npos) << r.err;
+    for (const char* command : {"info", "analyze", "gait", "report"})
+        EXPECT_NE(r.err.find(std::string("\n  ") + command + " "), std::string::npos) << command << " in\n" << r.err;
+    EXPECT_EQ(r.err.find("platform plugin"), std::string::npos) << r.err;
+    EXPECT_TRUE(r.out.empty()) << r.out;
+}
+
+TEST(DesktopStartCli, AMissingFileIsNamed) {
+    const auto dir = kinema::test::scratchDir("DesktopStartMissingFile");
+    for (const std::string file : {"walk.bvh", "no/such/folder/walk", "take.cset"}) {
+        const ProgramRun r = runWithoutDisplay(dir, "'" + file + "'");
+        EXPECT_FALSE(r.signalled) << r.err;
+        EXPECT_EQ(r.code, 1) << file << ": " << r.err;
+        EXPECT_EQ(r.err, "kinema: " + file + ": no such file\n");
+    }
+}
+
+TEST(DesktopStartCli, NoDisplayIsOneLineNamingTheCommandsThatWorkWithoutOne) {
+    const auto dir = kinema::test::scratchDir("DesktopStartNoDisplay");
+    const kinema::io::BvhDocument doc = kinema::io::bakeDemoGait("normal", 1, 60.0);
+    kinema::io::writeBvhFile(dir / "walk.bvh", doc.skeleton, doc.motion);
+    for (const std::string args : {"", "walk.bvh", "--screenshot shot.png walk.bvh"}) {
+        const ProgramRun r = runWithoutDisplay(dir, args);
+        EXPECT_FALSE(r.signalled) << "'" << args << "': " << r.err;
+        EXPECT_EQ(r.code, 1) << "'" << args << "': " << r.err;
+        EXPECT_EQ(lineCount(r.err), 1u) << r.err;
+        EXPECT_EQ(r.err.rfind("kinema: no display", 0), 0u) << r.err;
+        for (const char* command : {"info", "analyze", "gait", "convert"})
+            EXPECT_NE(r.err.find(command), std::string::npos) << command << " in " << r.err;
+        EXPECT_FALSE(std::filesystem::exists(dir / "shot.png"));
+        EXPECT_FALSE(std::filesystem::exists(dir / "core"));
+    }
+}
+
+TEST(DesktopStartCli, ACommandStillRunsWithoutADisplay) {
+    const auto dir = kinema::test::scratchDir("DesktopStartCommand");
+    const ProgramRun r = runWithoutDisplay(dir, "demo --list");
+    EXPECT_EQ(r.code, 0) << r.err;
+    EXPECT_NE(r.out.find("normal"), std::string::npos) << r.out;
+}
+
+}  // namespace
