@@ -337,8 +337,11 @@ Json curveJson(const CurveEntry& e) {
 
 }  // namespace
 
-core::CurveSet parseCurveSet(std::string_view text, const std::string& fileName,
-                             std::vector<std::string>* warnings) {
+namespace {
+
+// The content of the file; its errors get their positions in parseCurveSet().
+core::CurveSet curveSetContent(std::string_view text, const std::string& fileName,
+                               std::vector<std::string>* warnings) {
     const Json doc = parseJsonText(text, fileName, kMaxDepth);
 
     ObjectReader r(fileName, doc, "");
@@ -377,6 +380,21 @@ core::CurveSet parseCurveSet(std::string_view text, const std::string& fileName,
     }
     set.setExtraJson(r.extras());
     return set;
+}
+
+}  // namespace
+
+core::CurveSet parseCurveSet(std::string_view text, const std::string& fileName,
+                             std::vector<std::string>* warnings) {
+    try {
+        return curveSetContent(text, fileName, warnings);
+    } catch (const CurveSetFormatError& e) {
+        if (e.line() > 0) throw;
+        const TextPosition at = locateJsonField(text, e.field());
+        throw CurveSetFormatError(e.file(), e.field(), e.message(), at.line, at.column);
+    } catch (const Json::exception& e) {
+        failJsonLibrary(fileName, e);
+    }
 }
 
 std::string serializeCurveSet(const core::CurveSet& set) {

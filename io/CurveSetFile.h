@@ -15,18 +15,33 @@ namespace kinema::io {
 inline constexpr const char* kCurveSetFormat = "kinema-cset";
 inline constexpr int kCurveSetVersion = 1;
 
-/// A .cset file is valid JSON but its content is wrong: what() reads "file: field: message".
+/// A .cset file is valid JSON but its content is wrong: what() reads "file:line:column: field: message"
+/// (parseCurveSet gives it the position of the field; "file: field: message" while it has none).
 class CurveSetFormatError : public kinema::Error {
 public:
-    CurveSetFormatError(std::string file, std::string field, const std::string& message)
-        : Error(file + ": " + field + ": " + message), m_file(std::move(file)), m_field(std::move(field)) {}
+    CurveSetFormatError(std::string file, std::string field, const std::string& message, std::size_t line = 0,
+                        std::size_t column = 0)
+        : Error(file + (line > 0 ? ":" + std::to_string(line) + ":" + std::to_string(column) : std::string()) + ": " +
+                field + ": " + message),
+          m_file(std::move(file)),
+          m_field(std::move(field)),
+          m_message(message),
+          m_line(line),
+          m_column(column) {}
     const std::string& file() const { return m_file; }
     /// JSON path of the offending field, e.g. "curves[0].keys[3].time".
     const std::string& field() const { return m_field; }
+    /// What is wrong, without the file and the field.
+    const std::string& message() const { return m_message; }
+    std::size_t line() const { return m_line; }      ///< 1-based; 0 while unknown
+    std::size_t column() const { return m_column; }  ///< 1-based, in bytes; 0 while unknown
 
 private:
     std::string m_file;
     std::string m_field;
+    std::string m_message;
+    std::size_t m_line;
+    std::size_t m_column;
 };
 
 /// Parses .cset text. `fileName` is used in messages only. Throws kinema::ParseError (bad JSON, with

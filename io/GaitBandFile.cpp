@@ -170,7 +170,10 @@ OrderedJson curveArray(const core::CycleCurve& values, int points) {
 
 }  // namespace
 
-core::GaitBandSet parseGaitBandSetJson(const std::string& text, const std::string& path) {
+namespace {
+
+// The content of the file; its errors get their positions in parseGaitBandSetJson().
+core::GaitBandSet gaitBandSetContent(const std::string& text, const std::string& path) {
     const json j = parseJsonText(text, path, 64);
     const Reader r{path};
     if (!j.is_object()) r.fail("(top level)", "expected an object");
@@ -204,6 +207,12 @@ core::GaitBandSet parseGaitBandSetJson(const std::string& text, const std::strin
         set.bands.push_back(std::move(b));
     }
     return set;
+}
+
+}  // namespace
+
+core::GaitBandSet parseGaitBandSetJson(const std::string& text, const std::string& path) {
+    return readJsonContent(text, path, [&] { return gaitBandSetContent(text, path); });
 }
 
 core::GaitBandSet readGaitBandSet(const std::filesystem::path& path) {

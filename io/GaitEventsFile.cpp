@@ -28,7 +28,10 @@ std::filesystem::path gaitEventsPathFor(const std::filesystem::path& capture) {
     return std::filesystem::path(capture.string() + ".events.json");
 }
 
-GaitEventsFile parseGaitEventsJson(const std::string& text, const std::string& path) {
+namespace {
+
+// The content of the file; its errors get their positions in parseGaitEventsJson().
+GaitEventsFile gaitEventsContent(const std::string& text, const std::string& path) {
     const nlohmann::json j = parseJsonText(text, path);
     if (!j.is_object()) failJsonField(path, "(top level)", "expected an object");
     const auto& format = require(j, "format", path, "format");
@@ -91,6 +94,12 @@ GaitEventsFile parseGaitEventsJson(const std::string& text, const std::string& p
     std::stable_sort(out.events.begin(), out.events.end(),
                      [](const core::GaitEvent& a, const core::GaitEvent& b) { return a.frame < b.frame; });
     return out;
+}
+
+}  // namespace
+
+GaitEventsFile parseGaitEventsJson(const std::string& text, const std::string& path) {
+    return readJsonContent(text, path, [&] { return gaitEventsContent(text, path); });
 }
 
 std::string gaitEventsToJson(const GaitEventsFile& file) {

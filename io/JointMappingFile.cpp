@@ -8,28 +8,39 @@
 
 namespace kinema::io {
 
-void applyJointMappingJson(const std::string& text, const std::string& path, const core::Skeleton& skeleton,
-                           core::JointRoleMap& roles) {
+namespace {
+
+// The content of the file; its errors get their positions in applyJointMappingJson().
+void applyMapping(const std::string& text, const std::string& path, const core::Skeleton& skeleton,
+                  core::JointRoleMap& roles) {
     const nlohmann::json j = parseJsonText(text, path);
     const auto it = j.is_object() ? j.find("roles") : j.end();
     if (it == j.end() || !it->is_object())
-        throw Error(path + ": roles: missing field (an object role -> joint name)");
+        failJsonField(path, "roles", "missing field (an object role -> joint name)");
     for (const auto& [roleName, value] : it->items()) {
         const auto key = core::roleKeyFromName(roleName);
         if (!key)
-            throw Error(path + ": roles." + roleName +
-                        ": unknown role (e.g. pelvis, thorax, left_hip, right_knee)");
+            failJsonField(path, "roles." + roleName, "unknown role (e.g. pelvis, thorax, left_hip, right_knee)");
         if (value.is_null()) {
             roles.set(*key, -1);
             continue;
         }
-        if (!value.is_string()) throw Error(path + ": roles." + roleName + ": expected a joint name or null");
+        if (!value.is_string()) failJsonField(path, "roles." + roleName, "expected a joint name or null");
         const int joint = skeleton.find(value.get<std::string>());
         if (joint < 0)
-            throw Error(path + ": roles." + roleName + ": the skeleton has no joint '" +
-                        value.get<std::string>() + "'");
+            failJsonField(path, "roles." + roleName, "the skeleton has no joint '" + value.get<std::string>() + "'");
         roles.set(*key, joint);
     }
+}
+
+}  // namespace
+
+void applyJointMappingJson(const std::string& text, const std::string& path, const core::Skeleton& skeleton,
+                           core::JointRoleMap& roles) {
+    // Applied to a copy, so that a file with an error leaves `roles` as it was.
+    core::JointRoleMap mapped = roles;
+    readJsonContent(text, path, [&] { applyMapping(text, path, skeleton, mapped); });
+    roles = mapped;
 }
 
 void applyJointMappingFile(const std::filesystem::path& path, const core::Skeleton& skeleton,

@@ -43,7 +43,10 @@ std::string lower(std::string s) {
 
 }  // namespace
 
-core::NormSet parseNormSetJson(const std::string& text, const std::string& path) {
+namespace {
+
+// The content of the file; its errors get their positions in parseNormSetJson().
+core::NormSet normSetContent(const std::string& text, const std::string& path) {
     const json j = parseJsonText(text, path);
     if (!j.is_object()) fail(path, "(top level)", "expected an object");
     core::NormSet n;
@@ -107,6 +110,12 @@ core::NormSet parseNormSetJson(const std::string& text, const std::string& path)
     }
     n.validate();
     return n;
+}
+
+}  // namespace
+
+core::NormSet parseNormSetJson(const std::string& text, const std::string& path) {
+    return readJsonContent(text, path, [&] { return normSetContent(text, path); });
 }
 
 core::NormSet readNormSetFile(const std::filesystem::path& path) {

@@ -69,8 +69,23 @@ kinema_test_suite(core LIBS kinema_core FILES
   GaitDeviationTest.cpp GaitKinematicsTest.cpp GaitScoresTest.cpp)
 kinema_test_suite(io LIBS kinema_io PkgConfig::OIIO FILES
   BvhErrorTest.cpp BvhReaderTest.cpp BvhWriterTest.cpp ClinicalSignsTest.cpp CurveSetFileTest.cpp
-  DemoGaitsTest.cpp GaitEventsFileTest.cpp ImageFileTest.cpp JsonTextTest.cpp NormSetFileTest.cpp
+  DemoGaitsTest.cpp GaitEventsFileTest.cpp ImageFileTest.cpp JsonErrorsTest.cpp JsonTextTest.cpp NormSetFileTest.cpp
   GaitBandFileTest.cpp GaitSchwartzMappingTest.cpp ResourcePathsTest.cpp)
+# The JSON readers' fuzz targets (tests/fuzz/<Name>Fuzz.cpp) over their seed corpora (tests/fuzz/corpus/<dir>/,
+# made by Kinema: fitted curve sets, `kinema norms --show`, and broken copies of them) as ordinary tests:
+# each target linked with tests/fuzz/FuzzSeedMain.cpp instead of libFuzzer. tools/fuzz.sh builds the same
+# targets with libFuzzer to search beyond the seeds.
+foreach(fuzz CurveSet:cset NormSet:norms JointMapping:mapping)
+  string(REPLACE ":" ";" fuzz ${fuzz})
+  list(GET fuzz 0 name)
+  list(GET fuzz 1 dir)
+  add_executable(kinema_fuzz_seeds_${dir} ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/${name}Fuzz.cpp
+    ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/FuzzSeedMain.cpp)
+  target_include_directories(kinema_fuzz_seeds_${dir} PRIVATE ${PROJECT_SOURCE_DIR})
+  target_link_libraries(kinema_fuzz_seeds_${dir} PRIVATE kinema_io kinema_warnings)
+  add_test(NAME fuzz.${name}Seeds COMMAND kinema_fuzz_seeds_${dir} ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/corpus/${dir})
+  set_tests_properties(fuzz.${name}Seeds PROPERTIES LABELS io)
+endforeach()
 # The suit: protocol, emulator, calibration, solver, transports, acquisition thread, recording.
 kinema_test_suite(suit LIBS kinema_io FILES
   SuitProtocolTest.cpp SuitAssemblerTest.cpp SuitEmulatorTest.cpp

@@ -111,11 +111,26 @@ TEST(AnalyzeCli, BadNormFileFailsWithPathAndField) {
         << R"({"name": "bad", "citation": "me", "limits": {"hip": {"flexion": {"min": 50, "max": 10}}}})";
     const auto r = runKinema({"analyze", walk(), "--norms", path});
     EXPECT_EQ(r.code, 1);
-    EXPECT_NE(r.err.find(path + ": limits.hip.flexion: min 50"), std::string::npos) << r.err;
+    EXPECT_NE(r.err.find(path + ":1:65: limits.hip.flexion: min 50"), std::string::npos) << r.err;
     std::ofstream(path) << R"({"name": "bad", "limits": {}})";
     const auto r2 = runKinema({"analyze", walk(), "--norms", path});
     EXPECT_EQ(r2.code, 1);
-    EXPECT_NE(r2.err.find(path + ": citation: missing field"), std::string::npos) << r2.err;
+    EXPECT_NE(r2.err.find(path + ":1:1: citation: missing field"), std::string::npos) << r2.err;
+}
+
+// A number beyond a double's range used to read "internal error: [json.exception.out_of_range.406] ...".
+TEST(AnalyzeCli, ANumberOutOfRangeInANormOrMappingFileIsAPositionedMessage) {
+    const auto dir = kinema::test::scratchDir("AnalyzeCliOutOfRange");
+    const auto norms = (dir / "norms.json").string();
+    std::ofstream(norms) << "{\"name\": \"n\", \"citation\": \"c\",\n \"limits\": {\"hip\": {\"flexion\": {\"max\": 1e400}}}}";
+    const auto r = runKinema({"analyze", walk(), "--norms", norms});
+    EXPECT_EQ(r.code, 1);
+    EXPECT_EQ(r.err, "kinema analyze: " + norms + ":2:40: expected a number within \u00b11.8e308, found 1e400\n");
+    const auto mapping = (dir / "mapping.json").string();
+    std::ofstream(mapping) << "{\"roles\": {\"pelvis\": 1e400}}";
+    const auto m = runKinema({"analyze", walk(), "--mapping", mapping});
+    EXPECT_EQ(m.code, 1);
+    EXPECT_EQ(m.err, "kinema analyze: " + mapping + ":1:22: expected a number within \u00b11.8e308, found 1e400\n");
 }
 
 TEST(AnalyzeCli, CsvAndFrameRange) {

@@ -223,10 +223,10 @@ TEST(CurveSetFileTest, WrongContentNamesTheField) {
     EXPECT_EQ(field("[1, 2]", "1", "1"), "(root)");
     const CurveSetFormatError e = parseError<CurveSetFormatError>(
         std::string(kMinimal).replace(std::string(kMinimal).find("\"value\": 18.0"), 13, "\"value\": true"));
-    EXPECT_NE(
-        std::string(e.what()).find("broken.cset: curves[0].keys[1].value: expected a number, found boolean"),
-        std::string::npos)
-        << e.what();
+    // The message names the line and the column of the value, as the BVH reader's do.
+    EXPECT_EQ(std::string(e.what()), "broken.cset:19:42: curves[0].keys[1].value: expected a number, found boolean true");
+    EXPECT_EQ(e.line(), 19u);
+    EXPECT_EQ(e.column(), 42u);
 }
 
 TEST(CurveSetFileTest, RandomDamageNeverCrashes) {

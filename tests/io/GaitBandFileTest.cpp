@@ -7,6 +7,7 @@
 #include <cstdlib>
 #include <fstream>
 #include <functional>
+#include <regex>
 
 #include <nlohmann/json.hpp>
 
@@ -249,9 +250,14 @@ TEST(GaitBandFile, ErrorsNameTheFileAndTheField) {
          "lab.json: bands[0].curves: expected an object"},
         {"[1, 2]", "lab.json: (top level): expected an object"},
     };
+    // Each message names the line and the column of the field ("lab.json:1:57: bands[0]..."); the table
+    // above leaves the position out.
+    const std::regex position("^lab\\.json:[0-9]+:[0-9]+: ");
     for (const auto& [text, expected] : cases) {
         const std::string e = errorOf(text);
-        EXPECT_EQ(e.rfind(expected, 0), 0u) << "got: " << e << "\nexpected: " << expected;
+        EXPECT_TRUE(std::regex_search(e, position)) << e;
+        const std::string withoutPosition = std::regex_replace(e, position, "lab.json: ");
+        EXPECT_EQ(withoutPosition.rfind(expected, 0), 0u) << "got: " << e << "\nexpected: " << expected;
     }
     // Bad JSON: file, line and column.
     const std::string e = errorOf("{\n  \"format\": \"kinema-gait-bands\",\n  oops\n}", "bad.json");

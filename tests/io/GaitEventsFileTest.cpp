@@ -65,7 +65,7 @@ TEST(GaitEventsFile, WrittenAtomicallyAndReadBack) {
 
 TEST(GaitEventsFile, BadFilesSayWhereAndWhat) {
     const std::string head = R"({"format": "kinema-gait-events", "version": 1, "frame_count": 100, "frame_time": 0.01, )";
-    EXPECT_NE(errorOf(R"({"format": "x", "version": 1})").find("walk.bvh.events.json: format:"), std::string::npos);
+    EXPECT_NE(errorOf(R"({"format": "x", "version": 1})").find("walk.bvh.events.json:1:12: format:"), std::string::npos);
     EXPECT_NE(errorOf(R"({"format": "kinema-gait-events", "version": 9})").find("version"), std::string::npos);
     EXPECT_NE(errorOf(head + R"("events": [{"side": "middle", "kind": "foot_off", "frame": 3}]})")
                   .find("events[0].side: expected \"left\" or \"right\""),

@@ -77,7 +77,7 @@ TEST(NormSetFile, BadFilesNameThePathAndTheField) {
     EXPECT_NE(e.find("citation"), std::string::npos) << e;
     e = errorOf(
         R"({"name": "n", "citation": "c", "limits": {"knee": {"flexion": {"min": 150, "max": 140}}}})");
-    EXPECT_NE(e.find("mine.json: limits.knee.flexion: min 150"), std::string::npos) << e;
+    EXPECT_NE(e.find("mine.json:1:63: limits.knee.flexion: min 150"), std::string::npos) << e;
     e = errorOf(R"({"name": "n", "citation": "c", "limits": {"knee": {"flexion": {}}}})");
     EXPECT_NE(e.find("limits.knee.flexion"), std::string::npos) << e;
     e = errorOf(R"({"name": "n", "citation": "c", "limits": {"knee": {"dorsiflexion": {"max": 3}}}})");
