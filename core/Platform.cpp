@@ -85,7 +85,7 @@ void MappedFile::prefault(std::size_t upTo) {
 void writeNewFileSynced(const std::filesystem::path& path, std::string_view content,
                         const std::filesystem::path& errorPath) {
     const int fd = ::open(path.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0644);
-    if (fd < 0) throw IoError(osError("cannot create", path));
+    if (fd < 0) throw IoError(osError("cannot create", errorPath));  // the user's file, not the temporary one
     std::size_t done = 0;
     while (done < content.size()) {
         const ssize_t n = ::write(fd, content.data() + done, content.size() - done);

@@ -27,6 +27,8 @@ void writeFileAtomically(const std::filesystem::path& path, std::string_view con
     if (!std::filesystem::is_directory(dir, ec))
         throw IoError("cannot write " + path.string() + ": the folder " + dir.string() +
                       (std::filesystem::exists(dir, ec) ? " is not a folder" : " does not exist"));
+    if (path.filename().empty() || std::filesystem::is_directory(path, ec))
+        throw IoError("cannot write " + path.string() + ": it is a folder; give a file name");
     std::random_device rd;
     const std::filesystem::path temp =
         dir / ("." + path.filename().string() + ".tmp" + std::to_string(rd() % 1000000u));

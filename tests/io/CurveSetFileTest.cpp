@@ -289,5 +289,28 @@ TEST(CurveSetFileTest, AtomicSaveAndLoad) {
     EXPECT_THROW(writeCurveSet(dir / "no-such-dir" / "x.cset", set), kinema::IoError);
 }
 
+/// The message of the IoError that writing `set` to `path` throws.
+std::string saveError(const std::filesystem::path& path) {
+    try {
+        writeCurveSet(path, sampleSet());
+    } catch (const kinema::IoError& e) {
+        return e.what();
+    }
+    ADD_FAILURE() << "no error writing " << path;
+    return {};
+}
+
+// Saving where the file cannot be made names the folder or the file the user chose and says why, never
+// the temporary file written beside it (".x.cset.tmp123456").
+TEST(CurveSetFileTest, ASaveThatCannotBeMadeNamesTheUsersFileNotTheTemporaryOne) {
+    EXPECT_EQ(saveError("/nonexistent/dir/x.cset"), "cannot write /nonexistent/dir/x.cset: the folder /nonexistent/dir does not exist");
+    const std::filesystem::path dir = test::scratchDir("CurveSetFileSaveErrors");
+    EXPECT_EQ(saveError(dir), "cannot write " + dir.string() + ": it is a folder; give a file name");
+    // /proc takes no new files, even from root (a read-only folder would not stop root).
+    const std::string proc = saveError("/proc/x.cset");
+    EXPECT_EQ(proc.rfind("cannot create /proc/x.cset: ", 0), 0u) << proc;
+    EXPECT_EQ(proc.find(".tmp"), std::string::npos) << proc;
+}
+
 }  // namespace
 }  // namespace kinema::io
