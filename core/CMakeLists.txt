@@ -16,6 +16,7 @@ add_library(kinema_core STATIC
   DeviationAnalysis.h DeviationAnalysis.cpp
   EditLayer.h EditLayer.cpp
   Error.h
+  Escape.h Escape.cpp
   ForwardKinematics.h ForwardKinematics.cpp
   FrameRanges.h FrameRanges.cpp
   Gait.h Gait.cpp

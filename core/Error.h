@@ -5,6 +5,8 @@
 #include <stdexcept>
 #include <string>
 
+#include "core/Escape.h"
+
 namespace kinema {
 
 /// Base of all Kinema errors.
@@ -13,15 +15,17 @@ public:
     using std::runtime_error::runtime_error;
 };
 
-/// A parse error in a text file: what() reads "file:line:column: message".
+/// A parse error in a text file: what() reads "file:line:column: message". Bytes of the file quoted in
+/// the message that would not print (a binary file's) are escaped, "\xA5" (core::printableBytes).
 class ParseError : public Error {
 public:
     ParseError(std::string file, std::size_t line, std::size_t column, const std::string& message)
-        : Error(file + ":" + std::to_string(line) + ":" + std::to_string(column) + ": " + message),
+        : Error(core::printableBytes(file) + ":" + std::to_string(line) + ":" + std::to_string(column) + ": " +
+                core::printableBytes(message)),
           m_file(std::move(file)),
           m_line(line),
           m_column(column),
-          m_message(message) {}
+          m_message(core::printableBytes(message)) {}
     const std::string& file() const { return m_file; }
     std::size_t line() const { return m_line; }      ///< 1-based
     std::size_t column() const { return m_column; }  ///< 1-based, in bytes

@@ -208,12 +208,14 @@ public:
     [[noreturn]] void failMessage(const std::string& message) const {
         throw ParseError(m_file, line(), column(), message);
     }
-    /// What stands at the current position, quoted, for messages.
+    /// At most this many bytes of a word are quoted in a message.
+    static constexpr std::size_t kQuotedBytes = 40;
+    /// What stands at the current position, quoted, for messages (ParseError escapes bytes that would not print).
     std::string describeHere() const {
         if (m_p >= m_end) return "the end of the file";
         if (*m_p == '\n' || *m_p == '\r') return "the end of the line";
         std::string_view w = peekWord();
-        if (w.size() > 40) return "\"" + std::string(w.substr(0, 40)) + "...\"";
+        if (w.size() > kQuotedBytes) return "\"" + std::string(core::utf8Prefix(w, kQuotedBytes)) + "...\"";
         return "\"" + std::string(w) + "\"";
     }
 

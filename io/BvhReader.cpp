@@ -107,7 +107,7 @@ private:
     }
 
     void warn(std::size_t line, const std::string& message) {
-        m_doc.warnings.push_back(m_lex.file() + ":" + std::to_string(line) + ": " + message);
+        m_doc.warnings.push_back(core::printableBytes(m_lex.file() + ":" + std::to_string(line) + ": " + message));
     }
 
     // Adds a joint, keeping names unique for lookups: a repeated name is warned about; End Sites that

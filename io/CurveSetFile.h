@@ -21,8 +21,9 @@ class CurveSetFormatError : public kinema::Error {
 public:
     CurveSetFormatError(std::string file, std::string field, const std::string& message, std::size_t line = 0,
                         std::size_t column = 0)
-        : Error(file + (line > 0 ? ":" + std::to_string(line) + ":" + std::to_string(column) : std::string()) + ": " +
-                field + ": " + message),
+        : Error(core::printableBytes(file + (line > 0 ? ":" + std::to_string(line) + ":" + std::to_string(column)
+                                                       : std::string()) +
+                                     ": " + field + ": " + message)),
           m_file(std::move(file)),
           m_field(std::move(field)),
           m_message(message),

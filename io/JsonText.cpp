@@ -240,7 +240,7 @@ void failJsonField(const std::string& path, const std::string& field, const std:
 }
 
 void failJsonLibrary(const std::string& path, const std::exception& e) {
-    throw Error(path + ": " + libraryWords(e.what()));
+    throw Error(core::printableBytes(path + ": " + libraryWords(e.what())));
 }
 
 }  // namespace kinema::io

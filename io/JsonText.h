@@ -37,7 +37,7 @@ TextPosition locateJsonField(std::string_view text, std::string_view field);
 class JsonFieldError : public Error {
 public:
     JsonFieldError(std::string path, std::string field, std::string message)
-        : Error(path + ": " + field + ": " + message),
+        : Error(core::printableBytes(path + ": " + field + ": " + message)),
           m_path(std::move(path)),
           m_field(std::move(field)),
           m_message(std::move(message)) {}

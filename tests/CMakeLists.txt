@@ -64,7 +64,7 @@ endfunction()
 kinema_test_suite(core LIBS kinema_core FILES
   ClinicalAnglesTest.cpp ColumnRangesTest.cpp CurveAnalysisTest.cpp CurveBakeTest.cpp CurveEditTest.cpp CurveFitTest.cpp
   CurveSetTest.cpp CurveTest.cpp CurveTestSupport.h DefaultSkeletonTest.cpp DeviationAnalysisTest.cpp
-  EditLayerTest.cpp ForwardKinematicsTest.cpp GaitCyclesTest.cpp GaitEventsTest.cpp JointRolesShapeTest.cpp JointRolesTest.cpp LayerRuleTest.cpp
+  EditLayerTest.cpp EscapeTest.cpp ForwardKinematicsTest.cpp GaitCyclesTest.cpp GaitEventsTest.cpp JointRolesShapeTest.cpp JointRolesTest.cpp LayerRuleTest.cpp
   MotionAnalysisTest.cpp NormSetTest.cpp RotationTest.cpp RoundingTest.cpp ShoulderIsbTest.cpp
   GaitDeviationTest.cpp GaitKinematicsTest.cpp GaitScoresTest.cpp)
 kinema_test_suite(io LIBS kinema_io PkgConfig::OIIO FILES

@@ -24,7 +24,7 @@ bvh)
   mkdir -p "$build/corpus"
   clang++ $flags \
     "$src/tests/fuzz/BvhReaderFuzz.cpp" "$src/io/BvhReader.cpp" "$src/io/BvhWriter.cpp" "$src/io/AtomicFile.cpp" \
-    "$src/core/Skeleton.cpp" "$src/core/Rotation.cpp" \
+    "$src/core/Skeleton.cpp" "$src/core/Rotation.cpp" "$src/core/Escape.cpp" \
     -o "$build/bvh_reader_fuzz"
   # Seeds: every real capture cut after its first 3 frame rows (whole files are too big to mutate well).
   for f in "$data"/*.bvh; do

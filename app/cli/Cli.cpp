@@ -86,7 +86,7 @@ int runCli(const std::vector<std::string>& args, std::ostream& out, std::ostream
             out << app.help();
             return kExitOk;
         }
-        err << "kinema: " << e.what() << "\n";
+        err << "kinema: " << core::printableBytes(e.what(), core::LineBreaks::Keep) << "\n";
         for (const auto& [sub, action] : commands.actions)
             if (sub->parsed()) {
                 err << format(translate("kinema::cli", "Run 'kinema %1 --help' for usage."), {sub->get_name()}) << "\n";
@@ -100,11 +100,14 @@ int runCli(const std::vector<std::string>& args, std::ostream& out, std::ostream
         try {
             return action(out, err);
         } catch (const kinema::Error& e) {
-            err << "kinema " << sub->get_name() << ": " << e.what() << "\n";
+            // Bytes of a file quoted in a message never reach the terminal raw (core/Escape.h).
+            err << "kinema " << sub->get_name() << ": " << core::printableBytes(e.what(), core::LineBreaks::Keep) << "\n";
             return kExitBadInput;
         } catch (const std::exception& e) {
             err << "kinema " << sub->get_name() << ": "
-                << format(translate("kinema::cli", "internal error: %1"), {e.what()}) << "\n";
+                << format(translate("kinema::cli", "internal error: %1"),
+                          {core::printableBytes(e.what(), core::LineBreaks::Keep)})
+                << "\n";
             return kExitBadInput;
         }
     }

@@ -5,6 +5,7 @@
 #include <set>
 
 #include "app/cli/Translate.h"
+#include "core/Escape.h"
 
 namespace kinema::cli {
 namespace {
@@ -68,11 +69,11 @@ std::optional<int> refuseDesktopStart(const std::vector<std::string>& args, std:
         std::error_code ec;
         if (std::filesystem::exists(a, ec)) break;
         if (looksLikeFilePath(a)) {
-            err << "kinema: " << format(translate("kinema::cli", "%1: no such file"), {a}) << "\n";
+            err << "kinema: " << format(translate("kinema::cli", "%1: no such file"), {core::printableBytes(a)}) << "\n";
             return kExitBadInput;
         }
         err << "kinema: "
-            << format(translate("kinema::cli", "'%1' is neither a command nor a file."), {a}) << "\n"
+            << format(translate("kinema::cli", "'%1' is neither a command nor a file."), {core::printableBytes(a)}) << "\n"
             << translate("kinema::cli", "Commands:") << "\n";
         for (const auto& [name, description] : commandList(more)) err << "  " << padded(name, 12) << description << "\n";
         err << translate("kinema::cli", "Run 'kinema FILE.bvh' to open a capture in the desktop program, "

@@ -59,6 +59,19 @@ TEST(BvhError, MissingSeparatorNamesTheChannelExactly) {
                      "expected a number for channel Yposition of joint Hips, found \"+-1\"");
 }
 
+// The bytes of a binary file are quoted escaped: "found "\xA5M..."" used to print them raw.
+TEST(BvhError, BinaryBytesAreQuotedEscaped) {
+    expectParseError(replaced("1 2 3 4", "1 2 3 \xa5M\x01\x1b[31m"), 19, 7,
+                     "expected a number for channel Zrotation of joint Hips, found \"\\xA5M\\x01\\x1B[31m\"");
+    // A file that is binary from its first byte.
+    const std::string binary("\x89PNG\r\n\x1a\n\0\0\0\rIHDR", 16);
+    const ParseError e = parseError(binary);
+    EXPECT_STREQ(e.what(), "walk.bvh:1:1: expected HIERARCHY, found \"\\x89PNG\"");  // the word ends at the line break
+    // A long word is cut before a character, not inside one.
+    const ParseError cut = parseError(replaced("HIERARCHY", std::string(39, 'A') + "\xe8\x86\x9d"));
+    EXPECT_EQ(cut.message(), "expected HIERARCHY, found \"" + std::string(39, 'A') + "...\"");
+}
+
 TEST(BvhError, NonFiniteValues) {
     expectParseError(replaced("1 2 3 4 5 6 7 8 9", "1 2 3 4 5 nan 7 8 9"), 19, 11,
                      "expected a finite number for channel Yrotation of joint Hips, found \"nan\"");
