@@ -111,7 +111,7 @@ if(KINEMA_BUILD_UI)
   kinema_test_suite(ui LIBS kinema_ui kinema_ui_scene_internals kinema_cli kinema_cli_render FILES
     AcquisitionPanelTest.cpp AnalysisUpdaterTest.cpp ChartCursorKeysTest.cpp ChartMenuTest.cpp ChartViewTest.cpp ClinicalPipelineTest.cpp DeviationTableModelTest.cpp DocumentTest.cpp
     EditDuringAnalysisTest.cpp EditRangeTest.cpp FileLoaderTest.cpp GaitViewsTest.cpp GlImageExportTest.cpp ImageExportTest.cpp GlMainWindowTest.cpp GlReportTest.cpp GlSceneCameraTest.cpp
-    GlSceneFramingTest.cpp GlSceneImageTest.cpp GlSceneMeshPartTest.cpp GlScreenshotTest.cpp GlTeachingWalkthroughTest.cpp GlTranslationTest.cpp HelpReactionsTest.cpp ReactionTest.cpp
+    GlSceneFramingTest.cpp GlSceneImageTest.cpp GlSceneMeshPartTest.cpp GlScreenshotTest.cpp GlTeachingWalkthroughTest.cpp GlTranslationTest.cpp HelpReactionsTest.cpp JointMappingDialogTest.cpp ReactionTest.cpp
     SanitizerSupport.cpp UiTestSupport.cpp UiTestSupport.h ViewStateTest.cpp WindowFitTest.cpp)
 endif()
 

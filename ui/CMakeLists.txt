@@ -66,6 +66,7 @@ kinema_ui_room(panels LIBS kinema_ui_document FILES
   DeviationTableModel.h DeviationTableModel.cpp
   FileInfoPanel.h FileInfoPanel.cpp
   JointEditor.h JointEditor.cpp
+  JointMappingDialog.h JointMappingDialog.cpp
   TimelineWidget.h TimelineWidget.cpp)
 
 kinema_ui_room(chart LIBS kinema_ui_document FILES

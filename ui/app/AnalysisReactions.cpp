@@ -12,6 +12,7 @@
 #include "io/JointMappingFile.h"
 #include "ui/document/Document.h"
 #include "ui/document/ViewState.h"
+#include "ui/panels/JointMappingDialog.h"
 
 namespace kinema::ui {
 
@@ -100,6 +101,7 @@ void AnalysisChoiceReaction::onTriggered() {
     switch (m_kind) {
     case Kind::UseFrameAsZero: useFrameAsZeroReaction(doc, m_viewState.frame()); break;
     case Kind::NeutralFromMotion: neutralFromMotionReaction(doc); break;
+    case Kind::MapJoints: mapJointsReaction(m_dialogParent, doc); break;
     case Kind::LoadJointMapping: loadJointMappingReaction(m_dialogParent, doc); break;
     case Kind::ClearJointMapping: clearJointMappingReaction(doc); break;
     }
@@ -114,12 +116,15 @@ void populateAnalysisMenu(QMenu& menu, ViewState& viewState, QWidget* dialogPare
         {Kind::NeutralFromMotion, QObject::tr("&Neutral from the motion"), QStringLiteral("neutralFromMotion"),
          QObject::tr("The default: the zero found from the motion itself (knee and elbow axes from "
                      "the frames where they bend, feet levelled where they stand flat)")},
+        {Kind::MapJoints, QObject::tr("Map &joints…"), QStringLiteral("mapJoints"),
+         QObject::tr("Choose which joint is the pelvis, each hip, knee, ... from a list; the choice can be "
+                     "saved as a joint mapping file")},
         {Kind::LoadJointMapping, QObject::tr("Load joint &mapping…"), QStringLiteral("loadJointMapping"),
          QObject::tr("A JSON file naming which joint is the pelvis, each hip, knee, ... when the "
                      "names do not say (kinema analyze --mapping FILE)")},
         {Kind::ClearJointMapping, QObject::tr("&Clear joint mapping"), QStringLiteral("clearJointMapping"), QString()}};
     for (const auto& item : items) {
-        if (item.kind == Kind::LoadJointMapping) menu.addSeparator();
+        if (item.kind == Kind::MapJoints) menu.addSeparator();
         QAction* a = addReaction<AnalysisChoiceReaction>(&menu, item.text, viewState, item.kind, dialogParent);
         a->setObjectName(item.name);
         a->setStatusTip(item.tip);

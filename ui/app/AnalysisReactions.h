@@ -36,7 +36,7 @@ void clearJointMappingReaction(Document& doc);
 class AnalysisChoiceReaction : public Reaction {
     Q_OBJECT
 public:
-    enum class Kind { UseFrameAsZero, NeutralFromMotion, LoadJointMapping, ClearJointMapping };
+    enum class Kind { UseFrameAsZero, NeutralFromMotion, MapJoints, LoadJointMapping, ClearJointMapping };
     /// The frame used as zero is `viewState`'s; dialogs open over `dialogParent`.
     AnalysisChoiceReaction(QAction* action, ViewState& viewState, Kind kind, QWidget* dialogParent = nullptr);
     void updateEnabledState() override;
@@ -50,8 +50,8 @@ private:
     QWidget* m_dialogParent;
 };
 
-/// Adds those actions to `menu` (object names useFrameAsZero, neutralFromMotion, loadJointMapping,
-/// clearJointMapping).
+/// Adds those actions to `menu` (object names useFrameAsZero, neutralFromMotion, mapJoints (the dialog
+/// of ui/panels/JointMappingDialog.h), loadJointMapping, clearJointMapping).
 void populateAnalysisMenu(QMenu& menu, ViewState& viewState, QWidget* dialogParent);
 
 }  // namespace kinema::ui

@@ -17,6 +17,8 @@
 #include <QVBoxLayout>
 
 #include "ui/panels/DeviationTableModel.h"
+#include "ui/document/Document.h"
+#include "ui/panels/JointMappingDialog.h"
 #include "ui/document/MotionAnalysis.h"
 #include "ui/document/NormLibrary.h"
 #include "ui/document/ViewState.h"
@@ -110,7 +112,9 @@ DeviationPanel::DeviationPanel(ViewState* viewState, QWidget* parent)
       m_proxy(new QSortFilterProxyModel(this)),
       m_view(new QTableView(this)),
       m_norms(new QComboBox(this)),
-      m_status(new QLabel(this)) {
+      m_status(new QLabel(this)),
+      m_missingRow(new QWidget(this)),
+      m_missingText(new QLabel(m_missingRow)) {
     auto* layout = new QVBoxLayout(this);
     layout->setContentsMargins(2, 2, 2, 2);
     auto* top = new QHBoxLayout;
@@ -144,6 +148,23 @@ DeviationPanel::DeviationPanel(ViewState* viewState, QWidget* parent)
     m_view->horizontalHeader()->setSectionResizeMode(QHeaderView::ResizeToContents);
     m_view->horizontalHeader()->setStretchLastSection(true);
     m_view->setAlternatingRowColors(false);
+    // Roles not found: the table then leaves out the joints they carry; say which, and offer the mapping.
+    m_missingRow->setObjectName(QStringLiteral("missingRoles"));
+    auto* missingLayout = new QHBoxLayout(m_missingRow);
+    missingLayout->setContentsMargins(0, 0, 0, 0);
+    m_missingText->setObjectName(QStringLiteral("missingRolesText"));
+    m_missingText->setWordWrap(true);
+    missingLayout->addWidget(m_missingText, 1);
+    auto* mapJoints = new QPushButton(tr("Map joints…"), m_missingRow);
+    mapJoints->setObjectName(QStringLiteral("mapJointsButton"));
+    mapJoints->setToolTip(tr("Choose the joint of each role from a list (Analysis ▸ Map joints…)"));
+    missingLayout->addWidget(mapJoints, 0, Qt::AlignTop);
+    m_missingRow->hide();
+    layout->addWidget(m_missingRow);
+    connect(mapJoints, &QPushButton::clicked, this, [this] {
+        emit mapJointsRequested();
+        if (m_viewState && m_viewState->document().hasContent()) mapJointsReaction(this, m_viewState->document());
+    });
     layout->addWidget(m_view, 1);
     m_status->setObjectName(QStringLiteral("deviationCaption"));
     m_status->setWordWrap(true);
@@ -205,8 +226,20 @@ void DeviationPanel::setAnalysis(std::shared_ptr<const MotionAnalysis> analysis,
         m_status->setText(text);
         m_status->setToolTip(QString());
     }
+    showMissingRoles(analysis.get(), failure);
     m_model->setAnalysis(std::move(analysis));
     if (m_viewState) showSelection();  // the new rows
+}
+
+void DeviationPanel::showMissingRoles(const MotionAnalysis* analysis, const QString& failure) {
+    std::vector<core::RoleKey> missing;
+    if (analysis)
+        missing = missingTableRoles(analysis->clinical().roles.roles);
+    else if (m_viewState && m_viewState->document().hasContent() && !failure.isEmpty())
+        missing = missingTableRoles(currentRoles(m_viewState->document()));
+    m_missingText->setText(tr("<b>Joint roles not found:</b> %1. The table leaves out the joints they carry.")
+                               .arg(roleList(missing).toHtmlEscaped()));
+    m_missingRow->setVisible(!missing.empty());
 }
 
 void DeviationPanel::showAnalysing() {

@@ -45,6 +45,9 @@ public:
     QComboBox& normChooser() { return *m_norms; }
     /// The caption below the table (rich text; its tooltip holds every note in full).
     QLabel& caption() { return *m_status; }
+    /// Above the table while roles the table needs were not found: which ones, and a "Map joints…" button
+    /// (hidden otherwise).
+    QWidget& missingRoles() { return *m_missingRow; }
     /// Selects the norm set `id` in the chooser (emits normSetChosen when it changed).
     void setCurrentNormSet(const QString& id);
     /// Selects the row of a joint-side (the view state does, for a joint picked in the 3D view); clears
@@ -61,10 +64,14 @@ signals:
     void normSetChosen(const QString& id);
     /// A cell was clicked: the DOF and its worst frame (the view state shows them already).
     void dofActivated(const core::DofId& dof, int frame);
+    /// "Map joints…" was clicked (with a view state, the panel opens Analysis ▸ Map joints… itself).
+    void mapJointsRequested();
 
 private:
     /// Selects the row of the view state's selection.
     void showSelection();
+    /// Shows or hides the missing-roles row for `analysis` (null: the analysis failed with `failure`).
+    void showMissingRoles(const MotionAnalysis* analysis, const QString& failure);
 
     ViewState* m_viewState;
     DeviationTableModel* m_model;
@@ -72,6 +79,8 @@ private:
     QTableView* m_view;
     QComboBox* m_norms;
     QLabel* m_status;
+    QWidget* m_missingRow;
+    QLabel* m_missingText;
 };
 
 }  // namespace kinema::ui
