@@ -1041,6 +1041,22 @@
         <source>Copy c&amp;hart as image</source>
         <translation>将图表复制为图像(&amp;H)</translation>
     </message>
+    <message>
+        <source>Map &amp;joints…</source>
+        <translation>映射关节(&amp;J)…</translation>
+    </message>
+    <message>
+        <source>Choose which joint is the pelvis, each hip, knee, ... from a list; the choice can be saved as a joint mapping file</source>
+        <translation>从列表中选择哪个关节是骨盆、各侧髋、膝……；所选可保存为关节映射文件</translation>
+    </message>
+    <message>
+        <source>joints mapped in the program</source>
+        <translation>在程序中映射的关节</translation>
+    </message>
+    <message>
+        <source>Joint mapping not applied</source>
+        <translation>关节映射未应用</translation>
+    </message>
 </context>
 <context>
     <name>kinema::cli</name>
@@ -1147,6 +1163,26 @@
     <message>
         <source>joint list (index parent name: channels):</source>
         <translation>关节列表（序号 父节点 名称：通道）：</translation>
+    </message>
+    <message>
+        <source>%1: no such file</source>
+        <translation>%1：文件不存在</translation>
+    </message>
+    <message>
+        <source>&apos;%1&apos; is neither a command nor a file.</source>
+        <translation>“%1”既不是命令也不是文件。</translation>
+    </message>
+    <message>
+        <source>Commands:</source>
+        <translation>命令：</translation>
+    </message>
+    <message>
+        <source>Run &apos;kinema FILE.bvh&apos; to open a capture in the desktop program, &apos;kinema COMMAND --help&apos; for a command&apos;s options.</source>
+        <translation>运行“kinema 文件.bvh”在桌面程序中打开捕捉文件，运行“kinema 命令 --help”查看命令的选项。</translation>
+    </message>
+    <message>
+        <source>no display (DISPLAY is not set), so the desktop program cannot start; these commands work without one: %1.</source>
+        <translation>没有显示器（未设置 DISPLAY），桌面程序无法启动；以下命令无需显示器即可使用：%1。</translation>
     </message>
 </context>
 <context>
@@ -1882,6 +1918,18 @@
         <source>Analysing the motion against the norm set; the table fills in when done.</source>
         <translation>正在按常模集分析运动；完成后表格将自动填写。</translation>
     </message>
+    <message>
+        <source>Map joints…</source>
+        <translation>映射关节…</translation>
+    </message>
+    <message>
+        <source>Choose the joint of each role from a list (Analysis ▸ Map joints…)</source>
+        <translation>从列表中为每个角色选择关节（分析 ▸ 映射关节…）</translation>
+    </message>
+    <message>
+        <source>&lt;b&gt;Joint roles not found:&lt;/b&gt; %1. The table leaves out the joints they carry.</source>
+        <translation>&lt;b&gt;未找到关节角色：&lt;/b&gt;%1。表格中不含这些角色所对应的关节。</translation>
+    </message>
 </context>
 <context>
     <name>kinema::ui::DeviationTableModel</name>
@@ -2425,6 +2473,49 @@
     <message>
         <source>Edit %1 %2 at frame %3</source>
         <translation>在第 %3 帧编辑 %1 %2</translation>
+    </message>
+</context>
+<context>
+    <name>kinema::ui::JointMappingDialog</name>
+    <message>
+        <source>Map joints</source>
+        <translation>映射关节</translation>
+    </message>
+    <message>
+        <source>Choose the joint of the file that plays each role (the joint AT that anatomical joint: the hip is the joint whose child is the knee). The list starts with what the joint names say.</source>
+        <translation>为每个角色选择文件中对应的关节（即位于该解剖关节处的关节：髋是其子关节为膝的那个关节）。列表初始为根据关节名称找到的结果。</translation>
+    </message>
+    <message>
+        <source>(none)</source>
+        <translation>（无）</translation>
+    </message>
+    <message>
+        <source>Save mapping…</source>
+        <translation>保存映射…</translation>
+    </message>
+    <message>
+        <source>Write these roles as a joint mapping file (kinema analyze --mapping FILE reads it)</source>
+        <translation>将这些角色写入关节映射文件（kinema analyze --mapping 文件 可读取）</translation>
+    </message>
+    <message>
+        <source>Every role the table needs has a joint.</source>
+        <translation>表格所需的每个角色都已有关节。</translation>
+    </message>
+    <message>
+        <source>Still without a joint: %1.</source>
+        <translation>仍无关节：%1。</translation>
+    </message>
+    <message>
+        <source>Save joint mapping</source>
+        <translation>保存关节映射</translation>
+    </message>
+    <message>
+        <source>Joint mapping (*.json);;All files (*)</source>
+        <translation>关节映射 (*.json);;所有文件 (*)</translation>
+    </message>
+    <message>
+        <source>Joint mapping not saved</source>
+        <translation>关节映射未保存</translation>
     </message>
 </context>
 <context>
