@@ -1,5 +1,4 @@
-// Joints renamed so that their roles are not found: the deviation panel says which roles are missing and
-// offers "Map joints…"; choosing the joints in the dialog brings the hips and knees back into the table,
+// Roles without a joint: the deviation panel says which roles are missing and offers "Map joints…"; choosing the joints in the dialog brings the hips and knees back into the table,
 // and the mapping saved from the dialog gives `kinema analyze --mapping FILE` the same rows.
 
 #include <gtest/gtest.h>
@@ -102,6 +101,14 @@ TEST(JointMapping, RenamedJointsAreNamedAndMappedBackFromTheDialog) {
     const std::string file = renamedCapture("JointMappingRenamed");
     Program program;
     program.open(file);
+    ASSERT_TRUE(program.doc.analysis()) << program.doc.analysisError().toStdString();
+    // On this capture the skeleton's shape finds the renamed legs again; a mapping that leaves the hips and
+    // knees without a joint (as one written for other names would) takes them out of the table.
+    EXPECT_TRUE(program.panel.missingRoles().isHidden());
+    core::JointRoleMap without = ui::currentRoles(program.doc);
+    for (const char* r : {"left_hip", "left_knee", "right_hip", "right_knee"}) without.set(role(r), -1);
+    ASSERT_EQ(ui::applyJointRoles(program.doc, without), QString());
+    program.updater.waitForIdle();
     ASSERT_TRUE(program.doc.analysis()) << program.doc.analysisError().toStdString();
     // The hips and knees are out of the table, and the panel says which roles were not found.
     EXPECT_FALSE(program.hasJoint("hip", "left"));
