@@ -66,7 +66,7 @@ QString applyJointRoles(Document& doc, const core::JointRoleMap& roles, const QS
         core::JointRoleMap probe;
         io::applyJointMappingJson(text, path.toStdString(), doc.skeleton(), probe);  // as the analysis will read it
         AnalysisChoices c = doc.analysisChoices();
-        c.mappingPath = path.isEmpty() ? QObject::tr("joints mapped in the program").toStdString() : path.toStdString();
+        c.mappingPath = path.isEmpty() ? QObject::tr("made in Map joints…").toStdString() : path.toStdString();
         c.mappingJson = text;
         doc.setAnalysisChoices(c);
         return {};
