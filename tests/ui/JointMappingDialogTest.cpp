@@ -146,7 +146,8 @@ TEST(JointMapping, RenamedJointsAreNamedAndMappedBackFromTheDialog) {
     const test::CliRun run = test::runKinema({"analyze", file, "--mapping", mapping.toStdString(), "--format", "json"});
     ASSERT_EQ(run.code, 0) << run.err;
     std::set<std::tuple<std::string, std::string, std::string>> cliRows;
-    for (const auto& r : nlohmann::json::parse(run.out)["rows"])
+    const nlohmann::json cli = nlohmann::json::parse(run.out);
+    for (const auto& r : cli["rows"])
         cliRows.insert({r["joint"].get<std::string>(), r["side"].get<std::string>(), r["dof"].get<std::string>()});
     EXPECT_EQ(cliRows, program.rows());
 }

@@ -8,9 +8,11 @@
 #include <QFileDialog>
 #include <QFileInfo>
 #include <QFormLayout>
+#include <QGuiApplication>
 #include <QLabel>
 #include <QMessageBox>
 #include <QPushButton>
+#include <QScreen>
 #include <QScrollArea>
 #include <QSettings>
 #include <QVBoxLayout>
@@ -22,6 +24,11 @@
 
 namespace kinema::ui {
 namespace {
+
+/// The dialog's preferred height, the room kept free on a smaller screen, and the width beyond the rows'.
+constexpr int kPreferredHeightPx = 560;
+constexpr int kScreenMarginPx = 80;
+constexpr int kExtraWidthPx = 40;
 
 /// The settings key of the folder a mapping was last saved to or loaded from.
 const char* const kMappingDirKey = "lastMappingDir";
@@ -126,7 +133,10 @@ JointMappingDialog::JointMappingDialog(Document& doc, QWidget* parent) : QDialog
     connect(buttons, &QDialogButtonBox::rejected, this, &QDialog::reject);
     layout->addWidget(buttons);
     updateMissing();
-    resize(sizeHint().width() + 40, 560);
+    // Tall enough for most roles, never taller than the screen (the list scrolls; the buttons stay visible).
+    const QScreen* screen = parent ? parent->screen() : QGuiApplication::primaryScreen();
+    const int available = screen ? screen->availableGeometry().height() - kScreenMarginPx : kPreferredHeightPx;
+    resize(sizeHint().width() + kExtraWidthPx, std::min(kPreferredHeightPx, available));
 }
 
 QComboBox* JointMappingDialog::comboFor(core::RoleKey key) const {
