@@ -47,7 +47,10 @@ for f in "$src"/core/*.cpp "$src"/io/JsonText.cpp "$src"/io/AtomicFile.cpp "$src
          "$src"/io/NormSetFile.cpp "$src"/io/GaitBandFile.cpp "$src"/io/JointMappingFile.cpp \
          "$src"/io/ResourcePaths.cpp "$src"/io/BvhReader.cpp "$src"/io/BvhWriter.cpp; do
   o=$build/obj/$(basename "$(dirname "$f")")_$(basename "$f" .cpp).o
-  [ "$o" -nt "$f" ] || clang++ $(echo "$flags" | sed 's/-fsanitize=fuzzer,/-fsanitize=fuzzer-no-link,/') -c "$f" -o "$o"
+  # ResourcePaths.cpp takes its folders from the build (io/CMakeLists.txt): here the source tree's resources/.
+  [ "$o" -nt "$f" ] || clang++ $(echo "$flags" | sed 's/-fsanitize=fuzzer,/-fsanitize=fuzzer-no-link,/') \
+    -DKINEMA_BUILD_DIR="\"$build\"" -DKINEMA_SOURCE_RESOURCE_DIR="\"$src/resources\"" \
+    -DKINEMA_INSTALLED_RESOURCE_DIR="\"../share/kinema\"" -c "$f" -o "$o"
   objects="$objects $o"
 done
 clang++ $flags "$src/tests/fuzz/$main.cpp" $objects -o "$build/${target}_fuzz"
