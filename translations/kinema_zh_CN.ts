@@ -1050,8 +1050,8 @@
         <translation>从列表中选择哪个关节是骨盆、各侧髋、膝……；所选可保存为关节映射文件</translation>
     </message>
     <message>
-        <source>joints mapped in the program</source>
-        <translation>在程序中映射的关节</translation>
+        <source>made in Map joints…</source>
+        <translation>在“映射关节…”中设置</translation>
     </message>
     <message>
         <source>Joint mapping not applied</source>
