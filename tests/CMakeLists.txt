@@ -71,13 +71,28 @@ endfunction()
 kinema_test_suite(core LIBS kinema_core FILES
   ClinicalAnglesTest.cpp ColumnRangesTest.cpp CurveAnalysisTest.cpp CurveBakeTest.cpp CurveEditTest.cpp CurveFitTest.cpp
   CurveSetTest.cpp CurveTest.cpp CurveTestSupport.h DefaultSkeletonTest.cpp DeviationAnalysisTest.cpp
-  EditLayerTest.cpp ForwardKinematicsTest.cpp GaitCyclesTest.cpp GaitEventsTest.cpp JointRolesShapeTest.cpp JointRolesTest.cpp LayerRuleTest.cpp
+  EditLayerTest.cpp EscapeTest.cpp ForwardKinematicsTest.cpp GaitCyclesTest.cpp GaitEventsTest.cpp JointRolesShapeTest.cpp JointRolesTest.cpp LayerRuleTest.cpp
   MotionAnalysisTest.cpp NormSetTest.cpp RotationTest.cpp RoundingTest.cpp ShoulderIsbTest.cpp
   GaitDeviationTest.cpp GaitKinematicsTest.cpp GaitScoresTest.cpp)
 kinema_test_suite(io LIBS kinema_io PkgConfig::OIIO FILES
   BvhErrorTest.cpp BvhReaderTest.cpp BvhWriterTest.cpp ClinicalSignsTest.cpp CurveSetFileTest.cpp
-  DemoGaitsTest.cpp GaitEventsFileTest.cpp ImageFileTest.cpp JsonTextTest.cpp NormSetFileTest.cpp
+  DemoGaitsTest.cpp GaitEventsFileTest.cpp ImageFileTest.cpp JsonErrorsTest.cpp JsonTextTest.cpp NormSetFileTest.cpp
   GaitBandFileTest.cpp GaitSchwartzMappingTest.cpp ResourcePathsTest.cpp)
+# The JSON readers' fuzz targets (tests/fuzz/<Name>Fuzz.cpp) over their seed corpora (tests/fuzz/corpus/<dir>/,
+# made by Kinema: fitted curve sets, `kinema norms --show`, and broken copies of them) as ordinary tests:
+# each target linked with tests/fuzz/FuzzSeedMain.cpp instead of libFuzzer. tools/fuzz.sh builds the same
+# targets with libFuzzer to search beyond the seeds.
+foreach(fuzz CurveSet:cset NormSet:norms JointMapping:mapping)
+  string(REPLACE ":" ";" fuzz ${fuzz})
+  list(GET fuzz 0 name)
+  list(GET fuzz 1 dir)
+  add_executable(kinema_fuzz_seeds_${dir} ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/${name}Fuzz.cpp
+    ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/FuzzSeedMain.cpp)
+  target_include_directories(kinema_fuzz_seeds_${dir} PRIVATE ${PROJECT_SOURCE_DIR})
+  target_link_libraries(kinema_fuzz_seeds_${dir} PRIVATE kinema_io kinema_warnings)
+  add_test(NAME fuzz.${name}Seeds COMMAND kinema_fuzz_seeds_${dir} ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/corpus/${dir})
+  set_tests_properties(fuzz.${name}Seeds PROPERTIES LABELS io)
+endforeach()
 # The suit: protocol, emulator, calibration, solver, transports, acquisition thread, recording.
 kinema_test_suite(suit LIBS kinema_io FILES
   SuitProtocolTest.cpp SuitAssemblerTest.cpp SuitEmulatorTest.cpp
@@ -85,6 +100,12 @@ kinema_test_suite(suit LIBS kinema_io FILES
   SuitTransportTest.cpp SuitAcquisitionTest.cpp SuitRecorderTest.cpp)
 kinema_test_suite(cli LIBS kinema_cli FILES
   AnglesCliTest.cpp BakeFitCliTest.cpp FoundationCliTest.cpp GaitCliTest.cpp SuitCliTest.cpp SuitRecordCliTest.cpp)
+if(KINEMA_BUILD_UI)
+  # `kinema WORD` that is not a command, run as the real program (tests/cli/DesktopStartCliTest.cpp).
+  target_sources(kinema_cli_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/cli/DesktopStartCliTest.cpp)
+  target_compile_definitions(kinema_cli_tests PRIVATE KINEMA_EXECUTABLE="$<TARGET_FILE:kinema>")
+  add_dependencies(kinema_cli_tests kinema)
+endif()
 kinema_test_suite(realdata LIBS kinema_cli LABELS real-data FILES
   AnalyzeTextTest.cpp AngleInvarianceTest.cpp BlenderReferenceTest.cpp FitBakeRealTest.cpp
   FlavourEquivalenceTest.cpp GaitDemosTest.cpp GaitEventsRealTest.cpp GaitSyntheticTest.cpp RealFilesInfoTest.cpp ReparameteriseTest.cpp RoundTripTest.cpp
@@ -134,6 +155,7 @@ if(KINEMA_BUILD_UI)
     HelpReactionsTest.cpp
     ImageExportTest.cpp
     JointEditorTest.cpp
+    JointMappingDialogTest.cpp
     PresentationTest.cpp
     ReactionTest.cpp
     SanitizerSupport.cpp

@@ -223,10 +223,10 @@ TEST(CurveSetFileTest, WrongContentNamesTheField) {
     EXPECT_EQ(field("[1, 2]", "1", "1"), "(root)");
     const CurveSetFormatError e = parseError<CurveSetFormatError>(
         std::string(kMinimal).replace(std::string(kMinimal).find("\"value\": 18.0"), 13, "\"value\": true"));
-    EXPECT_NE(
-        std::string(e.what()).find("broken.cset: curves[0].keys[1].value: expected a number, found boolean"),
-        std::string::npos)
-        << e.what();
+    // The message names the line and the column of the value, as the BVH reader's do.
+    EXPECT_EQ(std::string(e.what()), "broken.cset:19:42: curves[0].keys[1].value: expected a number, found boolean true");
+    EXPECT_EQ(e.line(), 19u);
+    EXPECT_EQ(e.column(), 42u);
 }
 
 TEST(CurveSetFileTest, RandomDamageNeverCrashes) {
@@ -287,6 +287,29 @@ TEST(CurveSetFileTest, AtomicSaveAndLoad) {
     EXPECT_EQ(files, 1u);  // no temporary left behind
     EXPECT_THROW(readCurveSet(dir / "missing.cset"), kinema::IoError);
     EXPECT_THROW(writeCurveSet(dir / "no-such-dir" / "x.cset", set), kinema::IoError);
+}
+
+/// The message of the IoError that writing `set` to `path` throws.
+std::string saveError(const std::filesystem::path& path) {
+    try {
+        writeCurveSet(path, sampleSet());
+    } catch (const kinema::IoError& e) {
+        return e.what();
+    }
+    ADD_FAILURE() << "no error writing " << path;
+    return {};
+}
+
+// Saving where the file cannot be made names the folder or the file the user chose and says why, never
+// the temporary file written beside it (".x.cset.tmp123456").
+TEST(CurveSetFileTest, ASaveThatCannotBeMadeNamesTheUsersFileNotTheTemporaryOne) {
+    EXPECT_EQ(saveError("/nonexistent/dir/x.cset"), "cannot write /nonexistent/dir/x.cset: the folder /nonexistent/dir does not exist");
+    const std::filesystem::path dir = test::scratchDir("CurveSetFileSaveErrors");
+    EXPECT_EQ(saveError(dir), "cannot write " + dir.string() + ": it is a folder; give a file name");
+    // /proc takes no new files, even from root (a read-only folder would not stop root).
+    const std::string proc = saveError("/proc/x.cset");
+    EXPECT_EQ(proc.rfind("cannot create /proc/x.cset: ", 0), 0u) << proc;
+    EXPECT_EQ(proc.find(".tmp"), std::string::npos) << proc;
 }
 
 }  // namespace
