@@ -62,6 +62,10 @@ add_custom_command(OUTPUT ${gen}/changelog.gz
   DEPENDS ${gen}/changelog ${CMAKE_CURRENT_SOURCE_DIR}/changelog.in VERBATIM)
 install(FILES ${gen}/copyright ${gen}/changelog.gz DESTINATION ${doc})
 
+# The suit's udev rule (docs/suit-protocol.md): the user at the seat may open its hidraw node. In
+# /usr/lib/udev/rules.d with the package (a merged /usr: udev reads it there); re-plug the suit after installing.
+install(FILES ${PROJECT_SOURCE_DIR}/resources/udev/70-kinema-suit.rules DESTINATION lib/udev/rules.d)
+
 # The man page, from `kinema --help` and every `kinema <command> --help` (make-manpage.sh, help2man).
 find_program(HELP2MAN_PROGRAM help2man)
 if(HELP2MAN_PROGRAM)

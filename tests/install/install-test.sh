@@ -32,7 +32,7 @@ for f in bin/kinema share/kinema/norms/aaos.json share/kinema/demos/normal.cset 
          share/kinema/guide/README.md share/kinema/guide/docs/gait.md share/kinema/guide/docs/images/demo-start.png \
          share/doc/kinema/README.md share/doc/kinema/copyright share/doc/kinema/changelog.gz \
          share/man/man1/kinema.1.gz share/applications/$id.desktop share/metainfo/$id.metainfo.xml \
-         share/mime/packages/$id.xml share/icons/hicolor/scalable/apps/$id.svg; do
+         share/mime/packages/$id.xml share/icons/hicolor/scalable/apps/$id.svg lib/udev/rules.d/70-kinema-suit.rules; do
   [ -s "$prefix/$f" ] || fail "$f is not installed"
 done
 for size in 16 22 24 32 48 64 128 256 512; do
