@@ -12,14 +12,14 @@
     </message>
     <message numerus="yes">
         <source>%n cycle(s)</source>
-        <translation type="vanished">
+        <translation>
             <numerusform>%n cycle</numerusform>
             <numerusform>%n cycles</numerusform>
         </translation>
     </message>
     <message numerus="yes">
         <source> (the first %n frame(s) are a reference pose)</source>
-        <translation type="vanished">
+        <translation>
             <numerusform> (the first frame is a reference pose)</numerusform>
             <numerusform> (the first %n frames are a reference pose)</numerusform>
         </translation>

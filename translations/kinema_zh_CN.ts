@@ -1078,26 +1078,6 @@
         <translation>转到结尾(&amp;E)</translation>
     </message>
     <message>
-        <source>%1, %2, %3 frames at %4 fps, %5, %6 view</source>
-        <translation>%1，%2，%3 帧，%4 fps，%5，%6视图</translation>
-    </message>
-    <message>
-        <source>%1 cycles left, %2 right; events %3.</source>
-        <translation>左侧 %1 个周期，右侧 %2 个；事件%3。</translation>
-    </message>
-    <message>
-        <source>%1 s, %2 frames at %3 Hz; frames %4–%5 analysed</source>
-        <translation>%1 秒，%2 帧，%3 Hz；已分析第 %4–%5 帧</translation>
-    </message>
-    <message>
-        <source> (the first %1 frames are a reference pose)</source>
-        <translation>（前 %1 帧为参考姿势）</translation>
-    </message>
-    <message>
-        <source>%1 cycles left, %2 right; events %3</source>
-        <translation>左侧 %1 个周期，右侧 %2 个；事件%3</translation>
-    </message>
-    <message>
         <source>Map &amp;joints…</source>
         <translation>映射关节(&amp;J)…</translation>
     </message>
@@ -1112,6 +1092,34 @@
     <message>
         <source>Joint mapping not applied</source>
         <translation>关节映射未应用</translation>
+    </message>
+    <message>
+        <source>%1, %2, %3 at %4 fps, %5, %6 view</source>
+        <translation>%1，%2，%3，%4 fps，%5，%6视图</translation>
+    </message>
+    <message>
+        <source>%1 left, %2 right; events %3.</source>
+        <translation>左侧 %1，右侧 %2 个；事件%3。</translation>
+    </message>
+    <message numerus="yes">
+        <source>%n cycle(s)</source>
+        <translation>
+            <numerusform>%n 个周期</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>%1 s, %2 at %3 Hz; frames %4–%5 analysed</source>
+        <translation>%1 秒，%2，%3 Hz；已分析第 %4–%5 帧</translation>
+    </message>
+    <message numerus="yes">
+        <source> (the first %n frame(s) are a reference pose)</source>
+        <translation>
+            <numerusform>（前 %n 帧为参考姿势）</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>%1 left, %2 right; events %3</source>
+        <translation>左侧 %1，右侧 %2 个；事件%3</translation>
     </message>
 </context>
 <context>

@@ -16,6 +16,7 @@
 #include "ui/document/MotionAnalysis.h"
 #include "support/TestData.h"
 #include "ui/document/FileLoader.h"
+#include "ui/document/Language.h"
 #include "ui/document/NormLibrary.h"
 
 namespace kinema::test {
@@ -46,8 +47,13 @@ public:
         // Settings of this process only: ctest runs the tests in parallel processes.
         m_settings = std::make_unique<QTemporaryDir>(privateDirTemplate("ui-settings"));
         QSettings::setPath(QSettings::IniFormat, QSettings::UserScope, m_settings->path());
+        // English as the program shows it: its plural forms ("1 frame", "264 frames") from kinema_en.qm.
+        m_english = std::make_unique<kinema::ui::Translations>();
+        m_english->load(QStringLiteral("en"));
+        m_english->install();
     }
     void TearDown() override {
+        m_english.reset();
         m_app.reset();
         m_settings.reset();
     }
@@ -55,6 +61,7 @@ public:
 private:
     std::unique_ptr<QApplication> m_app;
     std::unique_ptr<QTemporaryDir> m_settings;
+    std::unique_ptr<kinema::ui::Translations> m_english;
 };
 
 [[maybe_unused]] const auto* kEnvironment = ::testing::AddGlobalTestEnvironment(new QtEnvironment);

@@ -159,9 +159,9 @@ QString animationDescription(const Document& document, const AnimationRequest& r
                    .arg(first * ft, 0, 'f', 3)
                    .arg(last * ft, 0, 'f', 3);
     }
-    return QObject::tr("%1, %2, %3 frames at %4 fps, %5, %6 view")
+    return QObject::tr("%1, %2, %3 at %4 fps, %5, %6 view")
         .arg(captureName(document), what)
-        .arg(plan.frames.size())
+        .arg(QObject::tr("%n frame(s)", "", static_cast<int>(plan.frames.size())))
         .arg(1.0 / plan.frameSeconds, 0, 'g', 4)
         .arg(bodyModelName(request.figure.model), cameraPresetName(request.figure.camera));
 }

@@ -19,7 +19,7 @@ void paintGaitParameters(QPainter& p, const Context& ctx, const Page& page, cons
     double y = body.top();
     y += heading(p, body.left(), y, body.width(), QObject::tr("Gait: spatio-temporal parameters and scores"), 14.0);
     QStringList about;
-    about << QObject::tr("%1 cycles left, %2 right; events %3.").arg(g.cycleCount(core::Side::Left)).arg(g.cycleCount(core::Side::Right))
+    about << QObject::tr("%1 left, %2 right; events %3.").arg(QObject::tr("%n cycle(s)", "", static_cast<int>(g.cycleCount(core::Side::Left)))).arg(g.cycleCount(core::Side::Right))
                  .arg(ctx.gait->eventsSource());
     if (!g.scaling.empty()) about << capitalised(g.scaling) + QLatin1Char('.');
     if (g.band) about << QObject::tr("Normative band: %1 (%2).").arg(vocabulary(g.band->name), QString::fromStdString(g.bandChoice));

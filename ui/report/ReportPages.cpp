@@ -278,21 +278,21 @@ void paintSummary(QPainter& p, const Context& ctx, const QRectF& body) {
         const QString name = vocabulary(core::toString(joint));
         joints << (l && r ? name : QObject::tr("%1 (%2 only)").arg(name, l ? sideName(core::Side::Left) : sideName(core::Side::Right)));
     }
-    QString recording = QObject::tr("%1 s, %2 frames at %3 Hz; frames %4–%5 analysed")
+    QString recording = QObject::tr("%1 s, %2 at %3 Hz; frames %4–%5 analysed")
                             .arg(static_cast<double>(frames) * ft, 0, 'f', 2)
-                            .arg(frames)
+                            .arg(QObject::tr("%n frame(s)", "", static_cast<int>(frames)))
                             .arg(ft > 0.0 ? 1.0 / ft : 0.0, 0, 'f', 1)
                             .arg(report.firstFrame + 1)  // 1-based, as the deviation panel's caption
                             .arg(report.lastFrame);
     if (a.clinical().leadingReferenceFrames > 0 && report.firstFrame > 0)
-        recording += QObject::tr(" (the first %1 frames are a reference pose)").arg(report.firstFrame);
+        recording += QObject::tr(" (the first %n frame(s) are a reference pose)", "", static_cast<int>(report.firstFrame));
     const core::NormSet& norms = a.norms();
     QString gaitText;
     if (ctx.gait && ctx.gait->analysis()) {
         const core::GaitAnalysis& g = *ctx.gait->analysis();
         if (g.hasCycles()) {
-            gaitText = QObject::tr("%1 cycles left, %2 right; events %3")
-                           .arg(g.cycleCount(core::Side::Left))
+            gaitText = QObject::tr("%1 left, %2 right; events %3")
+                           .arg(QObject::tr("%n cycle(s)", "", static_cast<int>(g.cycleCount(core::Side::Left))))
                            .arg(g.cycleCount(core::Side::Right))
                            .arg(ctx.gait->eventsSource());
             if (const core::GaitParameter* speed = g.parameter("walking_speed"); speed && std::isfinite(speed->both))
