@@ -7,7 +7,8 @@
 #include <cstdlib>
 #include <fstream>
 #include <functional>
-#include <regex>
+#include <cctype>
+#include <optional>
 
 #include <nlohmann/json.hpp>
 
@@ -252,12 +253,25 @@ TEST(GaitBandFile, ErrorsNameTheFileAndTheField) {
     };
     // Each message names the line and the column of the field ("lab.json:1:57: bands[0]..."); the table
     // above leaves the position out.
-    const std::regex position("^lab\\.json:[0-9]+:[0-9]+: ");
+    // (Not std::regex: GCC 12 warns of an uninitialised std::function inside it under -O1 -fsanitize.)
+    const auto withoutPosition = [](const std::string& e) -> std::optional<std::string> {
+        const std::string file = "lab.json:";
+        if (e.rfind(file, 0) != 0) return std::nullopt;
+        std::size_t i = file.size();
+        for (int part = 0; part < 2; ++part) {  // line, then column
+            const std::size_t start = i;
+            while (i < e.size() && std::isdigit(static_cast<unsigned char>(e[i]))) ++i;
+            if (i == start || i >= e.size() || e[i] != ':') return std::nullopt;
+            ++i;
+        }
+        if (i >= e.size() || e[i] != ' ') return std::nullopt;
+        return file + e.substr(i);
+    };
     for (const auto& [text, expected] : cases) {
         const std::string e = errorOf(text);
-        EXPECT_TRUE(std::regex_search(e, position)) << e;
-        const std::string withoutPosition = std::regex_replace(e, position, "lab.json: ");
-        EXPECT_EQ(withoutPosition.rfind(expected, 0), 0u) << "got: " << e << "\nexpected: " << expected;
+        const auto stripped = withoutPosition(e);
+        ASSERT_TRUE(stripped) << "no lab.json:LINE:COLUMN: at the start of: " << e;
+        EXPECT_EQ(stripped->rfind(expected, 0), 0u) << "got: " << e << "\nexpected: " << expected;
     }
     // Bad JSON: file, line and column.
     const std::string e = errorOf("{\n  \"format\": \"kinema-gait-bands\",\n  oops\n}", "bad.json");
