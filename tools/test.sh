@@ -20,7 +20,8 @@ echo "== tests"
 xvfb-run -a -s "-screen 0 1600x1000x24 -noreset" ctest --test-dir build/default --output-on-failure -j 2 --timeout 600
 
 echo "== build (preset asan: core, io and widget tests under ASan+UBSan)"
-bash tools/build.sh asan kinema_core_tests kinema_io_tests kinema_suit_tests kinema_ui_tests
+bash tools/build.sh asan kinema_core_tests kinema_io_tests kinema_suit_tests kinema_ui_tests \
+  kinema_fuzz_seeds_cset kinema_fuzz_seeds_norms kinema_fuzz_seeds_mapping
 echo "== tests under ASan+UBSan (suppressions for uninstrumented libraries: tests/lsan.supp)"
 ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
   ctest --test-dir build/asan --output-on-failure -j 2 -L '^(core|io|suit|ui)$' --timeout 900
