@@ -290,9 +290,10 @@ bool MainWindow::event(QEvent* event) {
     const bool handled = QMainWindow::event(event);
     // Before the first show the frame is unknown (geometry() == frameGeometry()): a window exactly the
     // screen's size would put its status bar below the edge once the title bar is added.
+    // The type first: the members' own construction sends ChildAdded here before m_fittedWithFrame is set.
     const auto type = event->type();
-    if (!m_fittedWithFrame && isVisible() && (type == QEvent::Move || type == QEvent::Resize || type == QEvent::Show ||
-                                              type == QEvent::WindowActivate) && frameGeometry() != geometry()) {
+    const bool placed = type == QEvent::Move || type == QEvent::Resize || type == QEvent::Show || type == QEvent::WindowActivate;
+    if (placed && !m_fittedWithFrame && isVisible() && frameGeometry() != geometry()) {
         m_fittedWithFrame = true;
         fitOnScreen();
     }

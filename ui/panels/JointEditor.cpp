@@ -167,6 +167,11 @@ void JointEditor::rebuild() {
     refresh();
 }
 
+JointEditor::~JointEditor() {
+    for (Field& f : m_fields)
+        if (f.spin) f.spin->disconnect(this);
+}
+
 void JointEditor::refresh() {
     if (m_fields.empty() || !m_document->hasContent()) return;
     m_updating = true;

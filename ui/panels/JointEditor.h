@@ -29,6 +29,9 @@ public:
     /// Edits `document`; with a `viewState` (neither owned; both must outlive this) it follows that one's
     /// selected joint and frame, else setJoint() and setFrame() say what to show.
     explicit JointEditor(Document* document, ViewState* viewState = nullptr, QWidget* parent = nullptr);
+    /// Disconnects the fields first: a focused field's editingFinished on its destruction (after this
+    /// class's part is gone) must not reach the editor.
+    ~JointEditor() override;
 
     /// The joint being edited (skeleton index, -1 for none) and the frame shown.
     void setJoint(int joint);
