@@ -93,10 +93,7 @@ public:
             ++m_i;  // ':'
             skipSpace();
             if (name == key) return true;
-            skipValue();
-            skipSpace();
-            if (peek() == ',') ++m_i;
-            skipSpace();
+            skipToNext();
         }
         m_i = start;
         return false;
@@ -110,16 +107,20 @@ public:
         skipSpace();
         for (std::size_t k = 0; peek() != ']' && m_i < m_t.size(); ++k) {
             if (k == index) return true;
-            skipValue();
-            skipSpace();
-            if (peek() == ',') ++m_i;
-            skipSpace();
+            skipToNext();
         }
         m_i = start;
         return false;
     }
 
 private:
+    /// Past the value here and its comma: at the next member or element (or the closing bracket).
+    void skipToNext() {
+        skipValue();
+        skipSpace();
+        if (peek() == ',') ++m_i;
+        skipSpace();
+    }
     void skipSpace() {
         while (m_i < m_t.size() && (m_t[m_i] == ' ' || m_t[m_i] == '\t' || m_t[m_i] == '\n' || m_t[m_i] == '\r'))
             ++m_i;

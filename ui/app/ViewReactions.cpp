@@ -103,16 +103,6 @@ void ResetCameraReaction::updateEnabledState() { action()->setEnabled(m_document
 
 void ResetCameraReaction::onTriggered() { m_view.resetCamera(); }
 
-FramePathReaction::FramePathReaction(QAction* action, SceneView& view, Document& document)
-    : Reaction(action), m_view(view), m_document(document) {
-    updateOn(&document, &Document::contentReset);
-    updateEnabledState();
-}
-
-void FramePathReaction::updateEnabledState() { action()->setEnabled(m_document.hasContent()); }
-
-void FramePathReaction::onTriggered() { m_view.framePath(); }
-
 SceneOptionReaction::SceneOptionReaction(QAction* action, SceneView& view, Document& document, Option option)
     : Reaction(action), m_view(view), m_document(document), m_option(option) {
     action->setCheckable(true);
@@ -242,7 +232,11 @@ void populateViewMenu(QMenu& menu, QToolBar& tools, SceneView& view, ViewState& 
     follow->setIcon(QIcon(QStringLiteral(":/kinema/icons/follow.svg")));
     tools.addAction(follow);
     addReaction<ResetCameraReaction>(&menu, QObject::tr("&Reset camera"), view, doc)->setShortcut(QKeySequence(Qt::Key_R));
-    QAction* path = addReaction<FramePathReaction>(&menu, QObject::tr("Frame the whole &path"), view, doc);
+    // View ▸ Frame the whole path: Follow off, the whole motion's path in view; while a motion is open.
+    auto* path = new QAction(QObject::tr("Frame the whole &path"), &menu);
+    menu.addAction(path);
+    (new FunctionReaction(path, [&view] { view.framePath(); }, [&doc] { return doc.hasContent(); }))
+        ->updateWhen(&doc, &Document::contentReset);
     path->setObjectName(QStringLiteral("framePath"));
     path->setToolTip(QObject::tr("Turn Follow off and frame the whole path of the motion"));
     menu.addSeparator();

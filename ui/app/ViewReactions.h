@@ -82,21 +82,6 @@ private:
     Document& m_document;
 };
 
-/// View ▸ Frame path: turns Follow off and frames the whole motion's path; enabled while a motion is open.
-class FramePathReaction : public Reaction {
-    Q_OBJECT
-public:
-    FramePathReaction(QAction* action, SceneView& view, Document& document);
-    void updateEnabledState() override;
-
-protected:
-    void onTriggered() override;
-
-private:
-    SceneView& m_view;
-    Document& m_document;
-};
-
 /// A checkable option of the 3D view: Follow the pelvis and Trail of the selected joint (enabled while a
 /// motion is open), Floor shadow (always). Checked as the view says (a walking capture turns follow on).
 class SceneOptionReaction : public Reaction {
