@@ -100,15 +100,18 @@ void ChartView::paintCycleAxis(QPainter& p, double y) const {
     const QRectF r = plotRect(0);
     const QFontMetricsF fm(p.font());
     const double step = niceStep(core::kCyclePercent, std::max(2.0, r.width() / (fm.horizontalAdvance(QStringLiteral("100 %")) * 2.5)));
+    // The unit at the widget's right edge; a tick label it would overlap (the "100 %" in a narrow margin)
+    // is left out, its tick kept.
+    const QString unit = m_document->gaitSet() ? tr("cycle") : tr("left cycle");
+    const double unitX = width() - fm.horizontalAdvance(unit) - 4.0;
     for (double percent = 0.0; percent <= core::kCyclePercent + kSameTime; percent += step) {
         const double x = r.left() + percent / core::kCyclePercent * r.width();
         p.drawLine(QPointF(x, y - 4.0), QPointF(x, y));
         const QString label = QStringLiteral("%1 %").arg(QLocale().toString(percent, 'f', 0));
-        p.drawText(QPointF(x - fm.horizontalAdvance(label) / 2.0, y + fm.ascent() + 1.0), label);
+        const double labelX = x - fm.horizontalAdvance(label) / 2.0;
+        if (labelX + fm.horizontalAdvance(label) + 6.0 <= unitX) p.drawText(QPointF(labelX, y + fm.ascent() + 1.0), label);
     }
-    // After the "100 %" label, which reaches past the plot by half its width.
-    const QString unit = m_document->gaitSet() ? tr("cycle") : tr("left cycle");
-    p.drawText(QPointF(r.right() + fm.horizontalAdvance(QStringLiteral("100 %")) / 2.0 + 6.0, y + fm.ascent() + 1.0), unit);
+    p.drawText(QPointF(unitX, y + fm.ascent() + 1.0), unit);
 }
 
 }  // namespace kinema::ui
