@@ -14,7 +14,7 @@
 #include <QApplication>
 
 #include "app/render/RenderCommands.h"
-#include "app/cli/Translate.h"
+#include "core/Translate.h"
 #include "ui/app/DesktopApp.h"
 #include "ui/document/Language.h"
 #include "ui/scene/SceneView.h"
@@ -23,8 +23,9 @@
 #ifdef KINEMA_HAVE_UI
 namespace {
 
-/// The command line's look-up (app/cli/Translate.h): the program's translation, loaded on first use.
-std::string translateForCli(const char* context, const char* text, const char* disambiguation, int n) {
+/// core's look-up (core/Translate.h) for the messages of core, io and the command line: the program's
+/// translation, loaded on first use.
+std::string translateText(const char* context, const char* text, const char* disambiguation, int n) {
     return kinema::ui::programTranslations().translate(context, text, disambiguation, n).toStdString();
 }
 
@@ -35,7 +36,7 @@ int main(int argc, char** argv) {
     std::vector<std::string> args(argv + 1, argv + argc);
 #ifdef KINEMA_HAVE_UI
     const std::vector<kinema::cli::Registrar> drawing{&kinema::cli::addRenderCommands};
-    kinema::cli::setTranslateHook(&translateForCli);  // messages in the user's language; csv/json stay as they are
+    kinema::core::setTranslateHook(&translateText);  // messages in the user's language; csv/json stay as they are
     if (args.empty() || !kinema::cli::isCliCommand(args.front(), drawing)) {
         if (const auto code = kinema::cli::refuseDesktopStart(args, std::cerr, drawing)) return *code;
         kinema::ui::useSceneSurfaceFormat();

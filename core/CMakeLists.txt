@@ -50,6 +50,7 @@ add_library(kinema_core STATIC
   SuitTrack.h SuitTrack.cpp
   SuitCalibration.h SuitCalibration.cpp
   SuitSolver.h SuitSolver.cpp
+  Translate.h Translate.cpp
   Version.h)
 target_include_directories(kinema_core PUBLIC ${PROJECT_SOURCE_DIR})
 find_package(Threads REQUIRED)

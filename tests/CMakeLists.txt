@@ -73,7 +73,7 @@ kinema_test_suite(core LIBS kinema_core FILES
   CurveSetTest.cpp CurveTest.cpp CurveTestSupport.h DefaultSkeletonTest.cpp DeviationAnalysisTest.cpp
   EditLayerTest.cpp EscapeTest.cpp ForwardKinematicsTest.cpp GaitCyclesTest.cpp GaitEventsTest.cpp JointRolesShapeTest.cpp JointRolesTest.cpp LayerRuleTest.cpp
   MotionAnalysisTest.cpp NormSetTest.cpp RotationTest.cpp RoundingTest.cpp ShoulderIsbTest.cpp
-  GaitDeviationTest.cpp GaitKinematicsTest.cpp GaitScoresTest.cpp)
+  GaitDeviationTest.cpp GaitKinematicsTest.cpp GaitScoresTest.cpp TranslateTest.cpp)
 kinema_test_suite(io LIBS kinema_io PkgConfig::OIIO FILES
   BvhErrorTest.cpp BvhReaderTest.cpp BvhWriterTest.cpp ClinicalSignsTest.cpp CurveSetFileTest.cpp
   DemoGaitsTest.cpp GaitEventsFileTest.cpp ImageFileTest.cpp JsonErrorsTest.cpp JsonTextTest.cpp NormSetFileTest.cpp

@@ -1,5 +1,5 @@
 # cmake -DLUPDATE=... -DSOURCE_DIR=... -DWORK_DIR=... -P CheckTranslations.cmake
-# Runs lupdate over ui/ and app/ into a copy of translations/kinema_zh_CN.ts (the repository's file is left
+# Runs lupdate over core/, io/, ui/ and app/ into a copy of translations/kinema_zh_CN.ts (the repository's file is left
 # as it is) and fails when the copy has an entry without a translation (type="unfinished": a new or changed
 # string) or an entry whose string left the sources (type="vanished"). The same lupdate command as in
 # docs/translation.md.
@@ -9,7 +9,7 @@ set(failures "")
 foreach(language zh_CN)
   set(copy ${WORK_DIR}/kinema_${language}.ts)
   file(COPY_FILE ${SOURCE_DIR}/translations/kinema_${language}.ts ${copy})
-  execute_process(COMMAND ${LUPDATE} -locations none -I ${SOURCE_DIR} ${SOURCE_DIR}/ui ${SOURCE_DIR}/app -ts ${copy}
+  execute_process(COMMAND ${LUPDATE} -locations none -I ${SOURCE_DIR} ${SOURCE_DIR}/core ${SOURCE_DIR}/io ${SOURCE_DIR}/ui ${SOURCE_DIR}/app -ts ${copy}
                   RESULT_VARIABLE result OUTPUT_VARIABLE output ERROR_VARIABLE output)
   if(NOT result EQUAL 0)
     message(FATAL_ERROR "lupdate failed (${result}):\n${output}")
@@ -24,6 +24,6 @@ foreach(language zh_CN)
   endif()
 endforeach()
 if(failures)
-  message(FATAL_ERROR "${failures}Update the translation: lupdate -locations none -I . ui app -ts translations/kinema_zh_CN.ts, then translate the new entries (docs/translation.md).")
+  message(FATAL_ERROR "${failures}Update the translation: lupdate -locations none -I . core io ui app -ts translations/kinema_zh_CN.ts, then translate the new entries (docs/translation.md).")
 endif()
-message(STATUS "Every string of ui/ and app/ has its translation.")
+message(STATUS "Every string of core/, io/, ui/ and app/ has its translation.")

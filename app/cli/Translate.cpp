@@ -5,34 +5,10 @@
 namespace kinema::cli {
 namespace {
 
-TranslateHook g_hook = nullptr;
-
 /// The first code point of Hangul Jamo: from here on the scripts of East Asia, two columns wide.
 constexpr std::uint32_t kFirstWideCodePoint = 0x1100;
 
 }  // namespace
-
-void setTranslateHook(TranslateHook hook) { g_hook = hook; }
-
-std::string translate(const char* context, const char* text, const char* disambiguation, int n) {
-    if (g_hook) return g_hook(context, text, disambiguation, n);
-    std::string out(text);
-    if (n >= 0)
-        for (std::size_t at = out.find("%n"); at != std::string::npos; at = out.find("%n", at))
-            out.replace(at, 2, std::to_string(n));
-    return out;
-}
-
-std::string format(const std::string& pattern, std::initializer_list<std::string> args) {
-    std::string out = pattern;
-    int index = 1;
-    for (const std::string& a : args) {
-        const std::string marker = "%" + std::to_string(index++);
-        const std::size_t at = out.find(marker);
-        if (at != std::string::npos) out.replace(at, marker.size(), a);
-    }
-    return out;
-}
 
 std::string padded(const std::string& text, std::size_t columns) {
     std::size_t used = 0;
