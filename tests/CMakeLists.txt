@@ -148,6 +148,7 @@ if(KINEMA_BUILD_UI)
     GlSceneTrunkTest.cpp
     GlSceneZoomTest.cpp
     GlScreenshotTest.cpp
+    GlSettingsRestartTest.cpp
     GlStartPageTest.cpp
     GlTeachingWalkthroughTest.cpp
     GlTranslationTest.cpp

@@ -3092,6 +3092,14 @@
         <source>The language applies when Kinema starts again: the windows, the reports and the command line&apos;s messages. Files are always written the same way, whatever the language.</source>
         <translation>语言将在 Kinema 下次启动时生效：包括窗口、报告和命令行消息。无论选择何种语言，文件的写入方式始终相同。</translation>
     </message>
+    <message>
+        <source>&amp;Restart now</source>
+        <translation>立即重新启动(&amp;R)</translation>
+    </message>
+    <message>
+        <source>Store the language and start Kinema again in it, on the file that is open</source>
+        <translation>保存所选语言，并以该语言重新启动 Kinema，打开当前的文件</translation>
+    </message>
 </context>
 <context>
     <name>kinema::ui::SettingsReaction</name>
