@@ -12,6 +12,11 @@
 //   the longest gap between its ticks is the longest the UI was blocked; budget 50 ms.
 // - BM_InstallLoadedDocument: the part of opening that runs on the UI thread, replacing a document as big;
 //   budget 50 ms.
+// - BM_DragStepInWindow: one step of a key drag in the chart of the desktop program's window at 1920x1080
+//   (the left knee's keys fitted over a 10,032-frame clip, the current frame under the key): the mouse move,
+//   the re-bake of the frames it changes, the 3D view posed and rendered, the chart repainted, the analysis
+//   of the changed joint installed and the table updated; wall time, llvmpipe's threads included. Budget
+//   16 ms (a 60 Hz mouse).
 
 #include <atomic>
 #include <cstdlib>
@@ -28,6 +33,12 @@
 #include <QSurfaceFormat>
 #include <QTimer>
 
+#include <QDockWidget>
+#include <QMouseEvent>
+#include <QThread>
+
+#include "ui/chart/ChartView.h"
+#include "ui/document/ViewState.h"
 #include "ui/scene/SceneView.h"
 #include "ui/panels/DeviationPanel.h"
 #include "ui/panels/DeviationTableModel.h"
@@ -182,6 +193,73 @@ void BM_LongestUiStallWhileOpening(benchmark::State& state) {
     }
 }
 BENCHMARK(BM_LongestUiStallWhileOpening)->UseManualTime()->Unit(benchmark::kMillisecond)->Iterations(1);
+
+// The normal demo baked for 76 cycles at 120 fps: 10,032 frames, written once to the temp folder.
+QString dragClip() {
+    const auto file = std::filesystem::temp_directory_path() / "kinema-bench-drag-76.bvh";
+    if (!std::filesystem::exists(file)) {
+        const io::BvhDocument doc = io::bakeDemoGait("normal", 76, 120.0);
+        io::writeBvhFile(file, doc.skeleton, doc.motion);
+    }
+    return QString::fromStdString(file.string());
+}
+
+void BM_DragStepInWindow(benchmark::State& state) {
+    ui::MainWindow window;
+    window.resize(1920, 1080);
+    window.show();
+    window.openFile(dragClip());
+    while (window.isBusy() || !window.document().hasContent())
+        QCoreApplication::processEvents(QEventLoop::AllEvents, 10);
+    ui::ChartView& chart = window.chartView();
+    if (auto* dock = qobject_cast<QDockWidget*>(chart.parentWidget())) dock->raise();  // the Chart tab in front
+    window.viewState().selectDof({core::ClinicalJoint::Knee, core::Side::Left, 0});
+    if (!chart.startEditing()) {
+        state.SkipWithError(chart.lastMessage().toStdString().c_str());
+        return;
+    }
+    int lane = -1;
+    const auto lanes = chart.lanes();
+    for (std::size_t i = 0; i < lanes.size(); ++i)
+        if (lanes[i].joint == core::ClinicalJoint::Knee && lanes[i].slot == 0) lane = static_cast<int>(i);
+    // A key in the middle of the clip, with the current frame on it, so that every step poses the body.
+    const auto& keys = chart.editedCurve()->keys();
+    const core::Key key = keys[keys.size() / 2];
+    window.viewState().setFrame(static_cast<int>(key.time / window.document().frameTimeSeconds()));
+    auto settle = [&] {
+        while (!window.document().analysisIsCurrent() || window.isBusy()) {
+            QCoreApplication::processEvents(QEventLoop::AllEvents, 5);
+            QThread::usleep(50);
+        }
+        QCoreApplication::processEvents();  // the chart's and the table's pending paints
+        window.sceneView().scene().finish();
+    };
+    settle();
+    const QPointF at = chart.toPixel(std::max(lane, 0), key.time, key.value);
+    auto send = [&](QEvent::Type type, QPointF p, Qt::MouseButton b, Qt::MouseButtons bs) {
+        QMouseEvent e(type, p, chart.mapToGlobal(p.toPoint()), b, bs, Qt::NoModifier);
+        QApplication::sendEvent(&chart, &e);
+    };
+    send(QEvent::MouseButtonPress, at, Qt::LeftButton, Qt::LeftButton);
+    int step = 0;
+    double moveMs = 0, analysedMs = 0;
+    QElapsedTimer clock;
+    for (auto _ : state) {
+        ++step;
+        clock.start();
+        send(QEvent::MouseMove, QPointF(at.x(), at.y() + (step % 2 ? 1.0 : -1.0) * (1 + step % 7)), Qt::NoButton,
+             Qt::LeftButton);
+        moveMs += clock.nsecsElapsed() / 1e6;
+        while (!window.document().analysisIsCurrent()) QCoreApplication::processEvents(QEventLoop::AllEvents, 5);
+        analysedMs += clock.nsecsElapsed() / 1e6;
+        settle();
+    }
+    state.counters["move_ms"] = moveMs / step;
+    state.counters["analysed_ms"] = analysedMs / step;
+    send(QEvent::MouseButtonRelease, at, Qt::LeftButton, Qt::NoButton);
+    state.counters["frames"] = window.document().frameCount();
+}
+BENCHMARK(BM_DragStepInWindow)->Unit(benchmark::kMillisecond)->UseRealTime();
 
 }  // namespace
 
