@@ -9,6 +9,7 @@
 #include "core/GaitEvents.h"
 #include "core/GaitKinematics.h"
 #include "core/SkeletonMetrics.h"
+#include "core/Translate.h"
 
 namespace kinema::core {
 
@@ -21,16 +22,18 @@ JointRoleSearch findRoles(const Skeleton& skeleton, const PoseCache& poses) {
 SegmentCalibration calibrate(const Skeleton& skeleton, const Motion& motion, const PoseCache& poses,
                              const JointRoleMap& roles, std::optional<std::size_t> referenceFrame) {
     if (referenceFrame && *referenceFrame >= motion.frameCount())
-        throw Error("reference frame " + std::to_string(*referenceFrame) + " is beyond the last frame (" +
-                    std::to_string(motion.frameCount()) + " frames)");
+        throw Error(core::format(core::translate("kinema::core::ClinicalAnalysis",
+                                                 "reference frame %1 is beyond the last frame (%2 frames)"),
+                                 {std::to_string(*referenceFrame), std::to_string(motion.frameCount())}));
     if (isKinemaSkeleton(skeleton)) {
         SegmentCalibration cal =
             referenceFrame ? calibrateSegments(skeleton, roles, motion.frame(*referenceFrame), referenceFrame)
                            : calibrateSegments(skeleton, roles);
         if (!referenceFrame) {
             cal.neutral.kind = Neutral::Kind::Construction;
-            cal.neutral.description =
-                "Kinema's own skeleton: its standing rest pose is the neutral by construction";
+            cal.neutral.description = core::translate(
+                "kinema::core::ClinicalAnalysis",
+                "Kinema's own skeleton: its standing rest pose is the neutral by construction");
         }
         return cal;
     }
@@ -46,19 +49,22 @@ std::vector<std::string> ClinicalAnalysis::notes() const {
         std::string why;
         if (gaitEvents)
             for (const std::string& m : gaitEvents->messages) why += (why.empty() ? "" : "; ") + m;
-        out.push_back("nothing judged against the gait band: " + (why.empty() ? std::string("no gait cycles found") : why));
+        out.push_back(core::format(
+            core::translate("kinema::core::ClinicalAnalysis", "nothing judged against the gait band: %1"),
+            {why.empty() ? core::translate("kinema::core::ClinicalAnalysis", "no gait cycles found") : why}));
     }
     out.insert(out.end(), calibration.messages.begin(), calibration.messages.end());
     out.insert(out.end(), calibration.checks.begin(), calibration.checks.end());
     for (ClinicalJoint j : kAllClinicalJoints)
         for (Side side : kBothSides)
             if (const std::size_t n = angles.singularFrames(j, side))
-                out.push_back(std::string(toString(j)) + " " + std::string(toString(side)) + ": " +
-                              std::to_string(n) + " frames within " +
-                              std::to_string(static_cast<int>(kSingularityMarginDeg)) +
-                              " deg of the Z-X-Y gimbal lock (abduction near +-90): flexion and rotation are "
-                              "unreliable there (kinema angles --shoulder-isb gives the ISB Y-X-Y shoulder "
-                              "angles)");
+                out.push_back(core::format(
+                    core::translate("kinema::core::ClinicalAnalysis",
+                                    "%1 %2: %3 frames within %4 deg of the Z-X-Y gimbal lock (abduction near "
+                                    "+-90): flexion and rotation are unreliable there (kinema angles "
+                                    "--shoulder-isb gives the ISB Y-X-Y shoulder angles)"),
+                    {std::string(toString(j)), std::string(toString(side)), std::to_string(n),
+                     std::to_string(static_cast<int>(kSingularityMarginDeg))}));
     return out;
 }
 

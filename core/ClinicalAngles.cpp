@@ -5,6 +5,7 @@
 #include <limits>
 
 #include "core/Error.h"
+#include "core/Translate.h"
 
 namespace kinema::core {
 namespace {
@@ -201,15 +202,17 @@ std::array<double, 3> solveRotationChannels(const Skeleton& s, const SegmentCali
                                             const double* row, ClinicalJoint joint, Side side,
                                             const glm::dvec3& desiredDeg) {
     if (!cal.isAvailable(joint, side))
-        throw Error("no clinical angles for the " + std::string(toString(side)) + " " +
-                    std::string(toString(joint)) + " (its joints were not found)");
+        throw Error(core::format(core::translate("kinema::core::ClinicalAngles",
+                                                 "no clinical angles for the %1 (its joints were not found)"),
+                                 {std::string(toString(side)) + " " + std::string(toString(joint))}));
     const SegmentFrame& p = cal.segment(proximalSegment(joint, side));
     const SegmentFrame& d = cal.segment(distalSegment(joint, side));
     const Joint& dj = s.joint(d.joint);
     if (!dj.rotationOrder)
-        throw Error("joint " + dj.name + " has " + std::to_string(dj.rotationCount) +
-                    " rotation channels; setting the " + std::string(toString(joint)) +
-                    " angles needs three");
+        throw Error(core::format(
+            core::translate("kinema::core::ClinicalAngles",
+                            "joint %1 has %2 rotation channels; setting the %3 angles needs three"),
+            {dj.name, std::to_string(dj.rotationCount), std::string(toString(joint))}));
     glm::dvec3 cardan;
     for (int k = 0; k < 3; ++k) cardan[k] = clinicalSign(joint, side, k) * desiredDeg[k];
     const glm::dquat rel = axisQuat(2, cardan[0]) * axisQuat(0, cardan[1]) * axisQuat(1, cardan[2]);
@@ -234,8 +237,9 @@ void setClinicalAngles(const Skeleton& s, const SegmentCalibration& cal, double*
 void setClinicalAngles(const Skeleton& s, const SegmentCalibration& cal, Motion& motion, std::size_t first,
                        std::size_t count, ClinicalJoint joint, Side side, const glm::dvec3* desiredDeg) {
     if (first + count > motion.frameCount())
-        throw Error("frames " + std::to_string(first) + ".." + std::to_string(first + count) +
-                    " beyond the motion's " + std::to_string(motion.frameCount()));
+        throw Error(core::format(
+            core::translate("kinema::core::ClinicalAngles", "frames %1..%2 beyond the motion's %3"),
+            {std::to_string(first), std::to_string(first + count), std::to_string(motion.frameCount())}));
     for (std::size_t i = 0; i < count; ++i)
         setClinicalAngles(s, cal, motion.frame(first + i), joint, side, desiredDeg[i]);
 }

@@ -4,6 +4,7 @@
 #include <string>
 
 #include "core/Error.h"
+#include "core/Translate.h"
 
 namespace kinema::core {
 
@@ -21,14 +22,16 @@ std::vector<ChannelValue> clinicalFrameEdit(const Skeleton& skeleton, const Segm
 EditRegion dofCurveEdit(const Skeleton& skeleton, const SegmentCalibration& calibration, const Motion& motion,
                         DofId dof, std::size_t first, const double* valuesDeg, std::size_t count,
                         const double* currentAngles) {
-    if (count == 0) throw Error("a curve over no frames");
+    if (count == 0) throw Error(core::translate("kinema::core::ClinicalEdit", "a curve over no frames"));
     if (first + count > motion.frameCount())
-        throw Error("frames " + std::to_string(first) + ".." + std::to_string(first + count - 1) +
-                    " beyond the motion's " + std::to_string(motion.frameCount()));
+        throw Error(core::format(
+            core::translate("kinema::core::ClinicalEdit", "frames %1..%2 beyond the motion's %3"),
+            {std::to_string(first), std::to_string(first + count - 1), std::to_string(motion.frameCount())}));
     const int cj = channelJoint(calibration, dof.joint, dof.side);
     if (cj < 0)
-        throw Error("no clinical angles for the " + std::string(toString(dof.side)) + " " +
-                    std::string(toString(dof.joint)) + " (its joints were not found)");
+        throw Error(core::format(core::translate("kinema::core::ClinicalEdit",
+                                                 "no clinical angles for the %1 (its joints were not found)"),
+                                 {std::string(toString(dof.side)) + " " + std::string(toString(dof.joint))}));
     const Joint& j = skeleton.joint(cj);
     std::vector<ChannelSpan> spans(3);
     for (std::size_t k = 0; k < 3; ++k) {
@@ -38,7 +41,9 @@ EditRegion dofCurveEdit(const Skeleton& skeleton, const SegmentCalibration& cali
     const int column = angleColumn(dof.joint, dof.side, 0);
     for (std::size_t i = 0; i < count; ++i) {
         if (!std::isfinite(valuesDeg[i]))
-            throw Error("the curve's value at frame " + std::to_string(first + i) + " is not a number");
+            throw Error(core::format(core::translate("kinema::core::ClinicalEdit",
+                                                     "the curve's value at frame %1 is not a number"),
+                                     {std::to_string(first + i)}));
         const double* current = currentAngles + i * kAngleColumnCount + column;
         glm::dvec3 desired(current[0], current[1], current[2]);
         desired[dof.slot] = valuesDeg[i];

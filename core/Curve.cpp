@@ -6,6 +6,7 @@
 
 #include "core/Bezier.h"
 #include "core/Error.h"
+#include "core/Translate.h"
 
 namespace kinema::core {
 
@@ -21,7 +22,8 @@ bool isAutomatic(HandleType type) {
 }
 
 std::string keyLabel(std::size_t index, const Key& key) {
-    return "key " + std::to_string(index) + " (id " + std::to_string(key.id) + ")";
+    return core::format(core::translate("kinema::core::Curve", "key %1 (id %2)"),
+                        {std::to_string(index), std::to_string(key.id)});
 }
 
 }  // namespace
@@ -40,17 +42,24 @@ void Curve::validateAndAssignIds() {
         const Key& k = m_keys[i];
         if (!std::isfinite(k.time) || !std::isfinite(k.value) || !std::isfinite(k.in.dx) ||
             !std::isfinite(k.in.dy) || !std::isfinite(k.out.dx) || !std::isfinite(k.out.dy)) {
-            throw Error("curve " + keyLabel(i, k) + ": time, value and handles must be finite");
+            throw Error(core::format(
+                core::translate("kinema::core::Curve", "curve %1: time, value and handles must be finite"),
+                {keyLabel(i, k)}));
         }
         if (periodic() && (k.time < 0.0 || k.time >= kCyclePercent)) {
-            throw Error("curve " + keyLabel(i, k) + ": time " + std::to_string(k.time) +
-                        " is outside the gait cycle [0, 100) %");
+            throw Error(
+                core::format(core::translate("kinema::core::Curve",
+                                             "curve %1: time %2 is outside the gait cycle [0, 100) %"),
+                             {keyLabel(i, k), std::to_string(k.time)}));
         }
         if (i > 0 && !(k.time > m_keys[i - 1].time)) {
-            throw Error("curve " + keyLabel(i, k) + ": key times must be strictly increasing");
+            throw Error(core::format(
+                core::translate("kinema::core::Curve", "curve %1: key times must be strictly increasing"),
+                {keyLabel(i, k)}));
         }
         if (k.id != 0 && !ids.insert(k.id).second) {
-            throw Error("curve " + keyLabel(i, k) + ": duplicate key id");
+            throw Error(core::format(core::translate("kinema::core::Curve", "curve %1: duplicate key id"),
+                                     {keyLabel(i, k)}));
         }
     }
     std::uint32_t next = ids.empty() ? 1 : *ids.rbegin() + 1;
@@ -118,11 +127,17 @@ void Curve::computeHandles() {
             continue;
         }
         if (k.in.dx > 0.0) {
-            m_repairs.push_back(keyLabel(i, k) + ": incoming handle pointed forward in time; clamped");
+            m_repairs.push_back(
+                core::format(core::translate("kinema::core::Curve",
+                                             "%1: incoming handle pointed forward in time; clamped"),
+                             {keyLabel(i, k)}));
             k.in.dx = 0.0;
         }
         if (k.out.dx < 0.0) {
-            m_repairs.push_back(keyLabel(i, k) + ": outgoing handle pointed backward in time; clamped");
+            m_repairs.push_back(
+                core::format(core::translate("kinema::core::Curve",
+                                             "%1: outgoing handle pointed backward in time; clamped"),
+                             {keyLabel(i, k)}));
             k.out.dx = 0.0;
         }
         if (k.handleType == HandleType::Aligned) {
@@ -154,9 +169,11 @@ void Curve::repairMonotonicity() {
             k.out.dy *= f;
             next.in.dx *= f;
             next.in.dy *= f;
-            m_repairs.push_back("segment " + keyLabel(i, k) + " → " + keyLabel((i + 1) % n, next) +
-                                ": handles shortened by factor " + std::to_string(f) +
-                                " so that time never runs backwards");
+            m_repairs.push_back(core::format(
+                core::translate(
+                    "kinema::core::Curve",
+                    "segment %1 → %2: handles shortened by factor %3 so that time never runs backwards"),
+                {keyLabel(i, k), keyLabel((i + 1) % n, next), std::to_string(f)}));
         }
     }
 }
@@ -243,7 +260,9 @@ double Curve::segmentParameter(const Segment& s, double x) const {
     if (s.linearTime) return std::clamp((x - s.x0) * s.invDelta, 0.0, 1.0);
     const BezierSolve solve = solveBezierParameter(s.xControl, x);
     if (!solve.converged) {
-        throw Error("curve: t(x) solver did not converge at x = " + std::to_string(x));
+        throw Error(core::format(
+            core::translate("kinema::core::Curve", "curve: t(x) solver did not converge at x = %1"),
+            {std::to_string(x)}));
     }
     return solve.t;
 }

@@ -7,6 +7,7 @@
 #include "core/CurveEdit.h"
 #include "core/Error.h"
 #include "core/ForwardKinematics.h"
+#include "core/Translate.h"
 
 namespace kinema::core {
 namespace {
@@ -41,12 +42,14 @@ bool sameCurve(const std::optional<Curve>& a, const std::optional<Curve>& b) {
 
 void checkOptions(const BakeOptions& o) {
     if (!(std::isfinite(o.cycleSeconds) && o.cycleSeconds > 0.0))
-        throw Error("bake: the cycle duration must be a positive number of seconds");
+        throw Error(core::translate("kinema::core::CurveBake",
+                                    "bake: the cycle duration must be a positive number of seconds"));
     if (!(std::isfinite(o.frameRate) && o.frameRate > 0.0))
-        throw Error("bake: the frame rate must be positive");
-    if (o.cycles < 1) throw Error("bake: at least one gait cycle is needed");
+        throw Error(core::translate("kinema::core::CurveBake", "bake: the frame rate must be positive"));
+    if (o.cycles < 1)
+        throw Error(core::translate("kinema::core::CurveBake", "bake: at least one gait cycle is needed"));
     if (!std::isfinite(o.startPercent) || !std::isfinite(o.rightPhaseShiftPercent))
-        throw Error("bake: phases must be finite");
+        throw Error(core::translate("kinema::core::CurveBake", "bake: phases must be finite"));
 }
 
 }  // namespace
@@ -81,8 +84,10 @@ CurveBaker::CurveBaker(const Skeleton& skeleton, const SegmentCalibration& calib
     // The base: the given motion, or the rest pose held for the baked length.
     if (base) {
         if (base->channelCount() != channels)
-            throw Error("bake: the base motion has " + std::to_string(base->channelCount()) +
-                        " channels, the skeleton " + std::to_string(channels));
+            throw Error(
+                core::format(core::translate("kinema::core::CurveBake",
+                                             "bake: the base motion has %1 channels, the skeleton %2"),
+                             {std::to_string(base->channelCount()), std::to_string(channels)}));
         m_base = *base;
     } else {
         std::size_t frames = 1;
@@ -143,7 +148,10 @@ CurveBaker::CurveBaker(const Skeleton& skeleton, const SegmentCalibration& calib
         JointPlan& p = m_plans[planIndex(d.joint, d.side)];
         if (!curves[static_cast<std::size_t>(c)]) continue;
         if (p.joint < 0) {
-            m_messages.push_back("skipped " + columnName(d) + ": that joint was not found in the skeleton");
+            m_messages.push_back(
+                core::format(core::translate("kinema::core::CurveBake",
+                                             "skipped %1: that joint was not found in the skeleton"),
+                             {columnName(d)}));
             continue;
         }
         p.curves[static_cast<std::size_t>(d.slot)] = std::move(curves[static_cast<std::size_t>(c)]);
@@ -152,15 +160,18 @@ CurveBaker::CurveBaker(const Skeleton& skeleton, const SegmentCalibration& calib
         const JointPlan& p = m_plans[i];
         if (p.joint < 0 || !(p.curves[0] || p.curves[1] || p.curves[2])) continue;
         if (!p.order)
-            throw Error("bake: joint " + skeleton.joint(p.joint).name + " has " +
-                        std::to_string(skeleton.joint(p.joint).rotationCount) +
-                        " rotation channels; setting its clinical angles needs three");
+            throw Error(core::format(
+                core::translate(
+                    "kinema::core::CurveBake",
+                    "bake: joint %1 has %2 rotation channels; setting its clinical angles needs three"),
+                {skeleton.joint(p.joint).name, std::to_string(skeleton.joint(p.joint).rotationCount)}));
         solveJoint(i);
     }
 }
 
 std::array<std::optional<Curve>, kAngleColumnCount> CurveBaker::curvesOf(const CurveSet& set, bool record) {
-    if (set.timeBase() != m_timeBase) throw Error("bake: the curve set's time base changed");
+    if (set.timeBase() != m_timeBase)
+        throw Error(core::translate("kinema::core::CurveBake", "bake: the curve set's time base changed"));
     std::array<std::optional<Curve>, kAngleColumnCount> out;
     // "both" entries first, so an explicit left or right entry of the same DOF wins.
     for (int pass = 0; pass < 2; ++pass)
@@ -170,8 +181,10 @@ std::array<std::optional<Curve>, kAngleColumnCount> CurveBaker::curvesOf(const C
             const std::vector<DofId> dofs = dofsOfEntry(e.joint, e.side, e.dof);
             if (dofs.empty()) {
                 if (record)
-                    m_messages.push_back("skipped curve " + e.joint + " " + e.side + " " + e.dof +
-                                         ": not a clinical joint angle Kinema bakes");
+                    m_messages.push_back(core::format(
+                        core::translate("kinema::core::CurveBake",
+                                        "skipped curve %1 %2 %3: not a clinical joint angle Kinema bakes"),
+                        {e.joint, e.side, e.dof}));
                 continue;
             }
             for (const DofId& d : dofs) {
@@ -279,7 +292,8 @@ BakeChange CurveBaker::setCurve(DofId dof, const Curve* curve) {
     JointPlan& p = m_plans[planIndex(dof.joint, dof.side)];
     if (p.joint < 0) return {};
     if (curve && curve->timeBase() != m_timeBase)
-        throw Error("bake: the curve's time base differs from the set's");
+        throw Error(
+            core::translate("kinema::core::CurveBake", "bake: the curve's time base differs from the set's"));
     std::array<bool, kClinicalJointCount * 2> dirty{};
     std::optional<Curve> next;
     if (curve) next = *curve;
@@ -307,9 +321,11 @@ BakeChange CurveBaker::resolve(std::array<bool, kClinicalJointCount * 2> dirty) 
         if (!dirty[i]) continue;
         const JointPlan& p = m_plans[i];
         if ((p.curves[0] || p.curves[1] || p.curves[2]) && !p.order)
-            throw Error("bake: joint " + m_skeleton->joint(p.joint).name + " has " +
-                        std::to_string(m_skeleton->joint(p.joint).rotationCount) +
-                        " rotation channels; setting its clinical angles needs three");
+            throw Error(core::format(
+                core::translate(
+                    "kinema::core::CurveBake",
+                    "bake: joint %1 has %2 rotation channels; setting its clinical angles needs three"),
+                {m_skeleton->joint(p.joint).name, std::to_string(m_skeleton->joint(p.joint).rotationCount)}));
         solveJoint(i);
         change.joints.push_back(p.joint);
     }
@@ -320,18 +336,24 @@ BakeChange CurveBaker::resolve(std::array<bool, kClinicalJointCount * 2> dirty) 
 double applyWalkingRoot(const Skeleton& skeleton, const SegmentCalibration& calibration, Motion& motion,
                         const WalkingRootOptions& options) {
     const std::vector<int> roots = skeleton.roots();
-    if (roots.empty()) throw Error("walking root: the skeleton has no joints");
+    if (roots.empty())
+        throw Error(core::translate("kinema::core::CurveBake", "walking root: the skeleton has no joints"));
     const Joint& root = skeleton.joint(roots.front());
     for (int a = 0; a < 3; ++a)
         if (root.positionColumn[static_cast<std::size_t>(a)] < 0)
-            throw Error("walking root: the root joint " + root.name + " needs three position channels");
+            throw Error(
+                core::format(core::translate("kinema::core::CurveBake",
+                                             "walking root: the root joint %1 needs three position channels"),
+                             {root.name}));
     std::array<int, 2> ankles{calibration.roles.joint(Role::Ankle, Side::Left),
                               calibration.roles.joint(Role::Ankle, Side::Right)};
     if (ankles[0] < 0 || ankles[1] < 0)
-        throw Error("walking root: both ankle joints are needed (joint roles)");
+        throw Error(core::translate("kinema::core::CurveBake",
+                                    "walking root: both ankle joints are needed (joint roles)"));
     if (glm::dot(calibration.up, calibration.up) < 0.5 ||
         glm::dot(calibration.forward, calibration.forward) < 0.5)
-        throw Error("walking root: the body's up and forward directions are unknown");
+        throw Error(core::translate("kinema::core::CurveBake",
+                                    "walking root: the body's up and forward directions are unknown"));
     // The floor's normal is the world axis nearest to the body's up (a rest pose may lean a little); the
     // walk is along the body's forward direction made horizontal.
     glm::dvec3 up(0.0);
@@ -341,7 +363,8 @@ double applyWalkingRoot(const Skeleton& skeleton, const SegmentCalibration& cali
     up[axis] = calibration.up[axis] > 0.0 ? 1.0 : -1.0;
     glm::dvec3 forward = calibration.forward - up * glm::dot(calibration.forward, up);
     if (glm::dot(forward, forward) < 1e-6)
-        throw Error("walking root: the body faces straight up or down at rest");
+        throw Error(core::translate("kinema::core::CurveBake",
+                                    "walking root: the body faces straight up or down at rest"));
     forward = glm::normalize(forward);
     const std::size_t n = static_cast<std::size_t>(skeleton.jointCount());
     std::vector<glm::dvec3> pos(n);

@@ -7,6 +7,7 @@
 
 #include "core/Bezier.h"
 #include "core/Error.h"
+#include "core/Translate.h"
 
 namespace kinema::core {
 
@@ -55,7 +56,9 @@ KeyInsertion insertKey(const Curve& curve, double x) {
     if (periodic) x = wrapPercent(x);
     for (const Key& k : keys) {
         if (std::abs(k.time - x) < kMinKeyGap) {
-            throw Error("cannot insert a key at " + std::to_string(x) + ": a key already exists there");
+            throw Error(core::format(core::translate("kinema::core::CurveEdit",
+                                                     "cannot insert a key at %1: a key already exists there"),
+                                     {std::to_string(x)}));
         }
     }
     Key added;

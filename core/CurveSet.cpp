@@ -5,6 +5,7 @@
 
 #include "core/CurveEdit.h"
 #include "core/Error.h"
+#include "core/Translate.h"
 
 namespace kinema::core {
 
@@ -31,8 +32,10 @@ const CurveEntry* CurveSet::find(const std::string& joint, const std::string& si
 
 void CurveSet::set(CurveEntry entry) {
     if (entry.curve.timeBase() != m_timeBase) {
-        throw Error("curve set: curve " + entry.joint + "/" + entry.side + "/" + entry.dof +
-                    " has a different time base than the set");
+        throw Error(
+            core::format(core::translate("kinema::core::CurveSet",
+                                         "curve set: curve %1/%2/%3 has a different time base than the set"),
+                         {entry.joint, entry.side, entry.dof}));
     }
     for (CurveEntry& e : m_curves) {
         if (sameKey(e, entry.joint, entry.side, entry.dof)) {

@@ -5,6 +5,7 @@
 
 #include "core/Error.h"
 #include "core/ForwardKinematics.h"
+#include "core/Translate.h"
 
 namespace kinema::core {
 namespace {
@@ -79,8 +80,10 @@ DeviationReport analyzeDeviations(const ClinicalAngleSeries& series, const NormS
     report.borderlineMarginDeg = options.borderlineMarginDeg;
     report.zeroToleranceDeg = norms.zeroToleranceDeg;
     if (report.firstFrame >= report.lastFrame)
-        throw Error("no frames to analyse: frames " + std::to_string(report.firstFrame) + " to " +
-                    std::to_string(report.lastFrame) + " of " + std::to_string(series.frameCount()));
+        throw Error(core::format(
+            core::translate("kinema::core::DeviationAnalysis", "no frames to analyse: frames %1 to %2 of %3"),
+            {std::to_string(report.firstFrame), std::to_string(report.lastFrame),
+             std::to_string(series.frameCount())}));
     std::vector<DeviationRow> all;
     for (ClinicalJoint joint : kAllClinicalJoints)
         for (Side side : kBothSides)

@@ -4,6 +4,7 @@
 #include <iterator>
 
 #include "core/Error.h"
+#include "core/Translate.h"
 
 namespace kinema::core {
 
@@ -20,7 +21,7 @@ EditRegion frameEdit(std::size_t frame, const std::vector<ChannelValue>& values)
 }
 
 EditRegion spanEdit(std::size_t first, std::size_t count, std::vector<ChannelSpan> spans) {
-    if (count == 0) throw Error("an edit over no frames");
+    if (count == 0) throw Error(core::translate("kinema::core::EditLayer", "an edit over no frames"));
     std::sort(spans.begin(), spans.end(),
               [](const ChannelSpan& a, const ChannelSpan& b) { return a.column < b.column; });
     EditRegion r;
@@ -28,10 +29,12 @@ EditRegion spanEdit(std::size_t first, std::size_t count, std::vector<ChannelSpa
     r.last = first + count - 1;
     for (ChannelSpan& s : spans) {
         if (s.values.size() != count)
-            throw Error("a span of " + std::to_string(s.values.size()) + " values for an edit of " +
-                        std::to_string(count) + " frames");
+            throw Error(core::format(
+                core::translate("kinema::core::EditLayer", "a span of %1 values for an edit of %2 frames"),
+                {std::to_string(s.values.size()), std::to_string(count)}));
         if (!r.columns.empty() && r.columns.back() == s.column)
-            throw Error("column " + std::to_string(s.column) + " given twice");
+            throw Error(core::format(core::translate("kinema::core::EditLayer", "column %1 given twice"),
+                                     {std::to_string(s.column)}));
         s.first = first;
         r.columns.push_back(s.column);
     }
@@ -44,7 +47,9 @@ bool canCombine(const EditRegion& a, const EditRegion& b) {
 }
 
 EditRegion overlay(const EditRegion& base, const EditRegion& top) {
-    if (!canCombine(base, top)) throw Error("edits of other channels or frames apart do not combine");
+    if (!canCombine(base, top))
+        throw Error(core::translate("kinema::core::EditLayer",
+                                    "edits of other channels or frames apart do not combine"));
     EditLayer scratch;
     scratch.restore(base);
     scratch.restore(top);

@@ -9,6 +9,7 @@
 
 #include "core/Error.h"
 #include "core/HugePages.h"
+#include "core/Translate.h"
 
 namespace kinema::core {
 namespace {
@@ -124,8 +125,9 @@ PoseCache::PoseCache(const Skeleton& skeleton, const Motion& motion, const Progr
                      unsigned threads)
     : m_jointCount(skeleton.jointCount()), m_frameCount(motion.frameCount()) {
     if (motion.channelCount() != static_cast<std::size_t>(skeleton.channelCount()))
-        throw Error("motion has " + std::to_string(motion.channelCount()) + " channels, skeleton " +
-                    std::to_string(skeleton.channelCount()));
+        throw Error(core::format(
+            core::translate("kinema::core::ForwardKinematics", "motion has %1 channels, skeleton %2"),
+            {std::to_string(motion.channelCount()), std::to_string(skeleton.channelCount())}));
     static_assert(std::is_trivially_default_constructible_v<glm::dvec3> &&
                   std::is_trivially_default_constructible_v<glm::dquat>);
     m_positions.reset(new glm::dvec3[m_frameCount * stride()]);

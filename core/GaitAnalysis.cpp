@@ -7,6 +7,7 @@
 
 #include "core/GaitKinematics.h"
 #include "core/SkeletonMetrics.h"
+#include "core/Translate.h"
 
 namespace kinema::core {
 
@@ -22,9 +23,14 @@ std::string formatNumber(double value, int decimals) {
 
 std::string scalingText(const HeightEstimate& height) {
     if (height.metresPerUnit <= 0.0)
-        return "lengths in file units: the length unit could not be guessed (" + height.explanation + ")";
-    return "lengths in metres: standing height " + formatNumber(height.heightFileUnits * height.metresPerUnit, 2) +
-           " m in the motion (" + toString(height.unit) + ")";
+        return core::format(
+            core::translate("kinema::core::GaitAnalysis",
+                            "lengths in file units: the length unit could not be guessed (%1)"),
+            {height.explanation});
+    return core::format(
+        core::translate("kinema::core::GaitAnalysis",
+                        "lengths in metres: standing height %1 m in the motion (%2)"),
+        {formatNumber(height.heightFileUnits * height.metresPerUnit, 2), unitName(height.unit)});
 }
 
 }  // namespace
@@ -71,9 +77,12 @@ GaitAnalysis analyseGait(const Skeleton& skeleton, const Motion& motion, const P
     out.messages = out.detection.messages;
     out.cycles = cyclesFromEvents(out.detection.events, out.detection.excluded);
     if (out.cycles.empty() && out.messages.empty())
-        out.messages.push_back(out.detection.events.empty()
-                                   ? "no gait cycles: no foot strikes or foot offs were found"
-                                   : "no gait cycles: no foot has two foot strikes with a foot off between");
+        out.messages.push_back(
+            out.detection.events.empty()
+                ? core::translate("kinema::core::GaitAnalysis",
+                                  "no gait cycles: no foot strikes or foot offs were found")
+                : core::translate("kinema::core::GaitAnalysis",
+                                  "no gait cycles: no foot has two foot strikes with a foot off between"));
 
     const HeightEstimate height = estimateHeight(skeleton, motion);
     out.metresPerUnit = height.metresPerUnit > 0.0 ? height.metresPerUnit : 1.0;
@@ -102,10 +111,13 @@ GaitAnalysis analyseGait(const Skeleton& skeleton, const Motion& motion, const P
             for (const GaitBand& b : bands->bands)
                 if (b.id == *options.bandId) band = &b;
             if (!band) {
-                out.messages.push_back("gait band '" + *options.bandId + "' is not in " + bands->name +
-                                       "; using the band nearest to the walking speed");
+                out.messages.push_back(core::format(
+                    core::translate(
+                        "kinema::core::GaitAnalysis",
+                        "gait band '%1' is not in %2; using the band nearest to the walking speed"),
+                    {*options.bandId, bands->name}));
             } else {
-                out.bandChoice = "chosen by the user";
+                out.bandChoice = core::translate("kinema::core::GaitAnalysis", "chosen by the user");
             }
         }
         if (!band) {
@@ -115,14 +127,19 @@ GaitAnalysis analyseGait(const Skeleton& skeleton, const Motion& motion, const P
             const std::optional<double> leg =
                 out.legLengthMetres > 0.0 ? std::optional<double>(out.legLengthMetres) : std::nullopt;
             band = bands->nearest(metresPerSecond, leg);
-            out.bandChoice = metresPerSecond
-                                 ? "nearest to the measured walking speed " + formatNumber(*metresPerSecond, 2) + " m/s"
-                                 : "as the walking speed is not known";
+            out.bandChoice =
+                metresPerSecond
+                    ? core::format(core::translate("kinema::core::GaitAnalysis",
+                                                   "nearest to the measured walking speed %1 m/s"),
+                                   {formatNumber(*metresPerSecond, 2)})
+                    : core::translate("kinema::core::GaitAnalysis", "as the walking speed is not known");
             if (metresPerSecond && leg && band && band->speedDimensionless && !band->speedMetresPerSecond)
-                out.bandChoice += " (dimensionless " +
-                                  formatNumber(*metresPerSecond / std::sqrt(kGravityMetresPerSecond2 * *leg), 3) +
-                                  " with a leg length of " + formatNumber(*leg, 2) + " m; the band's " +
-                                  formatNumber(*band->speedDimensionless, 3) + ")";
+                out.bandChoice = core::format(
+                    core::translate("kinema::core::GaitAnalysis",
+                                    "%1 (dimensionless %2 with a leg length of %3 m; the band's %4)"),
+                    {out.bandChoice,
+                     formatNumber(*metresPerSecond / std::sqrt(kGravityMetresPerSecond2 * *leg), 3),
+                     formatNumber(*leg, 2), formatNumber(*band->speedDimensionless, 3)});
         }
         if (band) {
             out.band = *band;

@@ -6,6 +6,7 @@
 #include <limits>
 
 #include "core/Error.h"
+#include "core/Translate.h"
 
 namespace kinema::core {
 namespace {
@@ -54,9 +55,12 @@ const GaitBand* GaitBandSet::find(const std::string& idOrSpeed) const {
 CycleCurve resampleToCycle(const std::vector<double>& percent, const std::vector<double>& values) {
     if (percent.size() != values.size() || percent.size() < 2 || percent.front() != 0.0 ||
         percent.back() != 100.0)
-        throw Error("a band curve needs at least two points from 0 to 100 % with one value each");
+        throw Error(
+            core::translate("kinema::core::GaitBand",
+                            "a band curve needs at least two points from 0 to 100 % with one value each"));
     for (std::size_t i = 1; i < percent.size(); ++i)
-        if (!(percent[i] > percent[i - 1])) throw Error("a band curve's percents must increase");
+        if (!(percent[i] > percent[i - 1]))
+            throw Error(core::translate("kinema::core::GaitBand", "a band curve's percents must increase"));
     CycleCurve out{};
     std::size_t k = 0;
     for (int p = 0; p < kCyclePoints; ++p) {

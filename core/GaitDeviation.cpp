@@ -6,6 +6,7 @@
 
 #include "core/Error.h"
 #include "core/GaitKinematics.h"
+#include "core/Translate.h"
 
 namespace kinema::core {
 namespace {
@@ -166,8 +167,10 @@ DeviationReport analyzeDeviationsAgainstBand(const ClinicalAngleSeries& series,
     report.borderlineMarginDeg = options.borderlineMarginDeg;
     report.zeroToleranceDeg = 0.0;
     if (report.firstFrame >= report.lastFrame)
-        throw Error("no frames to analyse: frames " + std::to_string(report.firstFrame) + " to " +
-                    std::to_string(report.lastFrame) + " of " + std::to_string(series.frameCount()));
+        throw Error(core::format(
+            core::translate("kinema::core::GaitDeviation", "no frames to analyse: frames %1 to %2 of %3"),
+            {std::to_string(report.firstFrame), std::to_string(report.lastFrame),
+             std::to_string(series.frameCount())}));
     const std::size_t first = report.firstFrame, last = report.lastFrame;
     std::array<std::vector<double>, 2> percents;
     std::array<bool, 2> judged{};

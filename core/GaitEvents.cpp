@@ -7,6 +7,7 @@
 
 #include "core/GaitCycles.h"
 #include "core/GaitEventsDetail.h"
+#include "core/Translate.h"
 
 namespace kinema::core {
 
@@ -349,23 +350,29 @@ std::vector<GaitSpan> spansOf(const std::vector<char>& label) {
 GaitEventDetection detectGaitEvents(const Skeleton& skeleton, const PoseCache& poses,
                                     const SegmentCalibration& calibration, const GaitEventOptions& options) {
     GaitEventDetection r;
-    r.method = "foot contact (height above the floor and horizontal speed, relative to the leg length) for timing, "
-               "confirmed by Zeni 2008 (heel and toe relative to the pelvis along the walking direction)";
+    r.method =
+        core::translate("kinema::core::GaitEvents",
+                        "foot contact (height above the floor and horizontal speed, relative to the leg "
+                        "length) for timing, confirmed by Zeni 2008 (heel and toe relative to the pelvis "
+                        "along the walking direction)");
     const GaitJoints joints = detail::gaitJoints(skeleton, calibration);
     const std::size_t n = poses.frameCount();
     const double dt = options.frameTimeSeconds;
     if (!joints.hasFeet() || joints.pelvis < 0 || poses.jointCount() != skeleton.jointCount()) {
-        r.messages.push_back("the skeleton has no feet: ankles not found, so no gait events");
+        r.messages.push_back(core::translate(
+            "kinema::core::GaitEvents", "the skeleton has no feet: ankles not found, so no gait events"));
         return r;
     }
     if (!(dt > 0.0) || !std::isfinite(dt) || static_cast<double>(n) * dt < 1.0) {
-        r.messages.push_back("the capture is too short for gait analysis (under a second)");
+        r.messages.push_back(core::translate("kinema::core::GaitEvents",
+                                             "the capture is too short for gait analysis (under a second)"));
         return r;
     }
     const glm::dvec3 up = detail::worldUp(calibration);
     const double leg = detail::legLength(poses, joints);
     if (!(leg > 0.0) || !std::isfinite(leg)) {
-        r.messages.push_back("no walking found: the legs have no length in the motion");
+        r.messages.push_back(core::translate("kinema::core::GaitEvents",
+                                             "no walking found: the legs have no length in the motion"));
         return r;
     }
 
@@ -428,10 +435,13 @@ GaitEventDetection detectGaitEvents(const Skeleton& skeleton, const PoseCache& p
     for (char l : label) walkingFrames += l == Ok;
     if (moving.empty() || static_cast<double>(walkingFrames) * dt < 0.5 * kStrideSeconds) {
         r.excluded = spansOf(label);
-        r.messages.push_back(moving.empty() ? "no walking found: the pelvis does not move (standing, or jumping or "
-                                              "dancing in place)"
-                                            : "no walking found: the pelvis does not move forward steadily "
-                                              "(jumping or dancing in place, or turning all the time)");
+        r.messages.push_back(
+            moving.empty() ? core::translate("kinema::core::GaitEvents",
+                                             "no walking found: the pelvis does not move (standing, or "
+                                             "jumping or dancing in place)")
+                           : core::translate("kinema::core::GaitEvents",
+                                             "no walking found: the pelvis does not move forward steadily "
+                                             "(jumping or dancing in place, or turning all the time)"));
         return r;
     }
 
@@ -526,13 +536,21 @@ GaitEventDetection detectGaitEvents(const Skeleton& skeleton, const PoseCache& p
         std::size_t strikes[2] = {0, 0};
         for (const GaitEvent& e : r.events) strikes[static_cast<std::size_t>(e.side)] += e.kind == GaitEventKind::FootStrike;
         if (r.events.empty() && dropped)
-            r.messages.push_back("no walking found: the feet do not step forward in turn (stepping on the spot or dancing)");
+            r.messages.push_back(core::translate(
+                "kinema::core::GaitEvents",
+                "no walking found: the feet do not step forward in turn (stepping on the spot or dancing)"));
         else if (std::max(strikes[0], strikes[1]) <= 1)
-            r.messages.push_back("no gait cycle found: a single step only (a cycle needs two foot strikes of one foot)");
+            r.messages.push_back(core::translate(
+                "kinema::core::GaitEvents",
+                "no gait cycle found: a single step only (a cycle needs two foot strikes of one foot)"));
         else
-            r.messages.push_back("no gait cycle found: the steps are interrupted by turns, stops or missing foot offs");
+            r.messages.push_back(core::translate(
+                "kinema::core::GaitEvents",
+                "no gait cycle found: the steps are interrupted by turns, stops or missing foot offs"));
     }
-    if (!joints.hasToes) r.messages.push_back("no toe joints: foot off from the ankle");
+    if (!joints.hasToes)
+        r.messages.push_back(
+            core::translate("kinema::core::GaitEvents", "no toe joints: foot off from the ankle"));
     return r;
 }
 

@@ -6,6 +6,7 @@
 
 #include "core/Error.h"
 #include "core/Rotation.h"
+#include "core/Translate.h"
 
 namespace kinema::core {
 namespace {
@@ -162,9 +163,11 @@ GaitVariableSeries computeGaitVariables(const ClinicalAngleSeries& angles, const
                                         const std::vector<glm::dvec3>& directions) {
     const std::size_t n = poses.frameCount();
     if (angles.frameCount() != n || directions.size() != n)
-        throw Error("gait variables: " + std::to_string(angles.frameCount()) + " frames of angles, " +
-                    std::to_string(n) + " of poses and " + std::to_string(directions.size()) +
-                    " walking directions (they must be the same)");
+        throw Error(core::format(
+            core::translate("kinema::core::GaitKinematics",
+                            "gait variables: %1 frames of angles, %2 of poses and %3 walking "
+                            "directions (they must be the same)"),
+            {std::to_string(angles.frameCount()), std::to_string(n), std::to_string(directions.size())}));
     GaitVariableSeries out;
     out.frameCount = n;
     out.values.assign(n * kGaitColumnCount, kNaN);

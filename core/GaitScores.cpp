@@ -4,6 +4,8 @@
 #include <cmath>
 #include <limits>
 
+#include "core/Translate.h"
+
 namespace kinema::core {
 namespace {
 
@@ -56,11 +58,12 @@ GaitScores computeGaitScores(
     for (std::size_t i = 0; i < kGpsVariables.size(); ++i) {
         means[i] = band.curve(kGpsVariables[i]);
         if (!means[i]) {
-            out.refused = "the band '" + (band.name.empty() ? band.id : band.name) + "' has no " +
-                          std::string(toString(kGpsVariables[i])) +
-                          " curve: the Gait Profile Score needs all nine of its variables (pelvis tilt, "
-                          "obliquity and rotation, hip flexion, adduction and rotation, knee flexion, ankle "
-                          "dorsiflexion, foot progression)";
+            out.refused = core::format(
+                core::translate("kinema::core::GaitScores",
+                                "the band '%1' has no %2 curve: the Gait Profile Score needs all nine of its "
+                                "variables (pelvis tilt, obliquity and rotation, hip flexion, adduction and "
+                                "rotation, knee flexion, ankle dorsiflexion, foot progression)"),
+                {band.name.empty() ? band.id : band.name, std::string(toString(kGpsVariables[i]))});
             return out;
         }
     }
@@ -75,17 +78,22 @@ GaitScores computeGaitScores(
         for (GaitVariable v : kGpsVariables)
             count = std::max(count, perVariable[static_cast<std::size_t>(v)].size());
         if (count == 0) {
-            out.notes.push_back("no " + std::string(toString(side)) + " cycles: the " +
-                                std::string(toString(side)) + " side's scores are not computed");
+            out.notes.push_back(
+                side == Side::Left
+                    ? core::translate("kinema::core::GaitScores",
+                                      "no left cycles: the left side's scores are not computed")
+                    : core::translate("kinema::core::GaitScores",
+                                      "no right cycles: the right side's scores are not computed"));
             continue;
         }
         s.cycleGvs.assign(count, nanScores());
         for (std::size_t i = 0; i < kGpsVariables.size(); ++i) {
             const std::vector<CycleCurve>& curves = perVariable[static_cast<std::size_t>(kGpsVariables[i])];
             if (curves.size() < count)
-                out.notes.push_back(
-                    std::string(toString(side)) + " " + std::string(toString(kGpsVariables[i])) + ": " +
-                    std::to_string(curves.size()) + " of " + std::to_string(count) + " cycles have a curve");
+                out.notes.push_back(core::format(
+                    core::translate("kinema::core::GaitScores", "%1 %2: %3 of %4 cycles have a curve"),
+                    {std::string(toString(side)), std::string(toString(kGpsVariables[i])),
+                     std::to_string(curves.size()), std::to_string(count)}));
             for (std::size_t k = 0; k < curves.size(); ++k)
                 s.cycleGvs[k][i] = gaitVariableScore(curves[k], means[i]->mean);
             if (curves.size() == count) s.meanGvs[i] = gaitVariableScore(meanCurve(curves), means[i]->mean);
@@ -98,7 +106,9 @@ GaitScores computeGaitScores(
     }
     out.overallGps = rootMeanSquare(all.data(), all.size());
     if (sidesScored == 1)
-        out.notes.push_back("the overall GPS is that of one side only (the RMS of its nine GVS)");
+        out.notes.push_back(
+            core::translate("kinema::core::GaitScores",
+                            "the overall GPS is that of one side only (the RMS of its nine GVS)"));
     return out;
 }
 

@@ -7,6 +7,7 @@
 #include "core/DefaultSkeleton.h"
 #include "core/Error.h"
 #include "core/SegmentFrames.h"
+#include "core/Translate.h"
 
 namespace kinema::core {
 namespace {
@@ -19,7 +20,9 @@ double cyclePercentAt(double seconds, const BakeOptions& o) {
 
 SynthesizedGait synthesizeGait(const CurveSet& set, int cycles, double frameRate, double cycleSeconds) {
     if (set.timeBase() != TimeBase::GaitCyclePercent)
-        throw Error("a demo gait must be a gait-cycle curve set (timeBase gaitCyclePercent)");
+        throw Error(
+            core::translate("kinema::core::GaitSynthesis",
+                            "a demo gait must be a gait-cycle curve set (timeBase gaitCyclePercent)"));
     SynthesizedGait gait;
     gait.skeleton = makeDefaultSkeleton();
     const SegmentCalibration cal = calibrateSegments(gait.skeleton, findJointRoles(gait.skeleton));
@@ -32,7 +35,8 @@ SynthesizedGait synthesizeGait(const CurveSet& set, int cycles, double frameRate
     // pelvis, so without this tilt the thighs would swing too far forward and the pelvis bob too much.
     const Skeleton& s = gait.skeleton;
     if (!(frameRate > 0.0) || cycles < 1)
-        throw Error("a demo needs at least one cycle and a positive frame rate");
+        throw Error(core::translate("kinema::core::GaitSynthesis",
+                                    "a demo needs at least one cycle and a positive frame rate"));
     const std::size_t frames =
         static_cast<std::size_t>(std::lround(cycles * options.cycleSeconds * frameRate));
     Motion base(std::max<std::size_t>(frames, 1), static_cast<std::size_t>(s.channelCount()),

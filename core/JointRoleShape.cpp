@@ -4,6 +4,8 @@
 #include <cmath>
 #include <vector>
 
+#include "core/Translate.h"
+
 namespace kinema::core {
 namespace {
 
@@ -50,11 +52,15 @@ public:
         glm::dvec3 lo(1e300), hi(-1e300);
         for (int j = 0; j < n; ++j) {
             if (!std::isfinite(m_p[j].x) || !std::isfinite(m_p[j].y) || !std::isfinite(m_p[j].z))
-                return fail(out, false, "its joint positions are not finite numbers");
+                return fail(out, false,
+                            core::translate("kinema::core::JointRoleShape",
+                                            "its joint positions are not finite numbers"));
             lo = glm::min(lo, m_p[j]), hi = glm::max(hi, m_p[j]);
         }
         m_size = n > 0 ? std::max({hi.x - lo.x, hi.y - lo.y, hi.z - lo.z}) : 0.0;
-        if (m_size <= 0.0) return fail(out, false, "all its joints are at one point");
+        if (m_size <= 0.0)
+            return fail(out, false,
+                        core::translate("kinema::core::JointRoleShape", "all its joints are at one point"));
         measure();
         // Limbs: long unbranched chains hanging off a branching joint; legs and arms come in pairs.
         std::vector<std::vector<Limb>> limbs(static_cast<std::size_t>(n));
@@ -65,8 +71,14 @@ public:
                 if (isMajor(c) && m_simple[idx(c)]) limbs[idx(j)].push_back(limb(j, c));
             if (limbs[idx(j)].size() >= 2) nodes.push_back(j);
         }
-        if (nodes.empty()) return fail(out, false, "it has no pair of limbs branching off a trunk");
-        if (nodes.size() < 2) return fail(out, false, "it has only one pair of limbs (no arms, or no legs)");
+        if (nodes.empty())
+            return fail(out, false,
+                        core::translate("kinema::core::JointRoleShape",
+                                        "it has no pair of limbs branching off a trunk"));
+        if (nodes.size() < 2)
+            return fail(out, false,
+                        core::translate("kinema::core::JointRoleShape",
+                                        "it has only one pair of limbs (no arms, or no legs)"));
         // The pelvis has two legs of one length going down, away from the upper trunk (one may be lifted);
         // the upper trunk has two arms of one length (its longest pair, in any direction) and the head going
         // up.
@@ -98,8 +110,11 @@ public:
         for (std::size_t i = 0; i < 2; ++i)
             if (!legJoints(legs[i], legs[1 - i], legRoles[i]) ||
                 !armJoints(arms[i], arms[1 - i], armRoles[i]))
-                return fail(out, false,
-                            "its limbs do not split into hip, knee and ankle, or shoulder, elbow and wrist");
+                return fail(
+                    out, false,
+                    core::translate("kinema::core::JointRoleShape",
+                                    "its limbs do not split into hip, knee and ankle, or shoulder, elbow "
+                                    "and wrist"));
         // Forward from where the feet point (else from the knees), right = forward x up.
         auto flat = [&](const glm::dvec3& v) { return v - glm::dot(v, up) * up; };
         glm::dvec3 forward(0.0);
@@ -109,7 +124,10 @@ public:
             for (std::size_t i = 0; i < 2; ++i)
                 forward += flat(pos(legRoles[i][1]) - 0.5 * (pos(legRoles[i][0]) + pos(legRoles[i][2])));
         if (glm::length(forward) < 0.02 * m_size)
-            return fail(out, true, "left and right cannot be told apart (the feet do not point forward)");
+            return fail(
+                out, true,
+                core::translate("kinema::core::JointRoleShape",
+                                "left and right cannot be told apart (the feet do not point forward)"));
         const glm::dvec3 right = glm::normalize(glm::cross(forward, up));
         // The limb lying toward +right is the right one: the legs by hip, knee and ankle together (a twisted
         // pelvis in a capture can swap the hips alone), the arms by their shoulders (hands may cross).
@@ -307,12 +325,21 @@ private:
                                  ? std::abs(glm::dot(glm::normalize(common), glm::normalize(trunk)))
                                  : 0.0;
         if (same >= 4 && along < 0.5)
-            return std::to_string(same) +
-                   " limbs point the same way, across its trunk (an animal on four legs?)";
+            return core::format(
+                core::translate("kinema::core::JointRoleShape",
+                                "%1 limbs point the same way, across its trunk (an animal on four "
+                                "legs?)"),
+                {std::to_string(same)});
         if (same >= 4)
-            return std::to_string(same) +
-                   " limbs point the same way, along its trunk (a rest pose that does not stand?)";
-        return "no two legs leave one end of its trunk downward, with two arms and a head at the other end";
+            return core::format(
+                core::translate("kinema::core::JointRoleShape",
+                                "%1 limbs point the same way, along its trunk (a rest pose that "
+                                "does not stand?)"),
+                {std::to_string(same)});
+        return core::translate(
+            "kinema::core::JointRoleShape",
+            "no two legs leave one end of its trunk downward, with two arms and a head at the "
+            "other end");
     }
 
     const Skeleton& m_s;

@@ -1,6 +1,7 @@
 #include "core/JointRoles.h"
 
 #include "core/JointRoleShape.h"
+#include "core/Translate.h"
 
 #include <algorithm>
 #include <cmath>
@@ -357,22 +358,42 @@ JointRoleSearch searchJointRoles(const Skeleton& s, const glm::dvec3* worldPosit
     const bool legsNamed = named({Role::Hip, Role::Knee, Role::Ankle});
     const bool armsNamed = named({Role::Shoulder, Role::Elbow, Role::Wrist});
     if (legsNamed && armsNamed) return out;
-    const std::string limbs = !legsNamed && !armsNamed ? "legs and arms" : !legsNamed ? "legs" : "arms";
+    // One sentence per case (legs and arms, legs, arms), so that each reads whole in a translation.
+    const int limbs = !legsNamed && !armsNamed ? 0 : !legsNamed ? 1 : 2;
     if (!worldPositions || s.jointCount() == 0) {
-        out.messages.push_back("the joint names do not say which joints are the " + limbs +
-                               ", and no frame was given to find them from the skeleton's shape");
+        out.messages.push_back(
+            limbs == 0
+                ? core::translate("kinema::core::JointRoles",
+                                  "the joint names do not say which joints are the legs and arms, and no "
+                                  "frame was given to find them from the skeleton's shape")
+            : limbs == 1
+                ? core::translate("kinema::core::JointRoles",
+                                  "the joint names do not say which joints are the legs, and no frame was "
+                                  "given to find them from the skeleton's shape")
+                : core::translate("kinema::core::JointRoles",
+                                  "the joint names do not say which joints are the arms, and no frame was "
+                                  "given to find them from the skeleton's shape"));
         return out;
     }
     ShapeRoles shape = findRolesFromShape(s, worldPositions);
     if (!shape.found) {
         if (!shape.human && !legsNamed && !armsNamed) {
             out.standingHuman = false;
-            out.messages.push_back("the skeleton does not look like a standing human: " + shape.reason +
-                                   "; no joint roles were guessed from its shape");
+            out.messages.push_back(
+                core::format(core::translate("kinema::core::JointRoles",
+                                             "the skeleton does not look like a standing human: "
+                                             "%1; no joint roles were guessed from its shape"),
+                             {shape.reason}));
             if (!names.pelvisNamed) out.roles.set({Role::Pelvis}, -1);
         } else {
-            out.messages.push_back("the " + limbs +
-                                   " were not found from the skeleton's shape: " + shape.reason);
+            out.messages.push_back(core::format(
+                limbs == 0   ? core::translate("kinema::core::JointRoles",
+                                               "the legs and arms were not found from the skeleton's shape: %1")
+                : limbs == 1 ? core::translate("kinema::core::JointRoles",
+                                               "the legs were not found from the skeleton's shape: %1")
+                             : core::translate("kinema::core::JointRoles",
+                                               "the arms were not found from the skeleton's shape: %1"),
+                {shape.reason}));
         }
         return out;
     }
@@ -417,17 +438,32 @@ JointRoleSearch searchJointRoles(const Skeleton& s, const glm::dvec3* worldPosit
     if (!out.roles.has(Role::Head)) out.roles.set({Role::Head}, shape.head);
     assignThorax(s, parts, out.roles);
     out.fromShape = true;
-    out.messages.push_back("roles found from the skeleton's shape for the " + limbs +
-                           " (their joint names were not recognised): check them, or name them in a joint "
-                           "mapping file (see docs/file-formats.md)");
+    out.messages.push_back(
+        limbs == 0 ? core::translate(
+                         "kinema::core::JointRoles",
+                         "roles found from the skeleton's shape for the legs and arms (their joint names "
+                         "were not recognised): check them, or name them in a joint mapping file (see "
+                         "docs/file-formats.md)")
+        : limbs == 1
+            ? core::translate("kinema::core::JointRoles",
+                              "roles found from the skeleton's shape for the legs (their joint names were "
+                              "not recognised): check them, or name them in a joint mapping file (see "
+                              "docs/file-formats.md)")
+            : core::translate("kinema::core::JointRoles",
+                              "roles found from the skeleton's shape for the arms (their joint names were "
+                              "not recognised): check them, or name them in a joint mapping file (see "
+                              "docs/file-formats.md)"));
     return out;
 }
 
 std::string describeMissingRoles(const std::vector<RoleKey>& keys) {
     if (keys.empty()) return {};
-    std::string text = "joint roles not found: ";
-    for (std::size_t i = 0; i < keys.size(); ++i) text += (i ? ", " : "") + roleKeyName(keys[i]);
-    return text + " (name them in a joint mapping file, see docs/file-formats.md)";
+    std::string names;
+    for (std::size_t i = 0; i < keys.size(); ++i) names += (i ? ", " : "") + roleKeyName(keys[i]);
+    return core::format(core::translate("kinema::core::JointRoles",
+                                        "joint roles not found: %1 (name them in a joint mapping file, see "
+                                        "docs/file-formats.md)"),
+                        {names});
 }
 
 }  // namespace kinema::core

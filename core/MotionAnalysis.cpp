@@ -7,6 +7,7 @@
 
 #include "core/Error.h"
 #include "core/GaitDeviation.h"
+#include "core/Translate.h"
 
 namespace kinema::core {
 
@@ -70,12 +71,17 @@ std::vector<std::size_t> MotionAnalysis::updateFrames(const FrameRanges& frames,
     std::size_t done = 0;  // frames below this are final (recomputed while re-unwrapping after a range)
     for (const FrameRange& range : frames.ranges()) {
         if (range.last >= n)
-            throw Error("frame " + std::to_string(range.last) + " beyond the analysis' " + std::to_string(n));
+            throw Error(core::format(
+                core::translate("kinema::core::MotionAnalysis", "frame %1 beyond the analysis' %2"),
+                {std::to_string(range.last), std::to_string(n)}));
         if (range.last < done) continue;
         std::size_t f = std::max(range.first, done);
         for (; f <= range.last; ++f) {
             const glm::dquat* rotations = rotationsOf(f);
-            if (!rotations) throw Error("no rotations for edited frame " + std::to_string(f));
+            if (!rotations)
+                throw Error(core::format(
+                    core::translate("kinema::core::MotionAnalysis", "no rotations for edited frame %1"),
+                    {std::to_string(f)}));
             recompute(f, rotations);
         }
         // The frames after the range were unwrapped to the old angles of the range's last frame.
@@ -95,8 +101,9 @@ std::vector<std::size_t> MotionAnalysis::updateFrames(const FrameRanges& frames,
 
 void MotionAnalysis::updateFrames(const FrameRanges& frames, const PoseCache& poses) {
     if (poses.frameCount() < m_clinical.angles.frameCount())
-        throw Error("poses of " + std::to_string(poses.frameCount()) + " frames for an analysis of " +
-                    std::to_string(m_clinical.angles.frameCount()));
+        throw Error(core::format(
+            core::translate("kinema::core::MotionAnalysis", "poses of %1 frames for an analysis of %2"),
+            {std::to_string(poses.frameCount()), std::to_string(m_clinical.angles.frameCount())}));
     updateFrames(frames, [&poses](std::size_t f) { return poses.rotations(f); });
 }
 

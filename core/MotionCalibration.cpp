@@ -15,11 +15,19 @@
 #include "core/CalibrationMath.h"
 #include "core/DefaultSkeleton.h"
 #include "core/SegmentFrames.h"
+#include "core/Translate.h"
 
 namespace kinema::core {
 namespace {
 
 using namespace calibration;
+
+/// `v` with no decimals, as the calibration's sentences print angles ("%.0f", C locale as before).
+std::string wholeDegrees(double v) {
+    char text[64];
+    std::snprintf(text, sizeof text, "%.0f", v);
+    return text;
+}
 
 class Calibrator {
 public:
@@ -190,44 +198,46 @@ bool Calibrator::calibratePelvisAndThorax(SegmentCalibration& cal, bool& swapNee
         const double a1 = angleDeg(*hip, *sh), a2 = angleDeg(*hip, *knees), a3 = angleDeg(*sh, *knees);
         if (a1 > 45.0 && a2 > 45.0 && a3 <= 45.0) {
             lateral = glm::normalize(*sh + *knees);
-            char text[320];
-            std::snprintf(
-                text, sizeof text,
-                "the line between the hip joints lies %.0f deg from the shoulders' line and %.0f deg "
-                "from the knees' flexion axes: the pelvis's left-right axis is taken from the "
-                "shoulders and knees",
-                a1, a2);
-            cal.checks.push_back(text);
+            cal.checks.push_back(core::format(
+                core::translate(
+                    "kinema::core::MotionCalibration",
+                    "the line between the hip joints lies %1 deg from the shoulders' line and %2 deg "
+                    "from the knees' flexion axes: the pelvis's left-right axis is taken from the "
+                    "shoulders and knees"),
+                {wholeDegrees(a1), wholeDegrees(a2)}));
         } else if (a1 > 45.0 && a3 > 45.0 && a2 <= 45.0) {
-            char text[320];
-            std::snprintf(text, sizeof text,
-                          "the shoulders' line lies %.0f deg from the hip line and the knees' axes: the "
-                          "thorax's left-right axis is taken from the pelvis",
-                          a1);
-            cal.checks.push_back(text);
+            cal.checks.push_back(core::format(
+                core::translate("kinema::core::MotionCalibration",
+                                "the shoulders' line lies %1 deg from the hip line and the knees' axes: the "
+                                "thorax's left-right axis is taken from the pelvis"),
+                {wholeDegrees(a1)}));
             m_thoraxFromPelvis = true;
         }
     } else if (hip && sh && angleDeg(*hip, *sh) > 45.0) {
-        char text[240];
-        std::snprintf(
-            text, sizeof text,
-            "the line between the hip joints lies %.0f deg from the shoulders' line (no bent knee to "
-            "tell which is right): hip rotation may be off",
-            angleDeg(*hip, *sh));
-        cal.checks.push_back(text);
+        cal.checks.push_back(core::format(
+            core::translate(
+                "kinema::core::MotionCalibration",
+                "the line between the hip joints lies %1 deg from the shoulders' line (no bent knee to "
+                "tell which is right): hip rotation may be off"),
+            {wholeDegrees(angleDeg(*hip, *sh))}));
     }
     if (!lateral) {
         cal.messages.push_back(
-            "cannot tell left from right: neither both hips nor both shoulders were found");
+            core::translate("kinema::core::MotionCalibration",
+                            "cannot tell left from right: neither both hips nor both shoulders were found"));
         return false;
     }
     const glm::dvec3 upLocal = uprightTrunk.n >= kMinFrames && uprightTrunk.unit()
                                    ? *uprightTrunk.unit()
                                    : up.unit().value_or(glm::dvec3(0.0, 1.0, 0.0));
-    if (!up.unit()) cal.messages.push_back("no trunk or legs to find the up direction: using the file's +Y");
+    if (!up.unit())
+        cal.messages.push_back(
+            core::translate("kinema::core::MotionCalibration",
+                            "no trunk or legs to find the up direction: using the file's +Y"));
     const auto pelvisFrame = frameZY(*lateral, upLocal);
     if (!pelvisFrame) {
-        cal.messages.push_back("the up direction is parallel to the left-right direction");
+        cal.messages.push_back(core::translate("kinema::core::MotionCalibration",
+                                               "the up direction is parallel to the left-right direction"));
         return false;
     }
     if (pelvis >= 0) setSegment(cal, Segment::Pelvis, pelvis, *pelvisFrame);
@@ -295,13 +305,18 @@ std::size_t Calibrator::calibrateHinge(SegmentCalibration& cal, const Hinge& h) 
 
 void Calibrator::calibrateLeg(SegmentCalibration& cal, Side side) {
     const int hip = role(Role::Hip, side), knee = role(Role::Knee, side), ankle = role(Role::Ankle, side);
-    const std::string name = sideWord(side);
+    const bool left = side == Side::Left;
     const auto sideIndex = static_cast<std::size_t>(side);
     const Segment shank = sided(Segment::ShankLeft, side), foot = sided(Segment::FootLeft, side);
-    cal.neutral.bentKneeFrames[sideIndex] =
-        calibrateHinge(cal, {hip, knee, ankle, sided(Segment::ThighLeft, side), shank, Segment::Pelvis, true,
-                             "the " + name + " knee never bends more than 20 deg: the " + name +
-                                 " thigh's and shank's axes are taken from the pelvis"});
+    cal.neutral.bentKneeFrames[sideIndex] = calibrateHinge(
+        cal,
+        {hip, knee, ankle, sided(Segment::ThighLeft, side), shank, Segment::Pelvis, true,
+         left ? core::translate("kinema::core::MotionCalibration",
+                                "the left knee never bends more than 20 deg: the left thigh's and shank's "
+                                "axes are taken from the pelvis")
+              : core::translate("kinema::core::MotionCalibration",
+                                "the right knee never bends more than 20 deg: the right thigh's and shank's "
+                                "axes are taken from the pelvis")});
     if (ankle < 0 || cal.segment(shank).joint < 0) return;
     // Foot: levelled in the frames where it stands flat (ankle and toe both near the floor they stand on,
     // both slow).
@@ -363,20 +378,29 @@ void Calibrator::calibrateLeg(SegmentCalibration& cal, Side side) {
         setSegment(cal, foot, ankle, *footMean.mean());
         return;
     }
-    cal.checks.push_back("the " + name + " foot is never flat on the floor: the " + name +
-                         " ankle's zero is its mean position over the motion");
+    cal.checks.push_back(
+        left ? core::translate("kinema::core::MotionCalibration",
+                               "the left foot is never flat on the floor: the left ankle's zero "
+                               "is its mean position over the motion")
+             : core::translate("kinema::core::MotionCalibration",
+                               "the right foot is never flat on the floor: the right ankle's zero "
+                               "is its mean position over the motion"));
     QuatMean fm;
     for (std::size_t f : m_samples) fm.add(glm::conjugate(rot(f, ankle)) * worldFrame(cal, shank, f));
     if (fm.mean()) setSegment(cal, foot, ankle, *fm.mean());
 }
 
 void Calibrator::calibrateArm(SegmentCalibration& cal, Side side) {
-    const std::string name = sideWord(side);
     cal.neutral.bentElbowFrames[static_cast<std::size_t>(side)] = calibrateHinge(
-        cal, {role(Role::Shoulder, side), role(Role::Elbow, side), role(Role::Wrist, side),
-              sided(Segment::UpperArmLeft, side), sided(Segment::ForearmLeft, side), Segment::Thorax, false,
-              "the " + name + " elbow never bends more than 20 deg: the " + name +
-                  " arm's axes are taken from the thorax"});
+        cal,
+        {role(Role::Shoulder, side), role(Role::Elbow, side), role(Role::Wrist, side),
+         sided(Segment::UpperArmLeft, side), sided(Segment::ForearmLeft, side), Segment::Thorax, false,
+         side == Side::Left ? core::translate("kinema::core::MotionCalibration",
+                                              "the left elbow never bends more than 20 deg: the left arm's "
+                                              "axes are taken from the thorax")
+                            : core::translate("kinema::core::MotionCalibration",
+                                              "the right elbow never bends more than 20 deg: the right arm's "
+                                              "axes are taken from the thorax")});
 }
 
 void Calibrator::applyReferenceFrame(SegmentCalibration& cal, std::size_t frame) const {
@@ -407,8 +431,10 @@ SegmentCalibration Calibrator::run(bool allowSwap) {
     cal.neutral.sampledFrames = m_samples.size();
     noteMissingRoles(cal, m_roles);
     if (m_s.jointCount() == 0 || m_samples.empty()) {
-        cal.messages.push_back(m_s.jointCount() == 0 ? "the skeleton has no joints"
-                                                     : "the motion has no frames");
+        cal.messages.push_back(
+            m_s.jointCount() == 0
+                ? core::translate("kinema::core::MotionCalibration", "the skeleton has no joints")
+                : core::translate("kinema::core::MotionCalibration", "the motion has no frames"));
         return cal;
     }
     if (const auto v = verticalFromTrunk()) m_vertical = snapToAxis(*v);
@@ -421,9 +447,10 @@ SegmentCalibration Calibrator::run(bool allowSwap) {
             swapped.sidesSwapped = true;
             swapped.checks.insert(
                 swapped.checks.begin(),
-                "the knees bend forward for the facing the joint names imply: the file is "
-                "mirrored or its sides are swapped, so the joints named left are analysed as "
-                "the right side and those named right as the left");
+                core::translate("kinema::core::MotionCalibration",
+                                "the knees bend forward for the facing the joint names imply: the file is "
+                                "mirrored or its sides are swapped, so the joints named left are analysed as "
+                                "the right side and those named right as the left"));
             return swapped;
         }
     }
@@ -441,22 +468,24 @@ SegmentCalibration Calibrator::run(bool allowSwap) {
     }
     markAvailability(cal);
     const Neutral& nt = cal.neutral;
-    char text[400];
-    std::snprintf(
-        text, sizeof text,
-        "from the motion: knee axes from %zu/%zu bent frames, elbow axes from %zu/%zu, feet level in "
-        "%zu/%zu flat frames (left/right, of %zu examined), vertical %s",
-        nt.bentKneeFrames[0], nt.bentKneeFrames[1], nt.bentElbowFrames[0], nt.bentElbowFrames[1],
-        nt.flatFootFrames[0], nt.flatFootFrames[1], nt.sampledFrames, axisName(nt.vertical).c_str());
-    cal.neutral.description = text;
+    cal.neutral.description = core::format(
+        core::translate(
+            "kinema::core::MotionCalibration",
+            "from the motion: knee axes from %1/%2 bent frames, elbow axes from %3/%4, feet level in "
+            "%5/%6 flat frames (left/right, of %7 examined), vertical %8"),
+        {std::to_string(nt.bentKneeFrames[0]), std::to_string(nt.bentKneeFrames[1]),
+         std::to_string(nt.bentElbowFrames[0]), std::to_string(nt.bentElbowFrames[1]),
+         std::to_string(nt.flatFootFrames[0]), std::to_string(nt.flatFootFrames[1]),
+         std::to_string(nt.sampledFrames), axisName(nt.vertical)});
     if (m_opt.referenceFrame && *m_opt.referenceFrame < m_cache.frameCount()) {
         applyReferenceFrame(cal, *m_opt.referenceFrame);
         cal.referenceFrame = m_opt.referenceFrame;
         cal.neutral.kind = Neutral::Kind::ReferenceFrame;
         cal.neutral.referenceFrame = m_opt.referenceFrame;
-        cal.neutral.description = "frame " + std::to_string(*m_opt.referenceFrame) +
-                                  " (every joint reads zero there but the shoulder's elevation); axes " +
-                                  cal.neutral.description;
+        cal.neutral.description = core::format(
+            core::translate("kinema::core::MotionCalibration",
+                            "frame %1 (every joint reads zero there but the shoulder's elevation); axes %2"),
+            {std::to_string(*m_opt.referenceFrame), cal.neutral.description});
     }
     return cal;
 }
@@ -481,7 +510,9 @@ SegmentCalibration calibrateFromMotion(const Skeleton& skeleton, const JointRole
                                        const PoseCache& poses, const MotionCalibrationOptions& options) {
     if (poses.frameCount() == 0 || poses.jointCount() != skeleton.jointCount()) {
         SegmentCalibration cal = calibrateSegments(skeleton, roles);
-        cal.messages.push_back("no motion to calibrate on: the zero-channel rest pose is the neutral");
+        cal.messages.push_back(
+            core::translate("kinema::core::MotionCalibration",
+                            "no motion to calibrate on: the zero-channel rest pose is the neutral"));
         return cal;
     }
     return Calibrator(skeleton, roles, poses, options).run(true);

@@ -5,25 +5,30 @@
 
 #include "core/CurveFit.h"
 #include "core/Error.h"
+#include "core/Translate.h"
 
 namespace kinema::core {
 
 CurveSet fitClinicalAngles(const ClinicalAngleSeries& series, const MotionFitOptions& options) {
     if (!(std::isfinite(options.toleranceDeg) && options.toleranceDeg > 0.0))
-        throw Error("fit: the tolerance must be a positive number of degrees");
+        throw Error(core::translate("kinema::core::MotionFit",
+                                    "fit: the tolerance must be a positive number of degrees"));
     const std::size_t first = options.firstFrame;
     const std::size_t last = std::min(options.lastFrame, series.frameCount());
     const std::size_t minFrames = options.gaitCycle ? 3 : 2;
     if (last <= first || last - first < minFrames)
-        throw Error("fit: frames " + std::to_string(first) + ".." + std::to_string(last) + " of " +
-                    std::to_string(series.frameCount()) + " hold fewer than " + std::to_string(minFrames) +
-                    " frames");
+        throw Error(core::format(
+            core::translate("kinema::core::MotionFit", "fit: frames %1..%2 of %3 hold fewer than %4 frames"),
+            {std::to_string(first), std::to_string(last), std::to_string(series.frameCount()),
+             std::to_string(minFrames)}));
     std::vector<int> columns = options.columns;
     if (columns.empty())
         for (int c = 0; c < kAngleColumnCount; ++c) columns.push_back(c);
     for (int c : columns)
         if (c < 0 || c >= kAngleColumnCount)
-            throw Error("fit: angle column " + std::to_string(c) + " out of range");
+            throw Error(
+                core::format(core::translate("kinema::core::MotionFit", "fit: angle column %1 out of range"),
+                             {std::to_string(c)}));
 
     const TimeBase base = options.gaitCycle ? TimeBase::GaitCyclePercent : TimeBase::ClipSeconds;
     const std::size_t n = last - first;

@@ -1,6 +1,7 @@
 #include "core/NormSet.h"
 
 #include "core/Error.h"
+#include "core/Translate.h"
 
 namespace kinema::core {
 
@@ -14,14 +15,17 @@ NormLimit NormSet::effectiveLimit(ClinicalJoint joint, int slot) const {
 }
 
 void NormSet::validate() const {
-    if (zeroToleranceDeg < 0.0) throw Error("norm set " + id + ": zero_tolerance_deg is negative");
+    if (zeroToleranceDeg < 0.0)
+        throw Error(core::format(
+            core::translate("kinema::core::NormSet", "norm set %1: zero_tolerance_deg is negative"), {id}));
     for (ClinicalJoint j : kAllClinicalJoints)
         for (int k = 0; k < 3; ++k) {
             const NormLimit& l = limit(j, k);
             if (l.minDeg && l.maxDeg && *l.minDeg > *l.maxDeg)
-                throw Error("norm set " + id + ": limits." + std::string(toString(j)) + "." +
-                            std::string(dofName(j, k)) + ": min " + std::to_string(*l.minDeg) + " > max " +
-                            std::to_string(*l.maxDeg));
+                throw Error(
+                    core::format(core::translate("kinema::core::NormSet", "norm set %1: %2: min %3 > max %4"),
+                                 {id, "limits." + std::string(toString(j)) + "." + std::string(dofName(j, k)),
+                                  std::to_string(*l.minDeg), std::to_string(*l.maxDeg)}));
         }
 }
 

@@ -12,12 +12,15 @@
 #include <unistd.h>
 
 #include "core/Error.h"
+#include "core/Translate.h"
 
 namespace kinema::core::platform {
 namespace {
 
-std::string osError(const std::string& what, const std::filesystem::path& path) {
-    return what + " " + path.string() + ": " + std::strerror(errno);
+/// `pattern` ("cannot open %1: %2") with the path and the OS's text of `error` (errno, read before the
+/// pattern was looked up: the look-up may change errno).
+std::string osError(const std::string& pattern, const std::filesystem::path& path, int error) {
+    return core::format(pattern, {path.string(), std::strerror(error)});
 }
 
 }  // namespace
@@ -32,17 +35,24 @@ void adviseHugePages(void* data, std::size_t bytes) {
 
 MappedFile::MappedFile(const std::filesystem::path& path) {
     m_fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC);
-    if (m_fd < 0) throw IoError(osError("cannot open", path));
+    if (m_fd < 0) {
+        const int error = errno;
+        throw IoError(osError(core::translate("kinema::core::Platform", "cannot open %1: %2"), path, error));
+    }
     struct stat st {};
     if (::fstat(m_fd, &st) != 0 || !S_ISREG(st.st_mode)) {
         ::close(m_fd);
-        throw IoError("cannot read " + path.string() + ": not a regular file");
+        throw IoError(
+            core::format(core::translate("kinema::core::Platform", "cannot read %1: not a regular file"),
+                         {path.string()}));
     }
     m_size = static_cast<std::size_t>(st.st_size);
     if (m_size > 0) {
         void* m = ::mmap(nullptr, m_size, PROT_READ, MAP_PRIVATE, m_fd, 0);
         if (m == MAP_FAILED) {
-            const std::string message = osError("cannot map", path);
+            const int error = errno;
+            const std::string message =
+                osError(core::translate("kinema::core::Platform", "cannot map %1: %2"), path, error);
             ::close(m_fd);
             throw IoError(message);
         }
@@ -85,13 +95,19 @@ void MappedFile::prefault(std::size_t upTo) {
 void writeNewFileSynced(const std::filesystem::path& path, std::string_view content,
                         const std::filesystem::path& errorPath) {
     const int fd = ::open(path.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0644);
-    if (fd < 0) throw IoError(osError("cannot create", errorPath));  // the user's file, not the temporary one
+    if (fd < 0) {
+        const int error = errno;  // the user's file in the message, not the temporary one
+        throw IoError(
+            osError(core::translate("kinema::core::Platform", "cannot create %1: %2"), errorPath, error));
+    }
     std::size_t done = 0;
     while (done < content.size()) {
         const ssize_t n = ::write(fd, content.data() + done, content.size() - done);
         if (n < 0) {
             if (errno == EINTR) continue;
-            const std::string message = osError("cannot write", errorPath);
+            const int error = errno;
+            const std::string message =
+                osError(core::translate("kinema::core::Platform", "cannot write %1: %2"), errorPath, error);
             ::close(fd);
             ::unlink(path.c_str());
             throw IoError(message);
@@ -99,7 +115,9 @@ void writeNewFileSynced(const std::filesystem::path& path, std::string_view cont
         done += static_cast<std::size_t>(n);
     }
     if (::fsync(fd) != 0 || ::close(fd) != 0) {
-        const std::string message = osError("cannot flush", errorPath);
+        const int error = errno;
+        const std::string message =
+            osError(core::translate("kinema::core::Platform", "cannot flush %1: %2"), errorPath, error);
         ::unlink(path.c_str());
         throw IoError(message);
     }

@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include "core/ForwardKinematics.h"
+#include "core/Translate.h"
 
 namespace kinema::core {
 namespace {
@@ -101,9 +102,10 @@ void markAvailability(SegmentCalibration& cal) {
             if (!ok) unavailable.push_back(std::string(toString(j)) + " " + std::string(toString(side)));
         }
     if (!unavailable.empty()) {
-        std::string text = "no clinical angles for: ";
-        for (std::size_t i = 0; i < unavailable.size(); ++i) text += (i ? ", " : "") + unavailable[i];
-        cal.messages.push_back(text);
+        std::string names;
+        for (std::size_t i = 0; i < unavailable.size(); ++i) names += (i ? ", " : "") + unavailable[i];
+        cal.messages.push_back(core::format(
+            core::translate("kinema::core::SegmentFrames", "no clinical angles for: %1"), {names}));
     }
 }
 
@@ -115,14 +117,17 @@ SegmentCalibration calibrateSegments(const Skeleton& s, const JointRoleMap& role
     cal.referenceFrame = calibrationRow ? referenceFrame : std::nullopt;
     cal.neutral.kind = calibrationRow ? Neutral::Kind::ReferenceFrame : Neutral::Kind::RestPose;
     cal.neutral.referenceFrame = cal.referenceFrame;
-    cal.neutral.description = calibrationRow ? (referenceFrame ? "frame " + std::to_string(*referenceFrame)
-                                                               : std::string("a chosen frame"))
-                                             : std::string("the zero-channel rest pose");
+    cal.neutral.description =
+        calibrationRow
+            ? (referenceFrame ? core::format(core::translate("kinema::core::SegmentFrames", "frame %1"),
+                                             {std::to_string(*referenceFrame)})
+                              : core::translate("kinema::core::SegmentFrames", "a chosen frame"))
+            : core::translate("kinema::core::SegmentFrames", "the zero-channel rest pose");
     Pose pose;
     pose.positions.resize(static_cast<std::size_t>(s.jointCount()));
     pose.rotations.resize(pose.positions.size());
     if (s.jointCount() == 0) {
-        cal.messages.push_back("the skeleton has no joints");
+        cal.messages.push_back(core::translate("kinema::core::SegmentFrames", "the skeleton has no joints"));
         return cal;
     }
     computeWorldPose(s, calibrationRow, pose.positions.data(), pose.rotations.data());
@@ -140,7 +145,9 @@ SegmentCalibration calibrateSegments(const Skeleton& s, const JointRoleMap& role
         right = pos(role(Role::Shoulder, Side::Right)) - pos(role(Role::Shoulder, Side::Left));
     if (glm::length(right) < 1e-9) {
         cal.messages.push_back(
-            "cannot tell left from right: neither both hips nor both shoulders were found");
+            core::translate("kinema::core::SegmentFrames",
+                            "cannot tell left from right: neither both hips nor both shoulders "
+                            "were found"));
         return cal;
     }
     right = glm::normalize(right);
@@ -161,10 +168,12 @@ SegmentCalibration calibrateSegments(const Skeleton& s, const JointRoleMap& role
     else if (role(Role::Knee, Side::Left) >= 0 && role(Role::Knee, Side::Right) >= 0 && bottom)
         up = *bottom - 0.5 * (pos(role(Role::Knee, Side::Left)) + pos(role(Role::Knee, Side::Right)));
     else
-        cal.messages.push_back("no trunk or legs to find the up direction: using the file's +Y");
+        cal.messages.push_back(core::translate(
+            "kinema::core::SegmentFrames", "no trunk or legs to find the up direction: using the file's +Y"));
     up -= glm::dot(up, right) * right;
     if (glm::length(up) < 1e-9) {
-        cal.messages.push_back("the up direction is parallel to the left-right direction");
+        cal.messages.push_back(core::translate("kinema::core::SegmentFrames",
+                                               "the up direction is parallel to the left-right direction"));
         return cal;
     }
     up = glm::normalize(up);
@@ -180,13 +189,13 @@ SegmentCalibration calibrateSegments(const Skeleton& s, const JointRoleMap& role
         f.anatomical = glm::normalize(glm::conjugate(rot(joint)) * worldFrame);
     };
     // A long segment starting at `joint`: the body frame swung so that Y points from the distal end to joint.
+    // `noLength`: the message when the segment has no length, "the left thigh has no length (joint %1)".
     auto longSegment = [&](Segment seg, int joint, int distalRole,
-                           const char* what) -> std::optional<glm::dquat> {
+                           const std::string& noLength) -> std::optional<glm::dquat> {
         if (joint < 0) return std::nullopt;
         const auto end = distalPoint(s, pose, joint, distalRole);
         if (!end || glm::length(pos(joint) - *end) < 1e-9) {
-            cal.messages.push_back(std::string("the ") + what + " has no length (joint " +
-                                   s.joint(joint).name + ")");
+            cal.messages.push_back(core::format(noLength, {s.joint(joint).name}));
             return std::nullopt;
         }
         // At a chosen reference frame every joint reads zero except the shoulder's elevation: the segment
@@ -208,17 +217,29 @@ SegmentCalibration calibrateSegments(const Skeleton& s, const JointRoleMap& role
     if (role(Role::Pelvis) >= 0) setSegment(Segment::Pelvis, role(Role::Pelvis), body);
     if (role(Role::Thorax) >= 0) setSegment(Segment::Thorax, role(Role::Thorax), body);
     for (Side side : kBothSides) {
-        const std::string sideName(toString(side));
-        longSegment(sided(Segment::ThighLeft, side), role(Role::Hip, side), role(Role::Knee, side),
-                    (sideName + " thigh").c_str());
-        const auto shank = longSegment(sided(Segment::ShankLeft, side), role(Role::Knee, side),
-                                       role(Role::Ankle, side), (sideName + " shank").c_str());
+        const bool left = side == Side::Left;
+        longSegment(
+            sided(Segment::ThighLeft, side), role(Role::Hip, side), role(Role::Knee, side),
+            left
+                ? core::translate("kinema::core::SegmentFrames", "the left thigh has no length (joint %1)")
+                : core::translate("kinema::core::SegmentFrames", "the right thigh has no length (joint %1)"));
+        const auto shank = longSegment(
+            sided(Segment::ShankLeft, side), role(Role::Knee, side), role(Role::Ankle, side),
+            left
+                ? core::translate("kinema::core::SegmentFrames", "the left shank has no length (joint %1)")
+                : core::translate("kinema::core::SegmentFrames", "the right shank has no length (joint %1)"));
         if (shank && role(Role::Ankle, side) >= 0)
             setSegment(sided(Segment::FootLeft, side), role(Role::Ankle, side), *shank);
         longSegment(sided(Segment::UpperArmLeft, side), role(Role::Shoulder, side), role(Role::Elbow, side),
-                    (sideName + " upper arm").c_str());
-        longSegment(sided(Segment::ForearmLeft, side), role(Role::Elbow, side), role(Role::Wrist, side),
-                    (sideName + " forearm").c_str());
+                    left ? core::translate("kinema::core::SegmentFrames",
+                                           "the left upper arm has no length (joint %1)")
+                         : core::translate("kinema::core::SegmentFrames",
+                                           "the right upper arm has no length (joint %1)"));
+        longSegment(
+            sided(Segment::ForearmLeft, side), role(Role::Elbow, side), role(Role::Wrist, side),
+            left ? core::translate("kinema::core::SegmentFrames", "the left forearm has no length (joint %1)")
+                 : core::translate("kinema::core::SegmentFrames",
+                                   "the right forearm has no length (joint %1)"));
     }
     markAvailability(cal);
     return cal;

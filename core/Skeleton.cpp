@@ -4,6 +4,7 @@
 #include <cctype>
 
 #include "core/Error.h"
+#include "core/Translate.h"
 
 namespace kinema::core {
 namespace {
@@ -55,8 +56,10 @@ void Skeleton::finalize() {
     for (std::size_t i = 0; i < m_joints.size(); ++i) {
         Joint& j = m_joints[i];
         if (j.parent >= static_cast<int>(i) || j.parent < -1)
-            throw Error("joint " + j.name + " has parent index " + std::to_string(j.parent) +
-                        ": a parent must precede its children");
+            throw Error(core::format(
+                core::translate("kinema::core::Skeleton",
+                                "joint %1 has parent index %2: a parent must precede its children"),
+                {j.name, std::to_string(j.parent)}));
         j.firstChannel = column;
         j.positionColumn = {-1, -1, -1};
         j.rotationColumn = {-1, -1, -1};
@@ -65,7 +68,11 @@ void Skeleton::finalize() {
             const Channel ch = j.channels[c];
             const int col = column + static_cast<int>(c);
             if (isRotation(ch)) {
-                if (j.rotationCount == 3) throw Error("joint " + j.name + " has more than three rotation channels");
+                if (j.rotationCount == 3)
+                    throw Error(
+                        core::format(core::translate("kinema::core::Skeleton",
+                                                     "joint %1 has more than three rotation channels"),
+                                     {j.name}));
                 j.rotationAxes[static_cast<std::size_t>(j.rotationCount)] = axisOf(ch);
                 j.rotationColumn[static_cast<std::size_t>(j.rotationCount)] = col;
                 ++j.rotationCount;

@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "core/ForwardKinematics.h"
+#include "core/Translate.h"
 
 namespace kinema::core {
 
@@ -36,17 +37,35 @@ std::string toString(LengthUnit unit) {
     return "unknown";
 }
 
+std::string unitName(LengthUnit unit) {
+    switch (unit) {
+        case LengthUnit::Millimetres:
+            return core::translate("kinema::core::SkeletonMetrics", "millimetres");
+        case LengthUnit::Centimetres:
+            return core::translate("kinema::core::SkeletonMetrics", "centimetres");
+        case LengthUnit::Metres:
+            return core::translate("kinema::core::SkeletonMetrics", "metres");
+        case LengthUnit::Inches:
+            return core::translate("kinema::core::SkeletonMetrics", "inches");
+        case LengthUnit::CmuUnits:
+            return core::translate("kinema::core::SkeletonMetrics", "CMU units (1/0.45 inch)");
+        case LengthUnit::Unknown:
+            break;
+    }
+    return core::translate("kinema::core::SkeletonMetrics", "unknown");
+}
+
 HeightEstimate estimateHeight(const Skeleton& skeleton, const Motion& motion) {
     HeightEstimate e;
     const std::size_t n = motion.frameCount();
-    const char* source = "rest height";
+    bool fromMotion = false;
     if (n == 0 || skeleton.jointCount() == 0 || motion.channelCount() != static_cast<std::size_t>(skeleton.channelCount())) {
         const Bounds b = restPoseBounds(skeleton);
         const glm::dvec3 size = b.max - b.min;
         e.heightFileUnits =
             size.y >= 0.5 * std::max(size.x, size.z) ? size.y : std::max({size.x, size.y, size.z});
     } else {
-        source = "standing height in the motion";
+        fromMotion = true;
         const std::size_t count = std::min<std::size_t>(n, 256);
         std::vector<glm::dvec3> positions(static_cast<std::size_t>(skeleton.jointCount()));
         std::vector<glm::dquat> rotations(positions.size());
@@ -90,14 +109,20 @@ HeightEstimate estimateHeight(const Skeleton& skeleton, const Motion& motion) {
             e.metresPerUnit = c.metres;
         }
     }
-    char text[160];
+    char height[64], metres[64];
+    std::snprintf(height, sizeof height, "%.4g", e.heightFileUnits);
+    std::snprintf(metres, sizeof metres, "%.2f", e.heightFileUnits * e.metresPerUnit);
+    const std::string source =
+        fromMotion ? core::translate("kinema::core::SkeletonMetrics", "standing height in the motion")
+                   : core::translate("kinema::core::SkeletonMetrics", "rest height");
     if (e.unit == LengthUnit::Unknown)
-        std::snprintf(text, sizeof text, "%s %.4g units: no common unit gives a human height", source,
-                      e.heightFileUnits);
+        e.explanation = core::format(core::translate("kinema::core::SkeletonMetrics",
+                                                     "%1 %2 units: no common unit gives a human height"),
+                                     {source, height});
     else
-        std::snprintf(text, sizeof text, "%s %.4g units: probably %s (%.2f m)", source, e.heightFileUnits,
-                      toString(e.unit).c_str(), e.heightFileUnits * e.metresPerUnit);
-    e.explanation = text;
+        e.explanation =
+            core::format(core::translate("kinema::core::SkeletonMetrics", "%1 %2 units: probably %3 (%4 m)"),
+                         {source, height, unitName(e.unit), metres});
     return e;
 }
 

@@ -23,13 +23,16 @@ Bounds restPoseBounds(const Skeleton& skeleton);
 /// The length unit the skeleton is most likely written in, guessed from its standing height.
 enum class LengthUnit { Millimetres, Centimetres, Metres, Inches, CmuUnits, Unknown };
 std::string toString(LengthUnit unit);
+/// The unit's name in the user's language ("centimetres" in English, core::translate), for sentences.
+std::string unitName(LengthUnit unit);
 
 /// Estimated standing height and unit, with the reasoning in words.
 struct HeightEstimate {
     double heightFileUnits = 0.0;  ///< standing height seen in the motion (see estimateHeight), file units
     LengthUnit unit = LengthUnit::Unknown;
     double metresPerUnit = 0.0;    ///< 0 when unknown
-    std::string explanation;       ///< e.g. "rest height 170.2 units: centimetres (1.70 m)"
+    std::string
+        explanation;  ///< e.g. "rest height 170.2 units: centimetres (1.70 m)", in the user's language
 };
 /// From the motion, never from the zero-channel rest pose (not a standing pose for many exporters, and
 /// changed when the skeleton is written with other rest orientations): in up to 256 frames spread over

@@ -4,11 +4,16 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <random>
+#include <string>
 
 #include "core/Bezier.h"
 #include "core/CurveTestSupport.h"
+#include "core/DefaultSkeleton.h"
 #include "core/Error.h"
+#include "core/SkeletonMetrics.h"
+#include "core/Translate.h"
 
 namespace kinema::core {
 namespace {
@@ -314,6 +319,50 @@ TEST(CurveTest, InvalidKeysThrow) {
     EXPECT_EQ(ok.keys()[1].id, 5u);
     keys[1].value = std::nan("");
     EXPECT_THROW(Curve(TimeBase::ClipSeconds, keys), kinema::Error);
+}
+
+/// A translation that marks what it was asked: "[text]", "%n" left for format() to fill.
+std::string bracketed(const char*, const char* text, const char*, int) {
+    return std::string("[") + text + "]";
+}
+
+/// Uninstalls the hook when the test ends, pass or fail, so that the other tests stay English.
+struct HookGuard {
+    explicit HookGuard(TranslateHook hook) { setTranslateHook(hook); }
+    ~HookGuard() { setTranslateHook(nullptr); }
+};
+
+// core's sentences go through core::translate as whole patterns, their arguments filled in after the
+// look-up: a curve's error (with the key's label, itself a pattern) and the units' explanation (the height's
+// source and the unit's name looked up as words, the numbers as before).
+TEST(CoreTranslationTest, ErrorsAndExplanationsAreBuiltFromLookedUpPatterns) {
+    const Skeleton skeleton = makeDefaultSkeleton();
+    const HeightEstimate english = estimateHeight(skeleton, Motion());
+    std::vector<Key> keys(2);
+    keys[0].time = 5.0;
+    keys[1].time = 5.0;
+    try {
+        Curve(TimeBase::ClipSeconds, keys);
+        ADD_FAILURE() << "no error for equal key times";
+    } catch (const kinema::Error& e) {
+        EXPECT_STREQ(e.what(), "curve key 1 (id 0): key times must be strictly increasing");
+    }
+
+    HookGuard guard(&bracketed);
+    try {
+        Curve(TimeBase::ClipSeconds, keys);
+        ADD_FAILURE() << "no error for equal key times";
+    } catch (const kinema::Error& e) {
+        EXPECT_STREQ(e.what(), "[curve [key 1 (id 0)]: key times must be strictly increasing]");
+    }
+    const HeightEstimate h = estimateHeight(skeleton, Motion());
+    char height[64], metres[64];
+    std::snprintf(height, sizeof height, "%.4g", h.heightFileUnits);
+    std::snprintf(metres, sizeof metres, "%.2f", h.heightFileUnits * h.metresPerUnit);
+    EXPECT_EQ(english.explanation,
+              std::string("rest height ") + height + " units: probably centimetres (" + metres + " m)");
+    EXPECT_EQ(h.explanation,
+              std::string("[[rest height] ") + height + " units: probably [centimetres] (" + metres + " m)]");
 }
 
 TEST(CurveTest, EmptyAndSingleKeyCurves) {
