@@ -6,6 +6,7 @@
 #include <string>
 
 #include "core/Escape.h"
+#include "core/Translate.h"
 
 namespace kinema {
 
@@ -41,7 +42,7 @@ private:
 /// An operation was cancelled by the user (progress callback returned false).
 class CancelledError : public Error {
 public:
-    CancelledError() : Error("cancelled") {}
+    CancelledError() : Error(core::translate("kinema::core::Error", "cancelled")) {}
 };
 
 /// Writing or reading a file failed at the OS level (open, write, rename).

@@ -10,31 +10,35 @@
 
 #include "core/Error.h"
 #include "core/Platform.h"
+#include "core/Translate.h"
 
 namespace kinema::io {
-namespace {
-
-std::string osError(const std::string& what, const std::filesystem::path& path) {
-    return what + " " + path.string() + ": " + std::strerror(errno);
-}
-
-}  // namespace
 
 void writeFileAtomically(const std::filesystem::path& path, std::string_view content) {
     const std::filesystem::path dir = path.has_parent_path() ? path.parent_path() : std::filesystem::path(".");
     // Say what is wrong with the destination, not with the temporary file beside it.
     std::error_code ec;
     if (!std::filesystem::is_directory(dir, ec))
-        throw IoError("cannot write " + path.string() + ": the folder " + dir.string() +
-                      (std::filesystem::exists(dir, ec) ? " is not a folder" : " does not exist"));
+        throw IoError(std::filesystem::exists(dir, ec)
+                          ? core::format(core::translate("kinema::io::AtomicFile",
+                                                         "cannot write %1: the folder %2 is not a folder"),
+                                         {path.string(), dir.string()})
+                          : core::format(core::translate("kinema::io::AtomicFile",
+                                                         "cannot write %1: the folder %2 does not exist"),
+                                         {path.string(), dir.string()}));
     if (path.filename().empty() || std::filesystem::is_directory(path, ec))
-        throw IoError("cannot write " + path.string() + ": it is a folder; give a file name");
+        throw IoError(core::format(
+            core::translate("kinema::io::AtomicFile", "cannot write %1: it is a folder; give a file name"),
+            {path.string()}));
     std::random_device rd;
     const std::filesystem::path temp =
         dir / ("." + path.filename().string() + ".tmp" + std::to_string(rd() % 1000000u));
     core::platform::writeNewFileSynced(temp, content, path);
     if (std::rename(temp.c_str(), path.c_str()) != 0) {
-        const std::string message = osError("cannot replace", path);
+        // errno before anything else runs: the look-up of the message may change it.
+        const std::string why = std::strerror(errno);
+        const std::string message = core::format(
+            core::translate("kinema::io::AtomicFile", "cannot replace %1: %2"), {path.string(), why});
         std::error_code ignored;
         std::filesystem::remove(temp, ignored);
         throw IoError(message);
@@ -43,10 +47,16 @@ void writeFileAtomically(const std::filesystem::path& path, std::string_view con
 
 std::string readWholeFile(const std::filesystem::path& path) {
     std::ifstream in(path, std::ios::binary);
-    if (!in) throw IoError("cannot open " + path.string() + ": " + std::strerror(errno));
+    if (!in) {
+        const std::string why = std::strerror(errno);  // before the look-up of the message can change errno
+        throw IoError(core::format(core::translate("kinema::io::AtomicFile", "cannot open %1: %2"),
+                                   {path.string(), why}));
+    }
     std::ostringstream out;
     out << in.rdbuf();
-    if (in.bad()) throw IoError("cannot read " + path.string());
+    if (in.bad())
+        throw IoError(
+            core::format(core::translate("kinema::io::AtomicFile", "cannot read %1"), {path.string()}));
     return out.str();
 }
 

@@ -8,6 +8,7 @@
 #include <string_view>
 
 #include "core/Error.h"
+#include "core/Translate.h"
 
 static_assert(__BYTE_ORDER__ == __ORDER_LITTLE_ENDIAN__,
               "BvhLexer's digit parsing assumes a little-endian CPU");
@@ -200,9 +201,12 @@ public:
     std::size_t column() const { return static_cast<std::size_t>(m_p - m_lineStart) + 1; }
     const std::string& file() const { return m_file; }
 
-    /// A ParseError at the current position: "file:line:col: expected X, found "Y"".
-    [[noreturn]] void fail(const std::string& expected) const {
-        throw ParseError(m_file, line(), column(), "expected " + expected + ", found " + describeHere());
+    /// A ParseError at the current position: `pattern` (a whole translated sentence, "expected a joint name,
+    /// found %1") with `args` filled in and what stands here (describeHere()) as its last argument.
+    template <class... Args>
+    [[noreturn]] void fail(const std::string& pattern, const Args&... args) const {
+        throw ParseError(m_file, line(), column(),
+                         core::format(pattern, {std::string(args)..., describeHere()}));
     }
     /// A ParseError at the current position with a free-form message.
     [[noreturn]] void failMessage(const std::string& message) const {
@@ -210,10 +214,12 @@ public:
     }
     /// At most this many bytes of a word are quoted in a message.
     static constexpr std::size_t kQuotedBytes = 40;
-    /// What stands at the current position, quoted, for messages (ParseError escapes bytes that would not print).
+    /// What stands at the current position, for messages: the word quoted (ParseError escapes bytes that
+    /// would not print), or the end of the line or of the file in the user's language.
     std::string describeHere() const {
-        if (m_p >= m_end) return "the end of the file";
-        if (*m_p == '\n' || *m_p == '\r') return "the end of the line";
+        if (m_p >= m_end) return core::translate("kinema::io::BvhLexer", "the end of the file");
+        if (*m_p == '\n' || *m_p == '\r')
+            return core::translate("kinema::io::BvhLexer", "the end of the line");
         std::string_view w = peekWord();
         if (w.size() > kQuotedBytes) return "\"" + std::string(core::utf8Prefix(w, kQuotedBytes)) + "...\"";
         return "\"" + std::string(w) + "\"";

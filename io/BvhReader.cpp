@@ -15,6 +15,7 @@
 #include "core/Error.h"
 #include "core/HugePages.h"
 #include "core/Platform.h"
+#include "core/Translate.h"
 #include "io/Bvh.h"
 #include "io/BvhLexer.h"
 
@@ -68,7 +69,8 @@ public:
             parseJoint(-1, 0);
             m_lex.skipSpace();
         }
-        if (m_joints.empty()) m_lex.fail("ROOT");
+        if (m_joints.empty())
+            m_lex.fail(core::translate("kinema::io::BvhReader", "expected %1, found %2"), "ROOT");
         expectKeyword("MOTION");
         m_doc.skeleton = core::Skeleton(std::move(m_joints));
         parseMotionHeader();
@@ -80,7 +82,8 @@ private:
     void expectKeyword(std::string_view keyword) {
         m_lex.skipSpace();
         if (!equalsIgnoreCase(m_lex.peekWord(), keyword))
-            m_lex.fail(keyword == "{" ? "\"{\"" : std::string(keyword));
+            m_lex.fail(core::translate("kinema::io::BvhReader", "expected %1, found %2"),
+                       keyword == "{" ? "\"{\"" : std::string(keyword));
         m_lex.word();
     }
 
@@ -88,20 +91,21 @@ private:
         return lex.atEnd() || *lex.position() == '\n' || *lex.position() == '\r';
     }
 
-    // A number after optional separators; with `sameLine`, it must be on the current line.
-    double expectNumber(const std::string& what, bool sameLine = false) {
+    // A number after optional separators; with `sameLine`, it must be on the current line. `message(finite,
+    // found)` is the whole sentence of the error: a number was expected (finite: one was there but it was
+    // not finite), `found` what stands there.
+    template <class Message>
+    double expectNumber(const Message& message, bool sameLine = false) {
         if (sameLine) {
             m_lex.skipBlanks();
-            if (atLineEnd(m_lex)) m_lex.fail(what);
+            if (atLineEnd(m_lex)) m_lex.failMessage(message(false, m_lex.describeHere()));
         } else {
             m_lex.skipSpace();
         }
         double v = 0.0;
         const char* e = parseNumber(m_lex.position(), m_lex.end(), v);
-        if (!e) m_lex.fail(what);
-        if (!std::isfinite(v))
-            m_lex.fail(what.compare(0, 2, "a ") == 0 ? "a finite " + what.substr(2)
-                                                     : "a finite number for " + what);
+        if (!e) m_lex.failMessage(message(false, m_lex.describeHere()));
+        if (!std::isfinite(v)) m_lex.failMessage(message(true, m_lex.describeHere()));
         m_lex.setPosition(e);
         return v;
     }
@@ -125,15 +129,49 @@ private:
         return static_cast<int>(m_joints.size()) - 1;
     }
 
+    // The joint a message names for joint `index`: its own name, or for an End Site its parent's.
+    const std::string& jointNameOf(int index, bool endSite) const {
+        const Joint& j = m_joints[static_cast<std::size_t>(index)];
+        return endSite ? m_joints[static_cast<std::size_t>(j.parent)].name : j.name;
+    }
+
+    // The message of expectNumber for a value of OFFSET.
+    auto offsetMessage(int index, bool endSite) const {
+        return [this, index, endSite](bool finite, const std::string& found) {
+            const std::string& joint = jointNameOf(index, endSite);
+            if (endSite)
+                return core::format(
+                    finite
+                        ? core::translate("kinema::io::BvhReader",
+                                          "expected a finite number for OFFSET of the End Site of joint %1, "
+                                          "found %2")
+                        : core::translate(
+                              "kinema::io::BvhReader",
+                              "expected a number for OFFSET of the End Site of joint %1, found %2"),
+                    {joint, found});
+            return core::format(
+                finite ? core::translate("kinema::io::BvhReader",
+                                         "expected a finite number for OFFSET of joint %1, found %2")
+                       : core::translate("kinema::io::BvhReader",
+                                         "expected a number for OFFSET of joint %1, found %2"),
+                {joint, found});
+        };
+    }
+
     // After ROOT/JOINT: name (the rest of the line, trimmed), then { OFFSET, CHANNELS, children }.
     void parseJoint(int parent, int depth) {
         if (depth >= kMaxDepth)
-            m_lex.failMessage("the hierarchy is nested more than " + std::to_string(kMaxDepth) +
-                              " joints deep");
+            m_lex.failMessage(core::format(
+                core::translate("kinema::io::BvhReader", "the hierarchy is nested more than %1 joints deep"),
+                {std::to_string(kMaxDepth)}));
         const std::size_t nameLine = m_lex.line();
         std::string name(m_lex.restOfLine());
-        if (name.empty()) m_lex.fail("a joint name");
-        if (m_names.count(name)) warn(nameLine, "joint name \"" + name + "\" is used twice");
+        if (name.empty())
+            m_lex.fail(core::translate("kinema::io::BvhReader", "expected a joint name, found %1"));
+        if (m_names.count(name))
+            warn(nameLine,
+                 core::format(core::translate("kinema::io::BvhReader", "joint name \"%1\" is used twice"),
+                              {name}));
         Joint joint;
         joint.name = std::move(name);
         joint.parent = parent;
@@ -153,8 +191,7 @@ private:
             if (equalsIgnoreCase(w, "OFFSET")) {
                 m_lex.word();
                 glm::dvec3 o;
-                for (int a = 0; a < 3; ++a)
-                    o[a] = expectNumber("a number for OFFSET of " + describeJoint(index, endSite));
+                for (int a = 0; a < 3; ++a) o[a] = expectNumber(offsetMessage(index, endSite));
                 m_joints[static_cast<std::size_t>(index)].offset = o;
                 haveOffset = true;
             } else if (!endSite && equalsIgnoreCase(w, "CHANNELS")) {
@@ -166,29 +203,37 @@ private:
             } else if (!endSite && equalsIgnoreCase(w, "End")) {
                 m_lex.word();
                 m_lex.skipBlanks();
-                if (!equalsIgnoreCase(m_lex.peekWord(), "Site")) m_lex.fail("\"Site\" after \"End\"");
+                if (!equalsIgnoreCase(m_lex.peekWord(), "Site"))
+                    m_lex.fail(core::translate("kinema::io::BvhReader",
+                                               "expected \"Site\" after \"End\", found %1"));
                 m_lex.word();
                 Joint site;
                 site.parent = index;
                 site.isEndSite = true;
                 site.name = m_joints[static_cast<std::size_t>(index)].name + "/End";
                 parseBody(addJoint(std::move(site)), true, depth + 1);
+            } else if (endSite) {
+                m_lex.fail(core::translate("kinema::io::BvhReader",
+                                           "expected OFFSET or \"}\" in the End Site of joint %1, found %2"),
+                           jointNameOf(index, endSite));
             } else {
-                m_lex.fail(endSite ? "OFFSET or \"}\" in the End Site of joint " +
-                                         m_joints[static_cast<std::size_t>(
-                                                      m_joints[static_cast<std::size_t>(index)].parent)]
-                                             .name
-                                   : "OFFSET, CHANNELS, JOINT, End Site or \"}\" in joint " +
-                                         m_joints[static_cast<std::size_t>(index)].name);
+                m_lex.fail(core::translate("kinema::io::BvhReader",
+                                           "expected OFFSET, CHANNELS, JOINT, End Site or \"}\" in joint %1, "
+                                           "found %2"),
+                           jointNameOf(index, endSite));
             }
         }
-        if (!haveOffset) warn(m_lex.line(), describeJoint(index, endSite) + " has no OFFSET; using 0 0 0");
-    }
-
-    std::string describeJoint(int index, bool endSite) const {
-        const Joint& j = m_joints[static_cast<std::size_t>(index)];
-        return endSite ? "the End Site of joint " + m_joints[static_cast<std::size_t>(j.parent)].name
-                       : "joint " + j.name;
+        if (!haveOffset) {
+            const std::string& joint = jointNameOf(index, endSite);
+            warn(m_lex.line(),
+                 endSite
+                     ? core::format(core::translate("kinema::io::BvhReader",
+                                                    "the End Site of joint %1 has no OFFSET; using 0 0 0"),
+                                    {joint})
+                     : core::format(
+                           core::translate("kinema::io::BvhReader", "joint %1 has no OFFSET; using 0 0 0"),
+                           {joint}));
+        }
     }
 
     void parseChannels(int index) {
@@ -197,31 +242,50 @@ private:
         const std::size_t line = m_lex.line();
         const std::size_t countColumn = m_lex.column();
         const std::string countText(m_lex.peekWord());
-        const double count = expectNumber("a channel count for joint " + joint.name);
+        const double count = expectNumber([&joint](bool finite, const std::string& found) {
+            return core::format(
+                finite ? core::translate("kinema::io::BvhReader",
+                                         "expected a finite channel count for joint %1, found %2")
+                       : core::translate("kinema::io::BvhReader",
+                                         "expected a channel count for joint %1, found %2"),
+                {joint.name, found});
+        });
         if (count < 0 || count > 6 || count != std::floor(count)) {
-            throw ParseError(m_lex.file(), line, countColumn,
-                             "expected a channel count from 0 to 6 for joint " + joint.name + ", found \"" +
-                                 countText + "\"");
+            throw ParseError(
+                m_lex.file(), line, countColumn,
+                core::format(core::translate("kinema::io::BvhReader",
+                                             "expected a channel count from 0 to 6 for joint %1, "
+                                             "found \"%2\""),
+                             {joint.name, countText}));
         }
         const int n = static_cast<int>(count);
         joint.channels.clear();
         for (int i = 0; i < n; ++i) {
             m_lex.skipBlanks();
             if (atLineEnd(m_lex))
-                m_lex.failMessage("expected " + std::to_string(n) + " channel names for joint " + joint.name +
-                                  " (CHANNELS " + std::to_string(n) + "), found " + std::to_string(i));
+                m_lex.failMessage(core::format(
+                    core::translate("kinema::io::BvhReader",
+                                    "expected %1 channel names for joint %2 (CHANNELS %1), found %3"),
+                    {std::to_string(n), joint.name, std::to_string(i)}));
             const auto ch = core::channelFromString(m_lex.peekWord());
-            if (!ch) m_lex.fail("a channel name (Xposition ... Zrotation) for joint " + joint.name);
+            if (!ch)
+                m_lex.fail(core::translate(
+                               "kinema::io::BvhReader",
+                               "expected a channel name (Xposition ... Zrotation) for joint %1, found %2"),
+                           joint.name);
             if (std::find(joint.channels.begin(), joint.channels.end(), *ch) != joint.channels.end())
-                m_lex.failMessage("channel " + std::string(core::toString(*ch)) +
-                                  " is listed twice for joint " + joint.name);
+                m_lex.failMessage(core::format(
+                    core::translate("kinema::io::BvhReader", "channel %1 is listed twice for joint %2"),
+                    {std::string(core::toString(*ch)), joint.name}));
             joint.channels.push_back(*ch);
             m_lex.word();
         }
         m_lex.skipBlanks();
         if (!atLineEnd(m_lex))
-            m_lex.fail("the end of the line after " + std::to_string(n) + " channel names for joint " +
-                       joint.name + " (CHANNELS " + std::to_string(n) + ")");
+            m_lex.fail(core::translate("kinema::io::BvhReader",
+                                       "expected the end of the line after %1 channel names for joint %2 "
+                                       "(CHANNELS %1), found %3"),
+                       std::to_string(n), joint.name);
     }
 
     // Accepts "Keyword:", "Keyword :" and "Keyword:value" (any case).
@@ -237,10 +301,13 @@ private:
         } else if (equalsIgnoreCase(w, label)) {
             m_lex.word();
             m_lex.skipBlanks();
-            if (m_lex.peekWord() != ":") m_lex.fail("\"" + withColon + "\"");
+            if (m_lex.peekWord() != ":")
+                m_lex.fail(core::translate("kinema::io::BvhReader", "expected %1, found %2"),
+                           "\"" + withColon + "\"");
             m_lex.word();
         } else {
-            m_lex.fail("\"" + withColon + "\"");
+            m_lex.fail(core::translate("kinema::io::BvhReader", "expected %1, found %2"),
+                       "\"" + withColon + "\"");
         }
     }
 
@@ -251,11 +318,25 @@ private:
         m_framesLine = m_lex.line();
         const std::size_t framesColumn = m_lex.column();
         const std::string framesText(m_lex.peekWord());
-        const double frames = expectNumber("the frame count after \"Frames:\"", true);
+        const double frames = expectNumber(
+            [](bool finite, const std::string& found) {
+                return core::format(
+                    finite
+                        ? core::translate("kinema::io::BvhReader",
+                                          "expected a finite number for the frame count after \"Frames:\", "
+                                          "found %1")
+                        : core::translate("kinema::io::BvhReader",
+                                          "expected the frame count after \"Frames:\", found %1"),
+                    {found});
+            },
+            true);
         if (frames < 0 || frames != std::floor(frames) || frames > kMaxDeclaredFrames)
             throw ParseError(
                 m_lex.file(), m_framesLine, framesColumn,
-                "expected a whole number of frames after \"Frames:\", found \"" + framesText + "\"");
+                core::format(core::translate("kinema::io::BvhReader",
+                                             "expected a whole number of frames after \"Frames:\", "
+                                             "found \"%1\""),
+                             {framesText}));
         m_doc.declaredFrames = static_cast<std::size_t>(frames);
         expectKeyword("Frame");
         expectLabel("Time");
@@ -263,30 +344,53 @@ private:
         const std::size_t line = m_lex.line();
         const std::size_t column = m_lex.column();
         const std::string text(m_lex.peekWord());
-        const double frameTime = expectNumber("the frame time in seconds", true);
+        const double frameTime = expectNumber(
+            [](bool finite, const std::string& found) {
+                return core::format(
+                    finite
+                        ? core::translate("kinema::io::BvhReader",
+                                          "expected a finite number for the frame time in seconds, found %1")
+                        : core::translate("kinema::io::BvhReader",
+                                          "expected the frame time in seconds, found %1"),
+                    {found});
+            },
+            true);
         if (!(frameTime > 0.0))
-            throw ParseError(m_lex.file(), line, column,
-                             "expected a positive frame time in seconds, found \"" + text + "\"");
+            throw ParseError(
+                m_lex.file(), line, column,
+                core::format(core::translate("kinema::io::BvhReader",
+                                             "expected a positive frame time in seconds, found \"%1\""),
+                             {text}));
         m_doc.motion.setFrameTimeSeconds(frameTime);
     }
 
-    // Column c of a frame row: which joint and channel it is, for messages.
-    std::string describeColumn(std::size_t column) const {
-        for (const Joint& j : m_doc.skeleton.joints()) {
-            const auto first = static_cast<std::size_t>(j.firstChannel);
-            if (column >= first && column < first + j.channels.size())
-                return "channel " + std::string(core::toString(j.channels[column - first])) + " of joint " +
-                       j.name;
-        }
-        return "column " + std::to_string(column + 1);
-    }
-
+    // A bad value in column `column` of a frame row: the message names its joint and channel (or, for a
+    // column beyond them, its number); `parsed`: a number was there but it was not finite.
     [[noreturn]] void failValue(const char* p, std::size_t line, const char* lineStart, std::size_t column,
                                 bool parsed) {
         m_lex.setPosition(p);
-        throw ParseError(m_lex.file(), line, static_cast<std::size_t>(p - lineStart) + 1,
-                         std::string(parsed ? "expected a finite number for " : "expected a number for ") +
-                             describeColumn(column) + ", found " + m_lex.describeHere());
+        const std::string found = m_lex.describeHere();
+        std::string message;
+        for (const Joint& j : m_doc.skeleton.joints()) {
+            const auto first = static_cast<std::size_t>(j.firstChannel);
+            if (column >= first && column < first + j.channels.size()) {
+                message = core::format(
+                    parsed ? core::translate("kinema::io::BvhReader",
+                                             "expected a finite number for channel %1 of joint %2, found %3")
+                           : core::translate("kinema::io::BvhReader",
+                                             "expected a number for channel %1 of joint %2, found %3"),
+                    {std::string(core::toString(j.channels[column - first])), j.name, found});
+                break;
+            }
+        }
+        if (message.empty())
+            message = core::format(
+                parsed
+                    ? core::translate("kinema::io::BvhReader",
+                                      "expected a finite number for column %1, found %2")
+                    : core::translate("kinema::io::BvhReader", "expected a number for column %1, found %2"),
+                {std::to_string(column + 1), found});
+        throw ParseError(m_lex.file(), line, static_cast<std::size_t>(p - lineStart) + 1, message);
     }
 
     // The hot loop: a flat stream of numbers read row by row (a row may wrap over lines), line ends
@@ -355,9 +459,13 @@ private:
             p = skipSeparators(p, end, line, lineStart);
             if (p < end) {
                 m_lex.setPosition(p);
-                throw ParseError(m_lex.file(), line, static_cast<std::size_t>(p - lineStart) + 1,
-                                 "expected the end of the file (the skeleton has no channels), found " +
-                                     m_lex.describeHere());
+                throw ParseError(
+                    m_lex.file(), line, static_cast<std::size_t>(p - lineStart) + 1,
+                    core::format(
+                        core::translate("kinema::io::BvhReader",
+                                        "expected the end of the file (the skeleton has no channels), "
+                                        "found %1"),
+                        {m_lex.describeHere()}));
             }
             rows = m_doc.declaredFrames;
         } else if (keep) {
@@ -368,13 +476,17 @@ private:
         report(end);
         if (column > 0) {
             if (keep) values.resize(rows * channels);
-            warn(rowLine, "the last frame row has " + std::to_string(column) + " of " +
-                              std::to_string(channels) + " values; it was dropped");
+            warn(rowLine,
+                 core::format(core::translate("kinema::io::BvhReader",
+                                              "the last frame row has %1 of %2 values; it was dropped"),
+                              {std::to_string(column), std::to_string(channels)}));
         }
         if (rows != m_doc.declaredFrames) {
-            warn(m_framesLine, "declares Frames: " + std::to_string(m_doc.declaredFrames) + " but has " +
-                                   std::to_string(rows) + " complete frame rows; all " +
-                                   std::to_string(rows) + " were loaded");
+            warn(m_framesLine,
+                 core::format(core::translate(
+                                  "kinema::io::BvhReader",
+                                  "declares Frames: %1 but has %2 complete frame rows; all %2 were loaded"),
+                              {std::to_string(m_doc.declaredFrames), std::to_string(rows)}));
         }
         const double frameTime = m_doc.motion.frameTimeSeconds();
         // hierarchyOnly keeps no values: a Motion without channels whose frameCount() is the rows present.

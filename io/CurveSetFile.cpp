@@ -6,6 +6,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "core/Translate.h"
 #include "io/AtomicFile.h"
 #include "io/JsonText.h"
 
@@ -99,7 +100,9 @@ public:
     ObjectReader(const std::string& file, const Json& object, std::string path)
         : m_file(file), m_object(object), m_path(std::move(path)) {
         if (!m_object.is_object())
-            fail(m_path.empty() ? "(root)" : m_path, "expected an object, found " + typeName(m_object));
+            fail(m_path.empty() ? "(root)" : m_path,
+                 core::format(core::translate("kinema::io::CurveSetFile", "expected an object, found %1"),
+                              {typeName(m_object)}));
     }
 
     [[noreturn]] void fail(const std::string& field, const std::string& message) const {
@@ -116,13 +119,16 @@ public:
     }
     const Json& require(const std::string& name) {
         const Json* v = get(name);
-        if (!v) fail(fieldPath(name), "missing");
+        if (!v) fail(fieldPath(name), core::translate("kinema::io::CurveSetFile", "missing"));
         return *v;
     }
     std::string string(const std::string& name, const std::string* fallback = nullptr) {
         const Json* v = fallback ? get(name) : &require(name);
         if (!v) return *fallback;
-        if (!v->is_string()) fail(fieldPath(name), "expected a string, found " + typeName(*v));
+        if (!v->is_string())
+            fail(fieldPath(name),
+                 core::format(core::translate("kinema::io::CurveSetFile", "expected a string, found %1"),
+                              {typeName(*v)}));
         return v->get<std::string>();
     }
     double number(const std::string& name, const double* fallback = nullptr) {
@@ -131,23 +137,30 @@ public:
         return numberOf(*v, fieldPath(name));
     }
     double numberOf(const Json& v, const std::string& path) const {
-        if (!v.is_number()) fail(path, "expected a number, found " + typeName(v));
+        if (!v.is_number())
+            fail(path,
+                 core::format(core::translate("kinema::io::CurveSetFile", "expected a number, found %1"),
+                              {typeName(v)}));
         const double d = v.get<double>();
-        if (!std::isfinite(d)) fail(path, "number out of range");
+        if (!std::isfinite(d)) fail(path, core::translate("kinema::io::CurveSetFile", "number out of range"));
         return d;
     }
     std::uint64_t unsignedInteger(const std::string& name, std::uint64_t max) {
         const Json& v = require(name);
         if (!v.is_number_unsigned() || v.get<std::uint64_t>() > max) {
-            fail(fieldPath(name),
-                 "expected an integer in [0, " + std::to_string(max) + "], found " + typeName(v));
+            fail(fieldPath(name), core::format(core::translate("kinema::io::CurveSetFile",
+                                                               "expected an integer in [0, %1], found %2"),
+                                               {std::to_string(max), typeName(v)}));
         }
         return v.get<std::uint64_t>();
     }
     bool boolean(const std::string& name, bool fallback) {
         const Json* v = get(name);
         if (!v) return fallback;
-        if (!v->is_boolean()) fail(fieldPath(name), "expected true or false, found " + typeName(*v));
+        if (!v->is_boolean())
+            fail(fieldPath(name),
+                 core::format(core::translate("kinema::io::CurveSetFile", "expected true or false, found %1"),
+                              {typeName(*v)}));
         return v->get<bool>();
     }
     /// The members not read so far, as a serialized JSON object ("" if none).
@@ -170,7 +183,9 @@ core::HandleOffset readHandle(ObjectReader& r, const std::string& name, core::Ha
     const Json* v = r.get(name);
     if (!v) return fallback;
     const std::string path = r.fieldPath(name);
-    if (!v->is_array() || v->size() != 2) r.fail(path, "expected [dx, dy], found " + typeName(*v));
+    if (!v->is_array() || v->size() != 2)
+        r.fail(path, core::format(core::translate("kinema::io::CurveSetFile", "expected [dx, dy], found %1"),
+                                  {typeName(*v)}));
     return {r.numberOf((*v)[0], path + "[0]"), r.numberOf((*v)[1], path + "[1]")};
 }
 
@@ -178,20 +193,27 @@ Key readKey(const std::string& file, const Json& j, const std::string& path, Cur
     ObjectReader r(file, j, path);
     Key k;
     k.id = static_cast<std::uint32_t>(r.unsignedInteger("id", 0xFFFFFFFFu));
-    if (k.id == 0) r.fail(r.fieldPath("id"), "key ids start at 1");
+    if (k.id == 0)
+        r.fail(r.fieldPath("id"), core::translate("kinema::io::CurveSetFile", "key ids start at 1"));
     k.time = r.number("time");
     k.value = r.number("value");
     const std::string defaultHandle = core::toString(core::HandleType::AutoClamped);
     const std::string handle = r.string("handle", &defaultHandle);
     const auto type = core::handleTypeFromString(handle);
-    if (!type) r.fail(r.fieldPath("handle"), "unknown handle type \"" + handle + "\"");
+    if (!type)
+        r.fail(r.fieldPath("handle"),
+               core::format(core::translate("kinema::io::CurveSetFile", "unknown handle type \"%1\""),
+                            {handle}));
     k.handleType = *type;
     k.in = readHandle(r, "in", {-1.0, 0.0});
     k.out = readHandle(r, "out", {1.0, 0.0});
     const std::string defaultInterp = core::toString(core::Interpolation::Cubic);
     const std::string interp = r.string("interpolation", &defaultInterp);
     const auto interpolation = core::interpolationFromString(interp);
-    if (!interpolation) r.fail(r.fieldPath("interpolation"), "unknown interpolation \"" + interp + "\"");
+    if (!interpolation)
+        r.fail(r.fieldPath("interpolation"),
+               core::format(core::translate("kinema::io::CurveSetFile", "unknown interpolation \"%1\""),
+                            {interp}));
     k.interpolation = *interpolation;
     const std::string extra = r.extras();
     if (!extra.empty()) entry.keyExtraJson.emplace_back(k.id, extra);
@@ -203,8 +225,9 @@ core::TimeBase readTimeBase(ObjectReader& r) {
     const std::string name = r.string("timeBase", &fallback);
     if (name == "gaitCyclePercent") return core::TimeBase::GaitCyclePercent;
     if (name == "clipSeconds") return core::TimeBase::ClipSeconds;
-    r.fail(r.fieldPath("timeBase"),
-           "expected \"gaitCyclePercent\" or \"clipSeconds\", found \"" + name + "\"");
+    r.fail(r.fieldPath("timeBase"), core::format(core::translate("kinema::io::CurveSetFile",
+                                                                 "expected \"%1\" or \"%2\", found \"%3\""),
+                                                 {"gaitCyclePercent", "clipSeconds", name}));
 }
 
 CurveEntry readCurve(const std::string& file, const Json& j, const std::string& path, core::TimeBase timeBase,
@@ -219,7 +242,10 @@ CurveEntry readCurve(const std::string& file, const Json& j, const std::string& 
     const std::string hermite = "hermite";
     const std::string mode = r.string("handleMode", &hermite);
     if (mode != "hermite" && mode != "weighted") {
-        r.fail(r.fieldPath("handleMode"), "expected \"hermite\" or \"weighted\", found \"" + mode + "\"");
+        r.fail(r.fieldPath("handleMode"),
+               core::format(
+                   core::translate("kinema::io::CurveSetFile", "expected \"%1\" or \"%2\", found \"%3\""),
+                   {"hermite", "weighted", mode}));
     }
     if (const Json* origin = r.get("origin")) {
         ObjectReader o(file, *origin, r.fieldPath("origin"));
@@ -232,7 +258,10 @@ CurveEntry readCurve(const std::string& file, const Json& j, const std::string& 
             const double zero = 0.0;
             e.origin.toleranceDeg = o.number("toleranceDeg", &zero);
         } else if (kind != "authored") {
-            o.fail(o.fieldPath("kind"), "expected \"authored\" or \"fitted\", found \"" + kind + "\"");
+            o.fail(o.fieldPath("kind"),
+                   core::format(
+                       core::translate("kinema::io::CurveSetFile", "expected \"%1\" or \"%2\", found \"%3\""),
+                       {"authored", "fitted", kind}));
         }
     }
     e.edited = r.boolean("edited", false);
@@ -249,7 +278,10 @@ CurveEntry readCurve(const std::string& file, const Json& j, const std::string& 
     }
     const Json& keys = r.require("keys");
     const std::string keysPath = r.fieldPath("keys");
-    if (!keys.is_array()) r.fail(keysPath, "expected an array, found " + typeName(keys));
+    if (!keys.is_array())
+        r.fail(keysPath,
+               core::format(core::translate("kinema::io::CurveSetFile", "expected an array, found %1"),
+                            {typeName(keys)}));
     std::vector<Key> parsed;
     for (std::size_t i = 0; i < keys.size(); ++i) {
         parsed.push_back(readKey(file, keys[i], keysPath + "[" + std::to_string(i) + "]", e));
@@ -279,9 +311,13 @@ Json parseExtra(const std::string& text) {
     try {
         extra = Json::parse(text);
     } catch (const Json::exception& e) {
-        throw kinema::Error(std::string("curve set: extra fields are not valid JSON: ") + e.what());
+        throw kinema::Error(core::format(
+            core::translate("kinema::io::CurveSetFile", "curve set: extra fields are not valid JSON: %1"),
+            {e.what()}));
     }
-    if (!extra.is_object()) throw kinema::Error("curve set: extra fields must be a JSON object");
+    if (!extra.is_object())
+        throw kinema::Error(
+            core::translate("kinema::io::CurveSetFile", "curve set: extra fields must be a JSON object"));
     return extra;
 }
 
@@ -347,13 +383,16 @@ core::CurveSet curveSetContent(std::string_view text, const std::string& fileNam
     ObjectReader r(fileName, doc, "");
     const std::string format = r.string("format");
     if (format != kCurveSetFormat) {
-        r.fail("format", std::string("expected \"") + kCurveSetFormat + "\", found \"" + format + "\"");
+        r.fail("format",
+               core::format(core::translate("kinema::io::CurveSetFile", "expected \"%1\", found \"%2\""),
+                            {kCurveSetFormat, format}));
     }
     const std::uint64_t version = r.unsignedInteger("version", 1000000);
     if (version != static_cast<std::uint64_t>(kCurveSetVersion)) {
-        r.fail("version", "version " + std::to_string(version) +
-                              " is not supported (this Kinema reads version " +
-                              std::to_string(kCurveSetVersion) + ")");
+        r.fail("version",
+               core::format(core::translate("kinema::io::CurveSetFile",
+                                            "version %1 is not supported (this Kinema reads version %2)"),
+                            {std::to_string(version), std::to_string(kCurveSetVersion)}));
     }
     CurveSet set(readTimeBase(r));
     const std::string empty;
@@ -368,13 +407,18 @@ core::CurveSet curveSetContent(std::string_view text, const std::string& fileNam
     }
     set.setPhaseLock(r.boolean("phaseLock", false));
     const Json& curves = r.require("curves");
-    if (!curves.is_array()) r.fail("curves", "expected an array, found " + typeName(curves));
+    if (!curves.is_array())
+        r.fail("curves",
+               core::format(core::translate("kinema::io::CurveSetFile", "expected an array, found %1"),
+                            {typeName(curves)}));
     for (std::size_t i = 0; i < curves.size(); ++i) {
         const std::string path = "curves[" + std::to_string(i) + "]";
         CurveEntry entry = readCurve(fileName, curves[i], path, set.timeBase(), warnings);
         if (set.find(entry.joint, entry.side, entry.dof) &&
             set.find(entry.joint, entry.side, entry.dof)->side == entry.side) {
-            r.fail(path, "a second curve for " + entry.joint + "/" + entry.side + "/" + entry.dof);
+            r.fail(path,
+                   core::format(core::translate("kinema::io::CurveSetFile", "a second curve for %1/%2/%3"),
+                                {entry.joint, entry.side, entry.dof}));
         }
         set.set(std::move(entry));
     }

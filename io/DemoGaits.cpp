@@ -7,6 +7,7 @@
 
 #include "core/Error.h"
 #include "core/GaitSynthesis.h"
+#include "core/Translate.h"
 #include "io/CurveSetFile.h"
 #include "io/ResourcePaths.h"
 
@@ -21,8 +22,11 @@ std::vector<std::string> demoNames() {
         for (const auto& entry : std::filesystem::directory_iterator(dir, ec))
             if (entry.path().extension() == ".cset") names.push_back(entry.path().stem().string());
     if (names.empty())
-        throw IoError("the built-in demo gaits are missing: no .cset file in " + dir.string() +
-                      " (reinstall Kinema's resources/demos, or point KINEMA_DEMOS_DIR at them)");
+        throw IoError(core::format(
+            core::translate("kinema::io::DemoGaits",
+                            "the built-in demo gaits are missing: no .cset file in %1 (reinstall Kinema's "
+                            "resources/demos, or point KINEMA_DEMOS_DIR at them)"),
+            {dir.string()}));
     std::sort(names.begin(), names.end(), [](const std::string& a, const std::string& b) {
         if ((a == "normal") != (b == "normal")) return a == "normal";
         return a < b;
@@ -59,8 +63,10 @@ core::CurveSet loadDemoCurveSet(const std::string& name) {
     if (std::find(names.begin(), names.end(), name) == names.end()) {
         std::string known;
         for (const std::string& n : names) known += (known.empty() ? "" : ", ") + n;
-        throw Error("unknown demo gait \"" + name + "\" (known: " + known +
-                    "; kinema demo --list describes them)");
+        throw Error(core::format(
+            core::translate("kinema::io::DemoGaits",
+                            "unknown demo gait \"%1\" (known: %2; kinema demo --list describes them)"),
+            {name, known}));
     }
     return readCurveSet(builtInDemoDir() / (name + ".cset"));
 }

@@ -9,6 +9,7 @@
 #include <nlohmann/json.hpp>
 
 #include "core/Error.h"
+#include "core/Translate.h"
 #include "io/AtomicFile.h"
 #include "io/JsonText.h"
 #include "io/ResourcePaths.h"
@@ -37,69 +38,93 @@ struct Reader {
     }
     std::string requireString(const json& j, const char* key, const std::string& prefix) const {
         const auto it = j.find(key);
-        if (it == j.end()) fail(join(prefix, key), "missing field");
-        if (!it->is_string()) fail(join(prefix, key), "expected a string");
+        if (it == j.end())
+            fail(join(prefix, key), core::translate("kinema::io::GaitBandFile", "missing field"));
+        if (!it->is_string())
+            fail(join(prefix, key), core::translate("kinema::io::GaitBandFile", "expected a string"));
         return it->get<std::string>();
     }
     std::optional<std::string> optionalString(const json& j, const char* key,
                                               const std::string& prefix) const {
         const auto it = j.find(key);
         if (it == j.end() || it->is_null()) return std::nullopt;
-        if (!it->is_string()) fail(join(prefix, key), "expected a string");
+        if (!it->is_string())
+            fail(join(prefix, key), core::translate("kinema::io::GaitBandFile", "expected a string"));
         return it->get<std::string>();
     }
     std::optional<double> optionalPositive(const json& j, const char* key, const std::string& prefix) const {
         const auto it = j.find(key);
         if (it == j.end() || it->is_null()) return std::nullopt;
-        if (!it->is_number()) fail(join(prefix, key), "expected a number or null");
+        if (!it->is_number())
+            fail(join(prefix, key), core::translate("kinema::io::GaitBandFile", "expected a number or null"));
         const double v = it->get<double>();
-        if (!(v > 0.0) || !std::isfinite(v)) fail(join(prefix, key), "must be a positive number");
+        if (!(v > 0.0) || !std::isfinite(v))
+            fail(join(prefix, key), core::translate("kinema::io::GaitBandFile", "must be a positive number"));
         return v;
     }
     std::vector<double> numbers(const json& j, const std::string& field) const {
-        if (!j.is_array()) fail(field, "expected an array of numbers");
+        if (!j.is_array())
+            fail(field, core::translate("kinema::io::GaitBandFile", "expected an array of numbers"));
         std::vector<double> out;
         out.reserve(j.size());
         for (std::size_t i = 0; i < j.size(); ++i) {
-            if (!j[i].is_number()) fail(field + "[" + std::to_string(i) + "]", "expected a number");
+            if (!j[i].is_number())
+                fail(field + "[" + std::to_string(i) + "]",
+                     core::translate("kinema::io::GaitBandFile", "expected a number"));
             const double v = j[i].get<double>();
-            if (!std::isfinite(v)) fail(field + "[" + std::to_string(i) + "]", "expected a finite number");
+            if (!std::isfinite(v))
+                fail(field + "[" + std::to_string(i) + "]",
+                     core::translate("kinema::io::GaitBandFile", "expected a finite number"));
             out.push_back(v);
         }
         return out;
     }
     std::vector<double> percents(const json& j, const std::string& field) const {
         std::vector<double> p = numbers(j, field);
-        if (p.size() < 2) fail(field, "expected at least two points (0 and 100)");
-        if (p.front() != 0.0) fail(field + "[0]", "the first point must be 0 (% of the cycle)");
+        if (p.size() < 2)
+            fail(field,
+                 core::translate("kinema::io::GaitBandFile", "expected at least two points (0 and 100)"));
+        if (p.front() != 0.0)
+            fail(field + "[0]",
+                 core::translate("kinema::io::GaitBandFile", "the first point must be 0 (% of the cycle)"));
         if (p.back() != 100.0)
             fail(field + "[" + std::to_string(p.size() - 1) + "]",
-                 "the last point must be 100 (% of the cycle)");
+                 core::translate("kinema::io::GaitBandFile", "the last point must be 100 (% of the cycle)"));
         for (std::size_t i = 1; i < p.size(); ++i)
-            if (!(p[i] > p[i - 1])) fail(field + "[" + std::to_string(i) + "]", "percents must increase");
+            if (!(p[i] > p[i - 1]))
+                fail(field + "[" + std::to_string(i) + "]",
+                     core::translate("kinema::io::GaitBandFile", "percents must increase"));
         return p;
     }
 
     core::GaitBandCurve curve(const json& j, const std::string& field,
                               const std::optional<std::vector<double>>& inherited) const {
-        if (!j.is_object()) fail(field, "expected an object with mean and sd");
+        if (!j.is_object())
+            fail(field, core::translate("kinema::io::GaitBandFile", "expected an object with mean and sd"));
         std::vector<double> percent;
         if (const auto it = j.find("percent"); it != j.end())
             percent = percents(*it, field + ".percent");
         else if (inherited)
             percent = *inherited;
         else
-            fail(field + ".percent", "missing field (and no \"percent\" for the band or the file)");
+            fail(field + ".percent",
+                 core::translate("kinema::io::GaitBandFile",
+                                 "missing field (and no \"percent\" for the band or the file)"));
         const auto mean = j.find("mean"), sd = j.find("sd");
-        if (mean == j.end()) fail(field + ".mean", "missing field");
-        if (sd == j.end()) fail(field + ".sd", "missing field");
+        if (mean == j.end())
+            fail(field + ".mean", core::translate("kinema::io::GaitBandFile", "missing field"));
+        if (sd == j.end()) fail(field + ".sd", core::translate("kinema::io::GaitBandFile", "missing field"));
         const std::vector<double> m = numbers(*mean, field + ".mean"), s = numbers(*sd, field + ".sd");
         for (const auto& [values, name] : {std::pair{&m, "mean"}, std::pair{&s, "sd"}})
             if (values->size() != percent.size())
-                fail(field + "." + name, std::to_string(values->size()) + " values for " +
-                                             std::to_string(percent.size()) + " percent points");
+                fail(field + "." + name,
+                     core::format(
+                         core::translate("kinema::io::GaitBandFile", "%1 values for %2 percent points"),
+                         {std::to_string(values->size()), std::to_string(percent.size())}));
         for (std::size_t i = 0; i < s.size(); ++i)
-            if (s[i] < 0.0) fail(field + ".sd[" + std::to_string(i) + "]", "must not be negative");
+            if (s[i] < 0.0)
+                fail(field + ".sd[" + std::to_string(i) + "]",
+                     core::translate("kinema::io::GaitBandFile", "must not be negative"));
         core::GaitBandCurve c;
         c.mean = core::resampleToCycle(percent, m);
         c.sd = core::resampleToCycle(percent, s);
@@ -115,7 +140,7 @@ struct Reader {
 
     core::GaitBand band(const json& j, const std::string& field, const core::GaitBandSet& set,
                         const std::optional<std::vector<double>>& setPercent) const {
-        if (!j.is_object()) fail(field, "expected an object");
+        if (!j.is_object()) fail(field, core::translate("kinema::io::GaitBandFile", "expected an object"));
         core::GaitBand b;
         b.speed = requireString(j, "speed", field);
         b.id = optionalString(j, "id", field).value_or(set.id + "-" + lower(b.speed));
@@ -129,9 +154,11 @@ struct Reader {
         const auto own = optionalPercents(j, field);
         const auto& percent = own ? own : setPercent;
         const auto curves = j.find("curves");
-        if (curves == j.end()) fail(field + ".curves", "missing field");
+        if (curves == j.end())
+            fail(field + ".curves", core::translate("kinema::io::GaitBandFile", "missing field"));
         if (!curves->is_object() || curves->empty())
-            fail(field + ".curves", "expected an object of gait variables with mean and sd");
+            fail(field + ".curves", core::translate("kinema::io::GaitBandFile",
+                                                    "expected an object of gait variables with mean and sd"));
         for (const auto& [name, c] : curves->items()) {
             const std::string f = field + ".curves." + name;
             const auto v = core::gaitVariableFromString(name);
@@ -139,7 +166,9 @@ struct Reader {
                 std::string known;
                 for (core::GaitVariable g : core::kAllGaitVariables)
                     known += (known.empty() ? "" : ", ") + std::string(core::toString(g));
-                fail(f, "unknown gait variable (expected " + known + ")");
+                fail(f, core::format(core::translate("kinema::io::GaitBandFile",
+                                                     "unknown gait variable (expected %1)"),
+                                     {known}));
             }
             b.curves[static_cast<std::size_t>(*v)] = curve(c, f, percent);
         }
@@ -176,16 +205,21 @@ namespace {
 core::GaitBandSet gaitBandSetContent(const std::string& text, const std::string& path) {
     const json j = parseJsonText(text, path, 64);
     const Reader r{path};
-    if (!j.is_object()) r.fail("(top level)", "expected an object");
+    if (!j.is_object())
+        r.fail("(top level)", core::translate("kinema::io::GaitBandFile", "expected an object"));
     const std::string format = r.requireString(j, "format", "");
     if (format != kGaitBandFormat)
-        r.fail("format", "expected \"" + std::string(kGaitBandFormat) + "\", found \"" + format + "\"");
+        r.fail("format",
+               core::format(core::translate("kinema::io::GaitBandFile", "expected \"%1\", found \"%2\""),
+                            {kGaitBandFormat, format}));
     if (const auto v = j.find("version"); v != j.end()) {
-        if (!v->is_number_integer()) r.fail("version", "expected an integer");
+        if (!v->is_number_integer())
+            r.fail("version", core::translate("kinema::io::GaitBandFile", "expected an integer"));
         if (v->get<int>() > kGaitBandFormatVersion)
-            r.fail("version", "version " + std::to_string(v->get<int>()) +
-                                  " is newer than this Kinema reads (" +
-                                  std::to_string(kGaitBandFormatVersion) + ")");
+            r.fail("version",
+                   core::format(core::translate("kinema::io::GaitBandFile",
+                                                "version %1 is newer than this Kinema reads (%2)"),
+                                {std::to_string(v->get<int>()), std::to_string(kGaitBandFormatVersion)}));
     }
     core::GaitBandSet set;
     set.name = r.requireString(j, "name", "");
@@ -197,13 +231,17 @@ core::GaitBandSet gaitBandSetContent(const std::string& text, const std::string&
     set.source = r.optionalString(j, "source", "").value_or("");
     const auto setPercent = r.optionalPercents(j, "");
     const auto bands = j.find("bands");
-    if (bands == j.end()) r.fail("bands", "missing field");
-    if (!bands->is_array() || bands->empty()) r.fail("bands", "expected a non-empty array of bands");
+    if (bands == j.end()) r.fail("bands", core::translate("kinema::io::GaitBandFile", "missing field"));
+    if (!bands->is_array() || bands->empty())
+        r.fail("bands", core::translate("kinema::io::GaitBandFile", "expected a non-empty array of bands"));
     for (std::size_t i = 0; i < bands->size(); ++i) {
         core::GaitBand b = r.band((*bands)[i], "bands[" + std::to_string(i) + "]", set, setPercent);
         for (const core::GaitBand& other : set.bands)
             if (lower(other.id) == lower(b.id))
-                r.fail("bands[" + std::to_string(i) + "].id", "\"" + b.id + "\" is used by another band");
+                r.fail("bands[" + std::to_string(i) + "].id",
+                       core::format(
+                           core::translate("kinema::io::GaitBandFile", "\"%1\" is used by another band"),
+                           {b.id}));
         set.bands.push_back(std::move(b));
     }
     return set;
@@ -295,8 +333,12 @@ core::GaitBandSet loadGaitBandSet(const std::string& nameOrPath) {
         if (lower(s.id) == lower(nameOrPath) || lower(s.name) == lower(nameOrPath)) return s;
     std::string known;
     for (const core::GaitBandSet& s : sets) known += (known.empty() ? "" : ", ") + s.id;
-    throw Error("unknown gait band set '" + nameOrPath + "' (not a file; built-in sets in " +
-                builtInGaitBandDir().string() + ": " + (known.empty() ? "none" : known) + ")");
+    throw Error(core::format(
+        core::translate("kinema::io::GaitBandFile",
+                        "unknown gait band set '%1' (not a file; built-in sets in %2: %3)"),
+        {nameOrPath, builtInGaitBandDir().string(),
+         known.empty() ? core::translate("kinema::io::GaitBandFile", "none", "no built-in gait band set")
+                       : known}));
 }
 
 }  // namespace kinema::io

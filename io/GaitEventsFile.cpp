@@ -5,6 +5,7 @@
 #include <nlohmann/json.hpp>
 
 #include "core/Error.h"
+#include "core/Translate.h"
 #include "io/AtomicFile.h"
 #include "io/JsonText.h"
 
@@ -18,7 +19,8 @@ constexpr int kVersion = 1;
 const nlohmann::json& require(const nlohmann::json& j, const char* key, const std::string& path,
                               const std::string& field) {
     const auto it = j.find(key);
-    if (it == j.end()) failJsonField(path, field, "missing field");
+    if (it == j.end())
+        failJsonField(path, field, core::translate("kinema::io::GaitEventsFile", "missing field"));
     return *it;
 }
 
@@ -33,33 +35,46 @@ namespace {
 // The content of the file; its errors get their positions in parseGaitEventsJson().
 GaitEventsFile gaitEventsContent(const std::string& text, const std::string& path) {
     const nlohmann::json j = parseJsonText(text, path);
-    if (!j.is_object()) failJsonField(path, "(top level)", "expected an object");
+    if (!j.is_object())
+        failJsonField(path, "(top level)",
+                      core::translate("kinema::io::GaitEventsFile", "expected an object"));
     const auto& format = require(j, "format", path, "format");
     if (!format.is_string() || format.get<std::string>() != kFormat)
-        failJsonField(path, "format", std::string("expected \"") + kFormat + "\"");
+        failJsonField(
+            path, "format",
+            core::format(core::translate("kinema::io::GaitEventsFile", "expected \"%1\""), {kFormat}));
     const auto& version = require(j, "version", path, "version");
     if (!version.is_number_integer() || version.get<int>() > kVersion)
-        failJsonField(path, "version", "expected " + std::to_string(kVersion) + " or lower");
+        failJsonField(path, "version",
+                      core::format(core::translate("kinema::io::GaitEventsFile", "expected %1 or lower"),
+                                   {std::to_string(kVersion)}));
 
     GaitEventsFile out;
     if (const auto it = j.find("capture"); it != j.end()) {
-        if (!it->is_string()) failJsonField(path, "capture", "expected the capture's file name");
+        if (!it->is_string())
+            failJsonField(path, "capture",
+                          core::translate("kinema::io::GaitEventsFile", "expected the capture's file name"));
         out.capture = it->get<std::string>();
     }
     const auto& frames = require(j, "frame_count", path, "frame_count");
-    if (!frames.is_number_unsigned()) failJsonField(path, "frame_count", "expected a whole number of frames");
+    if (!frames.is_number_unsigned())
+        failJsonField(path, "frame_count",
+                      core::translate("kinema::io::GaitEventsFile", "expected a whole number of frames"));
     out.frameCount = frames.get<std::size_t>();
     const auto& frameTime = require(j, "frame_time", path, "frame_time");
     if (!frameTime.is_number() || frameTime.get<double>() <= 0.0)
-        failJsonField(path, "frame_time", "expected seconds per frame (> 0)");
+        failJsonField(path, "frame_time",
+                      core::translate("kinema::io::GaitEventsFile", "expected seconds per frame (> 0)"));
     out.frameTimeSeconds = frameTime.get<double>();
 
     const auto& events = require(j, "events", path, "events");
-    if (!events.is_array()) failJsonField(path, "events", "expected an array");
+    if (!events.is_array())
+        failJsonField(path, "events", core::translate("kinema::io::GaitEventsFile", "expected an array"));
     for (std::size_t i = 0; i < events.size(); ++i) {
         const std::string field = "events[" + std::to_string(i) + "]";
         const auto& e = events[i];
-        if (!e.is_object()) failJsonField(path, field, "expected an object");
+        if (!e.is_object())
+            failJsonField(path, field, core::translate("kinema::io::GaitEventsFile", "expected an object"));
         core::GaitEvent event;
         const auto& side = require(e, "side", path, field + ".side");
         if (side == "left")
@@ -67,26 +82,36 @@ GaitEventsFile gaitEventsContent(const std::string& text, const std::string& pat
         else if (side == "right")
             event.side = core::Side::Right;
         else
-            failJsonField(path, field + ".side", "expected \"left\" or \"right\"");
+            failJsonField(path, field + ".side",
+                          core::translate("kinema::io::GaitEventsFile", "expected \"left\" or \"right\""));
         const auto& kind = require(e, "kind", path, field + ".kind");
         const auto parsedKind =
             kind.is_string() ? core::gaitEventKindFromString(kind.get<std::string>()) : std::nullopt;
-        if (!parsedKind) failJsonField(path, field + ".kind", "expected \"foot_strike\" or \"foot_off\"");
+        if (!parsedKind)
+            failJsonField(
+                path, field + ".kind",
+                core::translate("kinema::io::GaitEventsFile", "expected \"foot_strike\" or \"foot_off\""));
         event.kind = *parsedKind;
         const auto& frame = require(e, "frame", path, field + ".frame");
-        if (!frame.is_number()) failJsonField(path, field + ".frame", "expected a frame number (0-based)");
+        if (!frame.is_number())
+            failJsonField(path, field + ".frame",
+                          core::translate("kinema::io::GaitEventsFile", "expected a frame number (0-based)"));
         event.frame = frame.get<double>();
         if (event.frame < 0.0 || event.frame > static_cast<double>(out.frameCount))
             failJsonField(path, field + ".frame",
-                          "frame " + nlohmann::json(event.frame).dump() + " is outside the capture's " +
-                              std::to_string(out.frameCount) + " frames");
+                          core::format(core::translate("kinema::io::GaitEventsFile",
+                                                       "frame %1 is outside the capture's %2 frames"),
+                                       {nlohmann::json(event.frame).dump(), std::to_string(out.frameCount)}));
         if (const auto m = e.find("manual"); m != e.end()) {
-            if (!m->is_boolean()) failJsonField(path, field + ".manual", "expected true or false");
+            if (!m->is_boolean())
+                failJsonField(path, field + ".manual",
+                              core::translate("kinema::io::GaitEventsFile", "expected true or false"));
             event.manual = m->get<bool>();
         }
         if (const auto c = e.find("confidence"); c != e.end()) {
             if (!c->is_number() || c->get<double>() < 0.0 || c->get<double>() > 1.0)
-                failJsonField(path, field + ".confidence", "expected a number from 0 to 1");
+                failJsonField(path, field + ".confidence",
+                              core::translate("kinema::io::GaitEventsFile", "expected a number from 0 to 1"));
             event.confidence = c->get<double>();
         }
         out.events.push_back(event);

@@ -1,6 +1,7 @@
 #include "io/GaitSession.h"
 
 #include "core/Error.h"
+#include "core/Translate.h"
 #include "io/GaitEventsFile.h"
 #include "io/JointMappingFile.h"
 
@@ -14,8 +15,10 @@ GaitSession loadGaitSession(const std::filesystem::path& capture, const core::Ga
     const core::Skeleton& skeleton = s.doc.skeleton;
     const core::Motion& motion = s.doc.motion;
     if (options.referenceFrame && *options.referenceFrame >= motion.frameCount())
-        throw Error("reference frame " + std::to_string(*options.referenceFrame) + " is beyond the last frame (" +
-                    std::to_string(motion.frameCount()) + " frames)");
+        throw Error(
+            core::format(core::translate("kinema::io::GaitSession",
+                                         "reference frame %1 is beyond the last frame (%2 frames)"),
+                         {std::to_string(*options.referenceFrame), std::to_string(motion.frameCount())}));
     s.poses = core::PoseCache(skeleton, motion);
     core::JointRoleSearch roles = core::findRoles(skeleton, s.poses);
     if (!options.mappingFile.empty()) applyJointMappingFile(options.mappingFile, skeleton, roles.roles);
@@ -31,8 +34,9 @@ GaitSession loadGaitSession(const std::filesystem::path& capture, const core::Ga
     if (!options.detect && (!options.eventsFile.empty() || std::filesystem::is_regular_file(sidecar, ec))) {
         const GaitEventsFile saved = readGaitEventsFile(sidecar);
         if (saved.frameCount != motion.frameCount())
-            s.warnings.push_back(sidecar.string() + " was saved for " + std::to_string(saved.frameCount) +
-                                 " frames; the capture has " + std::to_string(motion.frameCount()));
+            s.warnings.push_back(core::format(
+                core::translate("kinema::io::GaitSession", "%1 was saved for %2 frames; the capture has %3"),
+                {sidecar.string(), std::to_string(saved.frameCount), std::to_string(motion.frameCount())}));
         gaitOptions.events = saved.events;
         s.eventsSource = "from " + sidecar.filename().string();
     }

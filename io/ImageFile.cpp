@@ -16,6 +16,7 @@
 #include <OpenImageIO/imageio.h>
 
 #include "core/Error.h"
+#include "core/Translate.h"
 #include "io/AtomicFile.h"
 
 namespace kinema::io {
@@ -42,12 +43,17 @@ const char* oiioFormatName(ImageFormat format) {
 
 void checkPixels(const std::filesystem::path& path, const PixelView& pixels) {
     if (!pixels.data || pixels.width <= 0 || pixels.height <= 0)
-        throw Error("cannot write " + path.string() + ": the image is empty");
+        throw Error(
+            core::format(core::translate("kinema::io::ImageFile", "cannot write %1: the image is empty"),
+                         {path.string()}));
     if (pixels.channels != 3 && pixels.channels != 4)
-        throw Error("cannot write " + path.string() + ": " + std::to_string(pixels.channels) +
-                    " channels (RGB or RGBA expected)");
+        throw Error(core::format(
+            core::translate("kinema::io::ImageFile", "cannot write %1: %2 channels (RGB or RGBA expected)"),
+            {path.string(), std::to_string(pixels.channels)}));
     if (pixels.stride() < static_cast<std::ptrdiff_t>(pixels.width) * pixels.channels)
-        throw Error("cannot write " + path.string() + ": rows overlap (row stride too small)");
+        throw Error(core::format(
+            core::translate("kinema::io::ImageFile", "cannot write %1: rows overlap (row stride too small)"),
+            {path.string()}));
 }
 
 void addMetadata(OIIO::ImageSpec& spec, const ImageMetadata& metadata) {
@@ -59,7 +65,7 @@ void addMetadata(OIIO::ImageSpec& spec, const ImageMetadata& metadata) {
 std::string oiioError(const OIIO::ImageOutput& out) {
     std::string e = out.geterror();
     if (e.empty()) e = OIIO::geterror();
-    return e.empty() ? std::string("the encoder failed") : e;
+    return e.empty() ? core::translate("kinema::io::ImageFile", "the encoder failed") : e;
 }
 
 /// Writes `bytes` to `path` atomically; an error that does not name the path (one about the temporary beside
@@ -71,7 +77,8 @@ void writeEncoded(const std::filesystem::path& path, const std::vector<unsigned 
     } catch (const IoError& e) {
         const std::string what = e.what();
         if (what.find(path.string()) != std::string::npos) throw;
-        throw IoError("cannot write " + path.string() + ": " + what);
+        throw IoError(core::format(core::translate("kinema::io::ImageFile", "cannot write %1: %2"),
+                                   {path.string(), what}));
     }
 }
 
@@ -91,9 +98,12 @@ ImageFormat imageFormatFor(const std::filesystem::path& path) {
     if (ext == ".png") return ImageFormat::Png;
     if (ext == ".jpg" || ext == ".jpeg") return ImageFormat::Jpeg;
     if (ext == ".tif" || ext == ".tiff") return ImageFormat::Tiff;
-    throw Error(path.string() + ": " +
-                (ext.empty() ? std::string("no extension") : "unsupported extension " + ext) +
-                " (images: " + supportedImageExtensions() + ")");
+    if (ext.empty())
+        throw Error(core::format(core::translate("kinema::io::ImageFile", "%1: no extension (images: %2)"),
+                                 {path.string(), supportedImageExtensions()}));
+    throw Error(
+        core::format(core::translate("kinema::io::ImageFile", "%1: unsupported extension %2 (images: %3)"),
+                     {path.string(), ext, supportedImageExtensions()}));
 }
 
 void writeImageFile(const std::filesystem::path& path, const PixelView& pixels,
@@ -102,8 +112,9 @@ void writeImageFile(const std::filesystem::path& path, const PixelView& pixels,
     checkPixels(path, pixels);
     auto out = OIIO::ImageOutput::create(oiioFormatName(format));
     if (!out)
-        throw IoError("cannot write " + path.string() + ": no " + oiioFormatName(format) + " encoder (" +
-                      OIIO::geterror() + ")");
+        throw IoError(
+            core::format(core::translate("kinema::io::ImageFile", "cannot write %1: no %2 encoder (%3)"),
+                         {path.string(), oiioFormatName(format), OIIO::geterror()}));
     // JPEG has no alpha: an RGBA view is read as RGB with a 4-byte pixel step.
     const int channels = format == ImageFormat::Jpeg ? 3 : pixels.channels;
     OIIO::ImageSpec spec(pixels.width, pixels.height, channels, OIIO::TypeDesc::UINT8);
@@ -123,11 +134,14 @@ void writeImageFile(const std::filesystem::path& path, const PixelView& pixels,
     OIIO::Filesystem::IOVecOutput memory(bytes);
     out->set_ioproxy(&memory);
     if (!out->open(path.string(), spec))
-        throw IoError("cannot write " + path.string() + ": " + oiioError(*out));
+        throw IoError(core::format(core::translate("kinema::io::ImageFile", "cannot write %1: %2"),
+                                   {path.string(), oiioError(*out)}));
     const bool written =
         out->write_image(OIIO::TypeDesc::UINT8, pixels.data, pixels.channels, pixels.stride());
     const bool closed = out->close();
-    if (!written || !closed) throw IoError("cannot write " + path.string() + ": " + oiioError(*out));
+    if (!written || !closed)
+        throw IoError(core::format(core::translate("kinema::io::ImageFile", "cannot write %1: %2"),
+                                   {path.string(), oiioError(*out)}));
     writeEncoded(path, bytes);
 }
 
@@ -164,7 +178,10 @@ bool skipSubBlocks(const std::vector<unsigned char>& g, std::size_t& p) {
 std::pair<std::size_t, std::size_t> gifFrameBlocks(const std::vector<unsigned char>& g,
                                                    const std::string& path) {
     const auto broken = [&path] {
-        return IoError("cannot write " + path + ": the GIF encoder wrote a stream that cannot be joined");
+        return IoError(core::format(
+            core::translate("kinema::io::ImageFile",
+                            "cannot write %1: the GIF encoder wrote a stream that cannot be joined"),
+            {path}));
     };
     if (g.size() < 14 || std::string_view(reinterpret_cast<const char*>(g.data()), 6) != "GIF89a")
         throw broken();
@@ -264,7 +281,8 @@ void GifWriter::Impl::encode(GifChunk& chunk) {
     try {
         auto out = OIIO::ImageOutput::create("gif");
         if (!out) {
-            chunk.error = "no GIF encoder (" + OIIO::geterror() + ")";
+            chunk.error = core::format(core::translate("kinema::io::ImageFile", "no GIF encoder (%1)"),
+                                       {OIIO::geterror()});
             return;
         }
         OIIO::Filesystem::IOVecOutput memory(chunk.gif);
@@ -323,19 +341,29 @@ void GifWriter::open(const std::filesystem::path& path, int width, int height, d
     cancel();
     Impl& d = *m_impl;
     if (lowerExtension(path) != ".gif")
-        throw Error(path.string() + ": an animation is written as GIF; the name must end in .gif");
+        throw Error(
+            core::format(core::translate("kinema::io::ImageFile",
+                                         "%1: an animation is written as GIF; the name must end in .gif"),
+                         {path.string()}));
     if (width <= 0 || height <= 0 || width > 65535 || height > 65535)
-        throw Error("cannot write " + path.string() + ": bad size " + std::to_string(width) + "x" +
-                    std::to_string(height));
+        throw Error(core::format(core::translate("kinema::io::ImageFile", "cannot write %1: bad size %2x%3"),
+                                 {path.string(), std::to_string(width), std::to_string(height)}));
     if (!std::isfinite(framesPerSecond) || framesPerSecond <= 0.0 || framesPerSecond > 100.0)
-        throw Error("cannot write " + path.string() + ": bad frame rate " + std::to_string(framesPerSecond) +
-                    " (more than 0, at most 100 frames per second)");
+        throw Error(core::format(
+            core::translate(
+                "kinema::io::ImageFile",
+                "cannot write %1: bad frame rate %2 (more than 0, at most 100 frames per second)"),
+            {path.string(), std::to_string(framesPerSecond)}));
     const auto probe = OIIO::ImageOutput::create("gif");
     if (!probe)
-        throw IoError("cannot write " + path.string() + ": no GIF encoder (" + OIIO::geterror() + ")");
+        throw IoError(
+            core::format(core::translate("kinema::io::ImageFile", "cannot write %1: no GIF encoder (%2)"),
+                         {path.string(), OIIO::geterror()}));
     if (!probe->supports("multiimage") || !probe->supports("appendsubimage") || !probe->supports("ioproxy"))
-        throw IoError("cannot write " + path.string() +
-                      ": this OpenImageIO's GIF output cannot write animations");
+        throw IoError(core::format(
+            core::translate("kinema::io::ImageFile",
+                            "cannot write %1: this OpenImageIO's GIF output cannot write animations"),
+            {path.string()}));
     d.path = path;
     d.delayCentiseconds = delayCentiseconds(framesPerSecond);
     d.spec = OIIO::ImageSpec(width, height, 3, OIIO::TypeDesc::UINT8);
@@ -386,9 +414,11 @@ void GifWriter::addFrame(const PixelView& pixels) {
     if (!d.isOpen) throw Error("GIF frame added before open() or after finish()");
     checkPixels(d.path, pixels);
     if (pixels.width != d.spec.width || pixels.height != d.spec.height)
-        throw Error("cannot write " + d.path.string() + ": frame " + std::to_string(d.frames + 1) + " is " +
-                    std::to_string(pixels.width) + "x" + std::to_string(pixels.height) + ", the animation " +
-                    std::to_string(d.spec.width) + "x" + std::to_string(d.spec.height));
+        throw Error(core::format(
+            core::translate("kinema::io::ImageFile",
+                            "cannot write %1: frame %2 is %3x%4, the animation %5x%6"),
+            {d.path.string(), std::to_string(d.frames + 1), std::to_string(pixels.width),
+             std::to_string(pixels.height), std::to_string(d.spec.width), std::to_string(d.spec.height)}));
     {
         std::unique_lock<std::mutex> lock(d.mutex);
         d.changed.wait(lock, [&d] { return d.hasRoom(); });
@@ -425,7 +455,8 @@ void GifWriter::finish() {
     const std::string target = d.path.string();
     if (d.frames == 0) {
         d.reset();
-        throw Error("cannot write " + target + ": no frame to write");
+        throw Error(core::format(
+            core::translate("kinema::io::ImageFile", "cannot write %1: no frame to write"), {target}));
     }
     d.submitLast();
     {
@@ -438,7 +469,9 @@ void GifWriter::finish() {
     try {
         for (std::size_t i = 0; i < d.chunks.size(); ++i) {
             const GifChunk& c = *d.chunks[i];
-            if (!c.error.empty()) throw IoError("cannot write " + target + ": " + c.error);
+            if (!c.error.empty())
+                throw IoError(core::format(core::translate("kinema::io::ImageFile", "cannot write %1: %2"),
+                                           {target, c.error}));
             const auto [begin, end] = gifFrameBlocks(c.gif, target);
             if (i == 0) {
                 bytes.insert(bytes.end(), c.gif.begin(), c.gif.begin() + static_cast<std::ptrdiff_t>(begin));

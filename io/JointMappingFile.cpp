@@ -3,6 +3,7 @@
 #include <nlohmann/json.hpp>
 
 #include "core/Error.h"
+#include "core/Translate.h"
 #include "io/AtomicFile.h"
 #include "io/JsonText.h"
 
@@ -16,19 +17,28 @@ void applyMapping(const std::string& text, const std::string& path, const core::
     const nlohmann::json j = parseJsonText(text, path);
     const auto it = j.is_object() ? j.find("roles") : j.end();
     if (it == j.end() || !it->is_object())
-        failJsonField(path, "roles", "missing field (an object role -> joint name)");
+        failJsonField(
+            path, "roles",
+            core::translate("kinema::io::JointMappingFile", "missing field (an object role -> joint name)"));
     for (const auto& [roleName, value] : it->items()) {
         const auto key = core::roleKeyFromName(roleName);
         if (!key)
-            failJsonField(path, "roles." + roleName, "unknown role (e.g. pelvis, thorax, left_hip, right_knee)");
+            failJsonField(path, "roles." + roleName,
+                          core::translate("kinema::io::JointMappingFile",
+                                          "unknown role (e.g. pelvis, thorax, left_hip, right_knee)"));
         if (value.is_null()) {
             roles.set(*key, -1);
             continue;
         }
-        if (!value.is_string()) failJsonField(path, "roles." + roleName, "expected a joint name or null");
+        if (!value.is_string())
+            failJsonField(path, "roles." + roleName,
+                          core::translate("kinema::io::JointMappingFile", "expected a joint name or null"));
         const int joint = skeleton.find(value.get<std::string>());
         if (joint < 0)
-            failJsonField(path, "roles." + roleName, "the skeleton has no joint '" + value.get<std::string>() + "'");
+            failJsonField(path, "roles." + roleName,
+                          core::format(core::translate("kinema::io::JointMappingFile",
+                                                       "the skeleton has no joint '%1'"),
+                                       {value.get<std::string>()}));
         roles.set(*key, joint);
     }
 }

@@ -4,6 +4,8 @@
 #include <charconv>
 #include <vector>
 
+#include "core/Translate.h"
+
 namespace kinema::io {
 namespace {
 
@@ -39,11 +41,14 @@ public:
         if (e.id == kNumberOverflowId) {
             // The position is the end of the number: point at its first character.
             byte = position >= lastToken.size() ? position - lastToken.size() : 0;
-            message = "expected a number within \u00b11.8e308, found " + lastToken;
+            message = core::format(
+                core::translate("kinema::io::JsonText", "expected a number within ±1.8e308, found %1"),
+                {lastToken});
         } else {
             // The position is one past the character the parser did not expect.
             byte = position > 0 ? position - 1 : 0;
-            message = "invalid JSON: " + libraryWords(e.what());
+            message = core::format(core::translate("kinema::io::JsonText", "invalid JSON: %1"),
+                                   {libraryWords(e.what())});
         }
         return false;
     }
@@ -196,7 +201,9 @@ nlohmann::json parseJsonText(std::string_view text, const std::string& path, int
     if (maxDepth > 0) {
         if (const std::size_t deep = tooDeepAt(text, maxDepth); deep != std::string_view::npos) {
             const TextPosition at = textPositionOf(text, deep);
-            throw ParseError(path, at.line, at.column, "nesting deeper than " + std::to_string(maxDepth));
+            throw ParseError(path, at.line, at.column,
+                             core::format(core::translate("kinema::io::JsonText", "nesting deeper than %1"),
+                                          {std::to_string(maxDepth)}));
         }
     }
     Json doc;
