@@ -77,7 +77,7 @@ kinema_test_suite(core LIBS kinema_core FILES
 kinema_test_suite(io LIBS kinema_io PkgConfig::OIIO FILES
   BvhErrorTest.cpp BvhReaderTest.cpp BvhWriterTest.cpp ClinicalSignsTest.cpp CurveSetFileTest.cpp
   DemoGaitsTest.cpp GaitEventsFileTest.cpp ImageFileTest.cpp JsonErrorsTest.cpp JsonTextTest.cpp NormSetFileTest.cpp
-  GaitBandFileTest.cpp GaitSchwartzMappingTest.cpp ResourcePathsTest.cpp)
+  GaitBandFileTest.cpp GaitSchwartzMappingTest.cpp IoTranslateTest.cpp ResourcePathsTest.cpp)
 # The JSON readers' fuzz targets (tests/fuzz/<Name>Fuzz.cpp) over their seed corpora (tests/fuzz/corpus/<dir>/,
 # made by Kinema: fitted curve sets, `kinema norms --show`, and broken copies of them) as ordinary tests:
 # each target linked with tests/fuzz/FuzzSeedMain.cpp instead of libFuzzer. tools/fuzz.sh builds the same
