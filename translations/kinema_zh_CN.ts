@@ -1250,6 +1250,1321 @@
     </message>
 </context>
 <context>
+    <name>kinema::core::ClinicalAnalysis</name>
+    <message>
+        <source>reference frame %1 is beyond the last frame (%2 frames)</source>
+        <translation>参考帧 %1 超出了最后一帧（共 %2 帧）</translation>
+    </message>
+    <message>
+        <source>Kinema&apos;s own skeleton: its standing rest pose is the neutral by construction</source>
+        <translation>Kinema 自带的骨架：其站立静止姿势按构造即为中立位</translation>
+    </message>
+    <message>
+        <source>nothing judged against the gait band: %1</source>
+        <translation>未对照步态范围带进行判定：%1</translation>
+    </message>
+    <message>
+        <source>no gait cycles found</source>
+        <translation>未找到步态周期</translation>
+    </message>
+    <message>
+        <source>%1 %2: %3 frames within %4 deg of the Z-X-Y gimbal lock (abduction near +-90): flexion and rotation are unreliable there (kinema angles --shoulder-isb gives the ISB Y-X-Y shoulder angles)</source>
+        <translation>%1 %2：%3 帧距 Z-X-Y 万向节锁 %4° 以内（外展接近 ±90°）：这些帧的屈曲和旋转不可靠（kinema angles --shoulder-isb 可给出 ISB Y-X-Y 肩关节角度）</translation>
+    </message>
+</context>
+<context>
+    <name>kinema::core::ClinicalAngles</name>
+    <message>
+        <source>no clinical angles for the %1 (its joints were not found)</source>
+        <translation>%1 没有临床角度（未找到其关节）</translation>
+    </message>
+    <message>
+        <source>joint %1 has %2 rotation channels; setting the %3 angles needs three</source>
+        <translation>关节 %1 有 %2 个旋转通道；设置 %3 的角度需要三个</translation>
+    </message>
+    <message>
+        <source>frames %1..%2 beyond the motion&apos;s %3</source>
+        <translation>第 %1..%2 帧超出了运动的 %3 帧</translation>
+    </message>
+</context>
+<context>
+    <name>kinema::core::ClinicalEdit</name>
+    <message>
+        <source>a curve over no frames</source>
+        <translation>曲线不含任何帧</translation>
+    </message>
+    <message>
+        <source>frames %1..%2 beyond the motion&apos;s %3</source>
+        <translation>第 %1..%2 帧超出了运动的 %3 帧</translation>
+    </message>
+    <message>
+        <source>no clinical angles for the %1 (its joints were not found)</source>
+        <translation>%1 没有临床角度（未找到其关节）</translation>
+    </message>
+    <message>
+        <source>the curve&apos;s value at frame %1 is not a number</source>
+        <translation>曲线在第 %1 帧的值不是数字</translation>
+    </message>
+</context>
+<context>
+    <name>kinema::core::Curve</name>
+    <message>
+        <source>key %1 (id %2)</source>
+        <translation>关键点 %1（id %2）</translation>
+    </message>
+    <message>
+        <source>curve %1: time, value and handles must be finite</source>
+        <translation>曲线中的%1：时间、数值和控制柄必须为有限值</translation>
+    </message>
+    <message>
+        <source>curve %1: time %2 is outside the gait cycle [0, 100) %</source>
+        <translation>曲线中的%1：时间 %2 超出了步态周期 [0, 100) %</translation>
+    </message>
+    <message>
+        <source>curve %1: key times must be strictly increasing</source>
+        <translation>曲线中的%1：关键点的时间必须严格递增</translation>
+    </message>
+    <message>
+        <source>curve %1: duplicate key id</source>
+        <translation>曲线中的%1：关键点 id 重复</translation>
+    </message>
+    <message>
+        <source>%1: incoming handle pointed forward in time; clamped</source>
+        <translation>%1：入控制柄指向较晚的时间；已截断</translation>
+    </message>
+    <message>
+        <source>%1: outgoing handle pointed backward in time; clamped</source>
+        <translation>%1：出控制柄指向较早的时间；已截断</translation>
+    </message>
+    <message>
+        <source>segment %1 → %2: handles shortened by factor %3 so that time never runs backwards</source>
+        <translation>区段 %1 → %2：控制柄按系数 %3 缩短，使时间不会倒退</translation>
+    </message>
+    <message>
+        <source>curve: t(x) solver did not converge at x = %1</source>
+        <translation>曲线：t(x) 求解在 x = %1 处未收敛</translation>
+    </message>
+</context>
+<context>
+    <name>kinema::core::CurveBake</name>
+    <message>
+        <source>bake: the cycle duration must be a positive number of seconds</source>
+        <translation>烘焙：周期时长必须为正的秒数</translation>
+    </message>
+    <message>
+        <source>bake: the frame rate must be positive</source>
+        <translation>烘焙：帧率必须为正数</translation>
+    </message>
+    <message>
+        <source>bake: at least one gait cycle is needed</source>
+        <translation>烘焙：至少需要一个步态周期</translation>
+    </message>
+    <message>
+        <source>bake: phases must be finite</source>
+        <translation>烘焙：相位必须为有限值</translation>
+    </message>
+    <message>
+        <source>bake: the base motion has %1 channels, the skeleton %2</source>
+        <translation>烘焙：基础运动有 %1 个通道，骨架有 %2 个</translation>
+    </message>
+    <message>
+        <source>skipped %1: that joint was not found in the skeleton</source>
+        <translation>已跳过 %1：骨架中未找到该关节</translation>
+    </message>
+    <message>
+        <source>bake: joint %1 has %2 rotation channels; setting its clinical angles needs three</source>
+        <translation>烘焙：关节 %1 有 %2 个旋转通道；设置其临床角度需要三个</translation>
+    </message>
+    <message>
+        <source>bake: the curve set&apos;s time base changed</source>
+        <translation>烘焙：曲线集的时间基准已改变</translation>
+    </message>
+    <message>
+        <source>skipped curve %1 %2 %3: not a clinical joint angle Kinema bakes</source>
+        <translation>已跳过曲线 %1 %2 %3：不是 Kinema 可烘焙的临床关节角度</translation>
+    </message>
+    <message>
+        <source>bake: the curve&apos;s time base differs from the set&apos;s</source>
+        <translation>烘焙：曲线的时间基准与曲线集的不同</translation>
+    </message>
+    <message>
+        <source>walking root: the skeleton has no joints</source>
+        <translation>根节点步行位移：骨架没有关节</translation>
+    </message>
+    <message>
+        <source>walking root: the root joint %1 needs three position channels</source>
+        <translation>根节点步行位移：根关节 %1 需要三个位置通道</translation>
+    </message>
+    <message>
+        <source>walking root: both ankle joints are needed (joint roles)</source>
+        <translation>根节点步行位移：需要两侧踝关节（关节角色）</translation>
+    </message>
+    <message>
+        <source>walking root: the body&apos;s up and forward directions are unknown</source>
+        <translation>根节点步行位移：身体的向上和向前方向未知</translation>
+    </message>
+    <message>
+        <source>walking root: the body faces straight up or down at rest</source>
+        <translation>根节点步行位移：身体在静止姿势中正面朝上或朝下</translation>
+    </message>
+</context>
+<context>
+    <name>kinema::core::CurveEdit</name>
+    <message>
+        <source>cannot insert a key at %1: a key already exists there</source>
+        <translation>无法在 %1 处插入关键点：该处已有关键点</translation>
+    </message>
+</context>
+<context>
+    <name>kinema::core::CurveSet</name>
+    <message>
+        <source>curve set: curve %1/%2/%3 has a different time base than the set</source>
+        <translation>曲线集：曲线 %1/%2/%3 的时间基准与曲线集不同</translation>
+    </message>
+</context>
+<context>
+    <name>kinema::core::DeviationAnalysis</name>
+    <message>
+        <source>no frames to analyse: frames %1 to %2 of %3</source>
+        <translation>没有可分析的帧：第 %1 至 %2 帧（共 %3 帧）</translation>
+    </message>
+</context>
+<context>
+    <name>kinema::core::EditLayer</name>
+    <message>
+        <source>an edit over no frames</source>
+        <translation>编辑不含任何帧</translation>
+    </message>
+    <message>
+        <source>a span of %1 values for an edit of %2 frames</source>
+        <translation>一段 %1 个数值，而编辑为 %2 帧</translation>
+    </message>
+    <message>
+        <source>column %1 given twice</source>
+        <translation>第 %1 列给出了两次</translation>
+    </message>
+    <message>
+        <source>edits of other channels or frames apart do not combine</source>
+        <translation>不同通道或互不相邻的帧上的编辑不能合并</translation>
+    </message>
+</context>
+<context>
+    <name>kinema::core::Error</name>
+    <message>
+        <source>cancelled</source>
+        <translation>已取消</translation>
+    </message>
+</context>
+<context>
+    <name>kinema::core::ForwardKinematics</name>
+    <message>
+        <source>motion has %1 channels, skeleton %2</source>
+        <translation>运动有 %1 个通道，骨架有 %2 个</translation>
+    </message>
+</context>
+<context>
+    <name>kinema::core::GaitAnalysis</name>
+    <message>
+        <source>lengths in file units: the length unit could not be guessed (%1)</source>
+        <translation>长度采用文件单位：无法推断长度单位（%1）</translation>
+    </message>
+    <message>
+        <source>lengths in metres: standing height %1 m in the motion (%2)</source>
+        <translation>长度单位为米：运动中的站立身高为 %1 m（%2）</translation>
+    </message>
+    <message>
+        <source>no gait cycles: no foot strikes or foot offs were found</source>
+        <translation>没有步态周期：未找到足触地或足离地</translation>
+    </message>
+    <message>
+        <source>no gait cycles: no foot has two foot strikes with a foot off between</source>
+        <translation>没有步态周期：没有一只脚有两次足触地且其间有一次足离地</translation>
+    </message>
+    <message>
+        <source>gait band &apos;%1&apos; is not in %2; using the band nearest to the walking speed</source>
+        <translation>步态范围带 &apos;%1&apos; 不在 %2 中；改用与步行速度最接近的范围带</translation>
+    </message>
+    <message>
+        <source>chosen by the user</source>
+        <translation>由用户选择</translation>
+    </message>
+    <message>
+        <source>nearest to the measured walking speed %1 m/s</source>
+        <translation>与测得的步行速度 %1 m/s 最接近</translation>
+    </message>
+    <message>
+        <source>as the walking speed is not known</source>
+        <translation>因步行速度未知</translation>
+    </message>
+    <message>
+        <source>%1 (dimensionless %2 with a leg length of %3 m; the band&apos;s %4)</source>
+        <translation>%1（按腿长 %3 m 计的无量纲速度为 %2；范围带的为 %4）</translation>
+    </message>
+</context>
+<context>
+    <name>kinema::core::GaitBand</name>
+    <message>
+        <source>a band curve needs at least two points from 0 to 100 % with one value each</source>
+        <translation>范围带曲线至少需要两个从 0 到 100 % 的点，每点一个数值</translation>
+    </message>
+    <message>
+        <source>a band curve&apos;s percents must increase</source>
+        <translation>范围带曲线的百分比必须递增</translation>
+    </message>
+</context>
+<context>
+    <name>kinema::core::GaitDeviation</name>
+    <message>
+        <source>no frames to analyse: frames %1 to %2 of %3</source>
+        <translation>没有可分析的帧：第 %1 至 %2 帧（共 %3 帧）</translation>
+    </message>
+</context>
+<context>
+    <name>kinema::core::GaitEvents</name>
+    <message>
+        <source>foot contact (height above the floor and horizontal speed, relative to the leg length) for timing, confirmed by Zeni 2008 (heel and toe relative to the pelvis along the walking direction)</source>
+        <translation>以足部接触（离地面的高度和水平速度，均相对于腿长）确定时刻，并由 Zeni 2008（足跟和足尖沿步行方向相对于骨盆的位置）确认</translation>
+    </message>
+    <message>
+        <source>the skeleton has no feet: ankles not found, so no gait events</source>
+        <translation>骨架没有脚：未找到踝关节，因此没有步态事件</translation>
+    </message>
+    <message>
+        <source>the capture is too short for gait analysis (under a second)</source>
+        <translation>采集太短，无法进行步态分析（不足一秒）</translation>
+    </message>
+    <message>
+        <source>no walking found: the legs have no length in the motion</source>
+        <translation>未发现步行：运动中腿的长度为零</translation>
+    </message>
+    <message>
+        <source>no walking found: the pelvis does not move (standing, or jumping or dancing in place)</source>
+        <translation>未发现步行：骨盆没有移动（站立，或原地跳跃、跳舞）</translation>
+    </message>
+    <message>
+        <source>no walking found: the pelvis does not move forward steadily (jumping or dancing in place, or turning all the time)</source>
+        <translation>未发现步行：骨盆没有稳定地向前移动（原地跳跃或跳舞，或一直在转身）</translation>
+    </message>
+    <message>
+        <source>no walking found: the feet do not step forward in turn (stepping on the spot or dancing)</source>
+        <translation>未发现步行：双脚没有交替向前迈步（原地踏步或跳舞）</translation>
+    </message>
+    <message>
+        <source>no gait cycle found: a single step only (a cycle needs two foot strikes of one foot)</source>
+        <translation>未找到步态周期：只有一步（一个周期需要同一只脚的两次足触地）</translation>
+    </message>
+    <message>
+        <source>no gait cycle found: the steps are interrupted by turns, stops or missing foot offs</source>
+        <translation>未找到步态周期：步伐被转身、停顿或缺失的足离地打断</translation>
+    </message>
+    <message>
+        <source>no toe joints: foot off from the ankle</source>
+        <translation>没有足趾关节：足离地由踝关节确定</translation>
+    </message>
+</context>
+<context>
+    <name>kinema::core::GaitKinematics</name>
+    <message>
+        <source>gait variables: %1 frames of angles, %2 of poses and %3 walking directions (they must be the same)</source>
+        <translation>步态变量：角度 %1 帧，姿势 %2 帧，步行方向 %3 个（三者必须相同）</translation>
+    </message>
+</context>
+<context>
+    <name>kinema::core::GaitScores</name>
+    <message>
+        <source>the band &apos;%1&apos; has no %2 curve: the Gait Profile Score needs all nine of its variables (pelvis tilt, obliquity and rotation, hip flexion, adduction and rotation, knee flexion, ankle dorsiflexion, foot progression)</source>
+        <translation>范围带 &apos;%1&apos; 没有 %2 曲线：步态概况评分（GPS）需要其全部九个变量（骨盆前后倾、侧倾和旋转，髋屈曲、内收和旋转，膝屈曲，踝背屈，足前进角）</translation>
+    </message>
+    <message>
+        <source>no left cycles: the left side&apos;s scores are not computed</source>
+        <translation>没有左侧周期：不计算左侧的评分</translation>
+    </message>
+    <message>
+        <source>no right cycles: the right side&apos;s scores are not computed</source>
+        <translation>没有右侧周期：不计算右侧的评分</translation>
+    </message>
+    <message>
+        <source>%1 %2: %3 of %4 cycles have a curve</source>
+        <translation>%1 %2：%4 个周期中有 %3 个有曲线</translation>
+    </message>
+    <message>
+        <source>the overall GPS is that of one side only (the RMS of its nine GVS)</source>
+        <translation>总 GPS 仅为一侧的 GPS（该侧九个 GVS 的均方根）</translation>
+    </message>
+</context>
+<context>
+    <name>kinema::core::GaitSynthesis</name>
+    <message>
+        <source>a demo gait must be a gait-cycle curve set (timeBase gaitCyclePercent)</source>
+        <translation>示例步态必须是步态周期曲线集（timeBase gaitCyclePercent）</translation>
+    </message>
+    <message>
+        <source>a demo needs at least one cycle and a positive frame rate</source>
+        <translation>示例至少需要一个周期和正的帧率</translation>
+    </message>
+</context>
+<context>
+    <name>kinema::core::JointRoleShape</name>
+    <message>
+        <source>its joint positions are not finite numbers</source>
+        <translation>其关节位置不是有限数值</translation>
+    </message>
+    <message>
+        <source>all its joints are at one point</source>
+        <translation>其所有关节都在同一点上</translation>
+    </message>
+    <message>
+        <source>it has no pair of limbs branching off a trunk</source>
+        <translation>它没有从躯干分出的成对肢体</translation>
+    </message>
+    <message>
+        <source>it has only one pair of limbs (no arms, or no legs)</source>
+        <translation>它只有一对肢体（没有手臂，或没有腿）</translation>
+    </message>
+    <message>
+        <source>its limbs do not split into hip, knee and ankle, or shoulder, elbow and wrist</source>
+        <translation>其肢体不能分为髋、膝、踝，或肩、肘、腕</translation>
+    </message>
+    <message>
+        <source>left and right cannot be told apart (the feet do not point forward)</source>
+        <translation>无法区分左右（双脚没有指向前方）</translation>
+    </message>
+    <message>
+        <source>%1 limbs point the same way, across its trunk (an animal on four legs?)</source>
+        <translation>%1 条肢体指向同一方向，且与躯干垂直（四足动物？）</translation>
+    </message>
+    <message>
+        <source>%1 limbs point the same way, along its trunk (a rest pose that does not stand?)</source>
+        <translation>%1 条肢体指向同一方向，且沿着躯干（不是站立的静止姿势？）</translation>
+    </message>
+    <message>
+        <source>no two legs leave one end of its trunk downward, with two arms and a head at the other end</source>
+        <translation>躯干一端没有向下伸出的两条腿、另一端没有两条手臂和头部</translation>
+    </message>
+</context>
+<context>
+    <name>kinema::core::JointRoles</name>
+    <message>
+        <source>the joint names do not say which joints are the legs and arms, and no frame was given to find them from the skeleton&apos;s shape</source>
+        <translation>关节名称没有表明哪些关节是腿和手臂，也没有给出可用来根据骨架形状找到它们的帧</translation>
+    </message>
+    <message>
+        <source>the joint names do not say which joints are the legs, and no frame was given to find them from the skeleton&apos;s shape</source>
+        <translation>关节名称没有表明哪些关节是腿，也没有给出可用来根据骨架形状找到它们的帧</translation>
+    </message>
+    <message>
+        <source>the joint names do not say which joints are the arms, and no frame was given to find them from the skeleton&apos;s shape</source>
+        <translation>关节名称没有表明哪些关节是手臂，也没有给出可用来根据骨架形状找到它们的帧</translation>
+    </message>
+    <message>
+        <source>the skeleton does not look like a standing human: %1; no joint roles were guessed from its shape</source>
+        <translation>该骨架看起来不像站立的人：%1；未根据其形状推测关节角色</translation>
+    </message>
+    <message>
+        <source>the legs and arms were not found from the skeleton&apos;s shape: %1</source>
+        <translation>未能根据骨架形状找到腿和手臂：%1</translation>
+    </message>
+    <message>
+        <source>the legs were not found from the skeleton&apos;s shape: %1</source>
+        <translation>未能根据骨架形状找到腿：%1</translation>
+    </message>
+    <message>
+        <source>the arms were not found from the skeleton&apos;s shape: %1</source>
+        <translation>未能根据骨架形状找到手臂：%1</translation>
+    </message>
+    <message>
+        <source>roles found from the skeleton&apos;s shape for the legs and arms (their joint names were not recognised): check them, or name them in a joint mapping file (see docs/file-formats.md)</source>
+        <translation>腿和手臂的关节角色是根据骨架形状找到的（其关节名称无法识别）：请检查，或在关节映射文件中指明（见 docs/file-formats.md）</translation>
+    </message>
+    <message>
+        <source>roles found from the skeleton&apos;s shape for the legs (their joint names were not recognised): check them, or name them in a joint mapping file (see docs/file-formats.md)</source>
+        <translation>腿的关节角色是根据骨架形状找到的（其关节名称无法识别）：请检查，或在关节映射文件中指明（见 docs/file-formats.md）</translation>
+    </message>
+    <message>
+        <source>roles found from the skeleton&apos;s shape for the arms (their joint names were not recognised): check them, or name them in a joint mapping file (see docs/file-formats.md)</source>
+        <translation>手臂的关节角色是根据骨架形状找到的（其关节名称无法识别）：请检查，或在关节映射文件中指明（见 docs/file-formats.md）</translation>
+    </message>
+    <message>
+        <source>joint roles not found: %1 (name them in a joint mapping file, see docs/file-formats.md)</source>
+        <translation>未找到关节角色：%1（请在关节映射文件中指明，见 docs/file-formats.md）</translation>
+    </message>
+</context>
+<context>
+    <name>kinema::core::MotionAnalysis</name>
+    <message>
+        <source>frame %1 beyond the analysis&apos; %2</source>
+        <translation>第 %1 帧超出了分析的 %2 帧</translation>
+    </message>
+    <message>
+        <source>no rotations for edited frame %1</source>
+        <translation>编辑过的第 %1 帧没有旋转数据</translation>
+    </message>
+    <message>
+        <source>poses of %1 frames for an analysis of %2</source>
+        <translation>姿势有 %1 帧，而分析有 %2 帧</translation>
+    </message>
+</context>
+<context>
+    <name>kinema::core::MotionCalibration</name>
+    <message>
+        <source>the line between the hip joints lies %1 deg from the shoulders&apos; line and %2 deg from the knees&apos; flexion axes: the pelvis&apos;s left-right axis is taken from the shoulders and knees</source>
+        <translation>两髋关节的连线与两肩连线成 %1°，与两膝的屈曲轴成 %2°：骨盆的左右轴改取自肩和膝</translation>
+    </message>
+    <message>
+        <source>the shoulders&apos; line lies %1 deg from the hip line and the knees&apos; axes: the thorax&apos;s left-right axis is taken from the pelvis</source>
+        <translation>两肩连线与两髋连线及两膝的轴成 %1°：胸廓的左右轴改取自骨盆</translation>
+    </message>
+    <message>
+        <source>the line between the hip joints lies %1 deg from the shoulders&apos; line (no bent knee to tell which is right): hip rotation may be off</source>
+        <translation>两髋关节的连线与两肩连线成 %1°（没有屈曲的膝可判断哪一个正确）：髋旋转可能有偏差</translation>
+    </message>
+    <message>
+        <source>cannot tell left from right: neither both hips nor both shoulders were found</source>
+        <translation>无法区分左右：既未找到两侧髋关节，也未找到两侧肩关节</translation>
+    </message>
+    <message>
+        <source>no trunk or legs to find the up direction: using the file&apos;s +Y</source>
+        <translation>没有躯干或腿可用来确定向上方向：使用文件的 +Y</translation>
+    </message>
+    <message>
+        <source>the up direction is parallel to the left-right direction</source>
+        <translation>向上方向与左右方向平行</translation>
+    </message>
+    <message>
+        <source>the left knee never bends more than 20 deg: the left thigh&apos;s and shank&apos;s axes are taken from the pelvis</source>
+        <translation>左膝屈曲从未超过 20°：左大腿和左小腿的轴取自骨盆</translation>
+    </message>
+    <message>
+        <source>the right knee never bends more than 20 deg: the right thigh&apos;s and shank&apos;s axes are taken from the pelvis</source>
+        <translation>右膝屈曲从未超过 20°：右大腿和右小腿的轴取自骨盆</translation>
+    </message>
+    <message>
+        <source>the left foot is never flat on the floor: the left ankle&apos;s zero is its mean position over the motion</source>
+        <translation>左脚从未平放在地面上：左踝的零位取其在整个运动中的平均位置</translation>
+    </message>
+    <message>
+        <source>the right foot is never flat on the floor: the right ankle&apos;s zero is its mean position over the motion</source>
+        <translation>右脚从未平放在地面上：右踝的零位取其在整个运动中的平均位置</translation>
+    </message>
+    <message>
+        <source>the left elbow never bends more than 20 deg: the left arm&apos;s axes are taken from the thorax</source>
+        <translation>左肘屈曲从未超过 20°：左臂的轴取自胸廓</translation>
+    </message>
+    <message>
+        <source>the right elbow never bends more than 20 deg: the right arm&apos;s axes are taken from the thorax</source>
+        <translation>右肘屈曲从未超过 20°：右臂的轴取自胸廓</translation>
+    </message>
+    <message>
+        <source>the skeleton has no joints</source>
+        <translation>骨架没有关节</translation>
+    </message>
+    <message>
+        <source>the motion has no frames</source>
+        <translation>运动没有帧</translation>
+    </message>
+    <message>
+        <source>the knees bend forward for the facing the joint names imply: the file is mirrored or its sides are swapped, so the joints named left are analysed as the right side and those named right as the left</source>
+        <translation>按关节名称所示的朝向，膝关节向前弯曲：文件是镜像的或其左右两侧对调了，因此名为左的关节按右侧分析，名为右的关节按左侧分析</translation>
+    </message>
+    <message>
+        <source>from the motion: knee axes from %1/%2 bent frames, elbow axes from %3/%4, feet level in %5/%6 flat frames (left/right, of %7 examined), vertical %8</source>
+        <translation>由运动确定：膝轴取自 %1/%2 个屈曲帧，肘轴取自 %3/%4 个，足在 %5/%6 个平放帧中取水平（左/右，共检查 %7 帧），竖直方向 %8</translation>
+    </message>
+    <message>
+        <source>frame %1 (every joint reads zero there but the shoulder&apos;s elevation); axes %2</source>
+        <translation>第 %1 帧（除肩关节上举外，所有关节在该帧读数为零）；各轴%2</translation>
+    </message>
+    <message>
+        <source>no motion to calibrate on: the zero-channel rest pose is the neutral</source>
+        <translation>没有可用于校准的运动：以所有通道为零的静止姿势为中立位</translation>
+    </message>
+</context>
+<context>
+    <name>kinema::core::MotionFit</name>
+    <message>
+        <source>fit: the tolerance must be a positive number of degrees</source>
+        <translation>拟合：容差必须为正的度数</translation>
+    </message>
+    <message>
+        <source>fit: frames %1..%2 of %3 hold fewer than %4 frames</source>
+        <translation>拟合：第 %1..%2 帧（共 %3 帧）不足 %4 帧</translation>
+    </message>
+    <message>
+        <source>fit: angle column %1 out of range</source>
+        <translation>拟合：角度列 %1 超出范围</translation>
+    </message>
+</context>
+<context>
+    <name>kinema::core::NormSet</name>
+    <message>
+        <source>norm set %1: zero_tolerance_deg is negative</source>
+        <translation>常模集 %1：zero_tolerance_deg 为负数</translation>
+    </message>
+    <message>
+        <source>norm set %1: %2: min %3 &gt; max %4</source>
+        <translation>常模集 %1：%2：min %3 &gt; max %4</translation>
+    </message>
+</context>
+<context>
+    <name>kinema::core::Platform</name>
+    <message>
+        <source>cannot open %1: %2</source>
+        <translation>无法打开 %1：%2</translation>
+    </message>
+    <message>
+        <source>cannot read %1: not a regular file</source>
+        <translation>无法读取 %1：不是普通文件</translation>
+    </message>
+    <message>
+        <source>cannot map %1: %2</source>
+        <translation>无法映射 %1：%2</translation>
+    </message>
+    <message>
+        <source>cannot create %1: %2</source>
+        <translation>无法创建 %1：%2</translation>
+    </message>
+    <message>
+        <source>cannot write %1: %2</source>
+        <translation>无法写入 %1：%2</translation>
+    </message>
+    <message>
+        <source>cannot flush %1: %2</source>
+        <translation>无法将 %1 写入磁盘：%2</translation>
+    </message>
+</context>
+<context>
+    <name>kinema::core::SegmentFrames</name>
+    <message>
+        <source>no clinical angles for: %1</source>
+        <translation>以下部位没有临床角度：%1</translation>
+    </message>
+    <message>
+        <source>frame %1</source>
+        <translation>第 %1 帧</translation>
+    </message>
+    <message>
+        <source>a chosen frame</source>
+        <translation>选定的一帧</translation>
+    </message>
+    <message>
+        <source>the zero-channel rest pose</source>
+        <translation>所有通道为零的静止姿势</translation>
+    </message>
+    <message>
+        <source>the skeleton has no joints</source>
+        <translation>骨架没有关节</translation>
+    </message>
+    <message>
+        <source>cannot tell left from right: neither both hips nor both shoulders were found</source>
+        <translation>无法区分左右：既未找到两侧髋关节，也未找到两侧肩关节</translation>
+    </message>
+    <message>
+        <source>no trunk or legs to find the up direction: using the file&apos;s +Y</source>
+        <translation>没有躯干或腿可用来确定向上方向：使用文件的 +Y</translation>
+    </message>
+    <message>
+        <source>the up direction is parallel to the left-right direction</source>
+        <translation>向上方向与左右方向平行</translation>
+    </message>
+    <message>
+        <source>the left thigh has no length (joint %1)</source>
+        <translation>左大腿长度为零（关节 %1）</translation>
+    </message>
+    <message>
+        <source>the right thigh has no length (joint %1)</source>
+        <translation>右大腿长度为零（关节 %1）</translation>
+    </message>
+    <message>
+        <source>the left shank has no length (joint %1)</source>
+        <translation>左小腿长度为零（关节 %1）</translation>
+    </message>
+    <message>
+        <source>the right shank has no length (joint %1)</source>
+        <translation>右小腿长度为零（关节 %1）</translation>
+    </message>
+    <message>
+        <source>the left upper arm has no length (joint %1)</source>
+        <translation>左上臂长度为零（关节 %1）</translation>
+    </message>
+    <message>
+        <source>the right upper arm has no length (joint %1)</source>
+        <translation>右上臂长度为零（关节 %1）</translation>
+    </message>
+    <message>
+        <source>the left forearm has no length (joint %1)</source>
+        <translation>左前臂长度为零（关节 %1）</translation>
+    </message>
+    <message>
+        <source>the right forearm has no length (joint %1)</source>
+        <translation>右前臂长度为零（关节 %1）</translation>
+    </message>
+</context>
+<context>
+    <name>kinema::core::Skeleton</name>
+    <message>
+        <source>joint %1 has parent index %2: a parent must precede its children</source>
+        <translation>关节 %1 的父节点序号为 %2：父节点必须位于其子节点之前</translation>
+    </message>
+    <message>
+        <source>joint %1 has more than three rotation channels</source>
+        <translation>关节 %1 的旋转通道多于三个</translation>
+    </message>
+</context>
+<context>
+    <name>kinema::core::SkeletonMetrics</name>
+    <message>
+        <source>millimetres</source>
+        <translation>毫米</translation>
+    </message>
+    <message>
+        <source>centimetres</source>
+        <translation>厘米</translation>
+    </message>
+    <message>
+        <source>metres</source>
+        <translation>米</translation>
+    </message>
+    <message>
+        <source>inches</source>
+        <translation>英寸</translation>
+    </message>
+    <message>
+        <source>CMU units (1/0.45 inch)</source>
+        <translation>CMU 单位（1/0.45 英寸）</translation>
+    </message>
+    <message>
+        <source>unknown</source>
+        <translation>未知</translation>
+    </message>
+    <message>
+        <source>standing height in the motion</source>
+        <translation>运动中的站立身高</translation>
+    </message>
+    <message>
+        <source>rest height</source>
+        <translation>静止姿势的高度</translation>
+    </message>
+    <message>
+        <source>%1 %2 units: no common unit gives a human height</source>
+        <translation>%1为 %2 个单位：没有常用单位能给出人的身高</translation>
+    </message>
+    <message>
+        <source>%1 %2 units: probably %3 (%4 m)</source>
+        <translation>%1为 %2 个单位：可能是%3（%4 m）</translation>
+    </message>
+</context>
+<context>
+    <name>kinema::io::AtomicFile</name>
+    <message>
+        <source>cannot write %1: the folder %2 is not a folder</source>
+        <translation>无法写入 %1：%2 不是文件夹</translation>
+    </message>
+    <message>
+        <source>cannot write %1: the folder %2 does not exist</source>
+        <translation>无法写入 %1：文件夹 %2 不存在</translation>
+    </message>
+    <message>
+        <source>cannot write %1: it is a folder; give a file name</source>
+        <translation>无法写入 %1：这是一个文件夹；请给出文件名</translation>
+    </message>
+    <message>
+        <source>cannot replace %1: %2</source>
+        <translation>无法替换 %1：%2</translation>
+    </message>
+    <message>
+        <source>cannot open %1: %2</source>
+        <translation>无法打开 %1：%2</translation>
+    </message>
+    <message>
+        <source>cannot read %1</source>
+        <translation>无法读取 %1</translation>
+    </message>
+</context>
+<context>
+    <name>kinema::io::BvhLexer</name>
+    <message>
+        <source>the end of the file</source>
+        <translation>文件末尾</translation>
+    </message>
+    <message>
+        <source>the end of the line</source>
+        <translation>行尾</translation>
+    </message>
+</context>
+<context>
+    <name>kinema::io::BvhReader</name>
+    <message>
+        <source>expected %1, found %2</source>
+        <translation>应为 %1，实际为 %2</translation>
+    </message>
+    <message>
+        <source>expected a finite number for OFFSET of the End Site of joint %1, found %2</source>
+        <translation>关节 %1 的末端点的 OFFSET 应为有限数值，实际为 %2</translation>
+    </message>
+    <message>
+        <source>expected a number for OFFSET of the End Site of joint %1, found %2</source>
+        <translation>关节 %1 的末端点的 OFFSET 应为数值，实际为 %2</translation>
+    </message>
+    <message>
+        <source>expected a finite number for OFFSET of joint %1, found %2</source>
+        <translation>关节 %1 的 OFFSET 应为有限数值，实际为 %2</translation>
+    </message>
+    <message>
+        <source>expected a number for OFFSET of joint %1, found %2</source>
+        <translation>关节 %1 的 OFFSET 应为数值，实际为 %2</translation>
+    </message>
+    <message>
+        <source>the hierarchy is nested more than %1 joints deep</source>
+        <translation>层级嵌套超过 %1 层关节</translation>
+    </message>
+    <message>
+        <source>expected a joint name, found %1</source>
+        <translation>应为关节名称，实际为 %1</translation>
+    </message>
+    <message>
+        <source>joint name &quot;%1&quot; is used twice</source>
+        <translation>关节名称 &quot;%1&quot; 被使用了两次</translation>
+    </message>
+    <message>
+        <source>expected &quot;Site&quot; after &quot;End&quot;, found %1</source>
+        <translation>&quot;End&quot; 之后应为 &quot;Site&quot;，实际为 %1</translation>
+    </message>
+    <message>
+        <source>expected OFFSET or &quot;}&quot; in the End Site of joint %1, found %2</source>
+        <translation>关节 %1 的末端点中应为 OFFSET 或 &quot;}&quot;，实际为 %2</translation>
+    </message>
+    <message>
+        <source>expected OFFSET, CHANNELS, JOINT, End Site or &quot;}&quot; in joint %1, found %2</source>
+        <translation>关节 %1 中应为 OFFSET、CHANNELS、JOINT、End Site 或 &quot;}&quot;，实际为 %2</translation>
+    </message>
+    <message>
+        <source>the End Site of joint %1 has no OFFSET; using 0 0 0</source>
+        <translation>关节 %1 的末端点没有 OFFSET；使用 0 0 0</translation>
+    </message>
+    <message>
+        <source>joint %1 has no OFFSET; using 0 0 0</source>
+        <translation>关节 %1 没有 OFFSET；使用 0 0 0</translation>
+    </message>
+    <message>
+        <source>expected a finite channel count for joint %1, found %2</source>
+        <translation>关节 %1 的通道数应为有限数值，实际为 %2</translation>
+    </message>
+    <message>
+        <source>expected a channel count for joint %1, found %2</source>
+        <translation>应为关节 %1 的通道数，实际为 %2</translation>
+    </message>
+    <message>
+        <source>expected a channel count from 0 to 6 for joint %1, found &quot;%2&quot;</source>
+        <translation>关节 %1 的通道数应为 0 到 6，实际为 &quot;%2&quot;</translation>
+    </message>
+    <message>
+        <source>expected %1 channel names for joint %2 (CHANNELS %1), found %3</source>
+        <translation>关节 %2 应有 %1 个通道名称（CHANNELS %1），实际为 %3 个</translation>
+    </message>
+    <message>
+        <source>expected a channel name (Xposition ... Zrotation) for joint %1, found %2</source>
+        <translation>应为关节 %1 的通道名称（Xposition ... Zrotation），实际为 %2</translation>
+    </message>
+    <message>
+        <source>channel %1 is listed twice for joint %2</source>
+        <translation>关节 %2 的通道 %1 列出了两次</translation>
+    </message>
+    <message>
+        <source>expected the end of the line after %1 channel names for joint %2 (CHANNELS %1), found %3</source>
+        <translation>关节 %2 的 %1 个通道名称（CHANNELS %1）之后应为行尾，实际为 %3</translation>
+    </message>
+    <message>
+        <source>expected a finite number for the frame count after &quot;Frames:&quot;, found %1</source>
+        <translation>&quot;Frames:&quot; 之后的帧数应为有限数值，实际为 %1</translation>
+    </message>
+    <message>
+        <source>expected the frame count after &quot;Frames:&quot;, found %1</source>
+        <translation>&quot;Frames:&quot; 之后应为帧数，实际为 %1</translation>
+    </message>
+    <message>
+        <source>expected a whole number of frames after &quot;Frames:&quot;, found &quot;%1&quot;</source>
+        <translation>&quot;Frames:&quot; 之后的帧数应为整数，实际为 &quot;%1&quot;</translation>
+    </message>
+    <message>
+        <source>expected a finite number for the frame time in seconds, found %1</source>
+        <translation>帧时间（秒）应为有限数值，实际为 %1</translation>
+    </message>
+    <message>
+        <source>expected the frame time in seconds, found %1</source>
+        <translation>应为帧时间（秒），实际为 %1</translation>
+    </message>
+    <message>
+        <source>expected a positive frame time in seconds, found &quot;%1&quot;</source>
+        <translation>帧时间（秒）应为正数，实际为 &quot;%1&quot;</translation>
+    </message>
+    <message>
+        <source>expected a finite number for channel %1 of joint %2, found %3</source>
+        <translation>关节 %2 的通道 %1 应为有限数值，实际为 %3</translation>
+    </message>
+    <message>
+        <source>expected a number for channel %1 of joint %2, found %3</source>
+        <translation>关节 %2 的通道 %1 应为数值，实际为 %3</translation>
+    </message>
+    <message>
+        <source>expected a finite number for column %1, found %2</source>
+        <translation>第 %1 列应为有限数值，实际为 %2</translation>
+    </message>
+    <message>
+        <source>expected a number for column %1, found %2</source>
+        <translation>第 %1 列应为数值，实际为 %2</translation>
+    </message>
+    <message>
+        <source>expected the end of the file (the skeleton has no channels), found %1</source>
+        <translation>应为文件末尾（骨架没有通道），实际为 %1</translation>
+    </message>
+    <message>
+        <source>the last frame row has %1 of %2 values; it was dropped</source>
+        <translation>最后一行帧数据只有 %1 个值（应有 %2 个），已舍弃</translation>
+    </message>
+    <message>
+        <source>declares Frames: %1 but has %2 complete frame rows; all %2 were loaded</source>
+        <translation>声明了 Frames: %1，但有 %2 行完整的帧数据；这 %2 帧已全部加载</translation>
+    </message>
+</context>
+<context>
+    <name>kinema::io::CurveSetFile</name>
+    <message>
+        <source>expected an object, found %1</source>
+        <translation>应为对象，实际为 %1</translation>
+    </message>
+    <message>
+        <source>missing</source>
+        <translation>缺失</translation>
+    </message>
+    <message>
+        <source>expected a string, found %1</source>
+        <translation>应为字符串，实际为 %1</translation>
+    </message>
+    <message>
+        <source>expected a number, found %1</source>
+        <translation>应为数值，实际为 %1</translation>
+    </message>
+    <message>
+        <source>number out of range</source>
+        <translation>数值超出范围</translation>
+    </message>
+    <message>
+        <source>expected an integer in [0, %1], found %2</source>
+        <translation>应为 [0, %1] 内的整数，实际为 %2</translation>
+    </message>
+    <message>
+        <source>expected true or false, found %1</source>
+        <translation>应为 true 或 false，实际为 %1</translation>
+    </message>
+    <message>
+        <source>expected [dx, dy], found %1</source>
+        <translation>应为 [dx, dy]，实际为 %1</translation>
+    </message>
+    <message>
+        <source>key ids start at 1</source>
+        <translation>关键点 id 从 1 开始</translation>
+    </message>
+    <message>
+        <source>unknown handle type &quot;%1&quot;</source>
+        <translation>未知的控制柄类型 &quot;%1&quot;</translation>
+    </message>
+    <message>
+        <source>unknown interpolation &quot;%1&quot;</source>
+        <translation>未知的插值方式 &quot;%1&quot;</translation>
+    </message>
+    <message>
+        <source>expected &quot;%1&quot; or &quot;%2&quot;, found &quot;%3&quot;</source>
+        <translation>应为 &quot;%1&quot; 或 &quot;%2&quot;，实际为 &quot;%3&quot;</translation>
+    </message>
+    <message>
+        <source>expected an array, found %1</source>
+        <translation>应为数组，实际为 %1</translation>
+    </message>
+    <message>
+        <source>curve set: extra fields are not valid JSON: %1</source>
+        <translation>曲线集：额外字段不是有效的 JSON：%1</translation>
+    </message>
+    <message>
+        <source>curve set: extra fields must be a JSON object</source>
+        <translation>曲线集：额外字段必须是 JSON 对象</translation>
+    </message>
+    <message>
+        <source>expected &quot;%1&quot;, found &quot;%2&quot;</source>
+        <translation>应为 &quot;%1&quot;，实际为 &quot;%2&quot;</translation>
+    </message>
+    <message>
+        <source>version %1 is not supported (this Kinema reads version %2)</source>
+        <translation>不支持版本 %1（此版本的 Kinema 读取版本 %2）</translation>
+    </message>
+    <message>
+        <source>a second curve for %1/%2/%3</source>
+        <translation>重复的曲线：%1/%2/%3 已有一条曲线</translation>
+    </message>
+</context>
+<context>
+    <name>kinema::io::DemoGaits</name>
+    <message>
+        <source>the built-in demo gaits are missing: no .cset file in %1 (reinstall Kinema&apos;s resources/demos, or point KINEMA_DEMOS_DIR at them)</source>
+        <translation>缺少内置示例步态：%1 中没有 .cset 文件（请重新安装 Kinema 的 resources/demos，或将 KINEMA_DEMOS_DIR 指向它们）</translation>
+    </message>
+    <message>
+        <source>unknown demo gait &quot;%1&quot; (known: %2; kinema demo --list describes them)</source>
+        <translation>未知的示例步态 &quot;%1&quot;（已知：%2；kinema demo --list 会逐一说明）</translation>
+    </message>
+</context>
+<context>
+    <name>kinema::io::GaitBandFile</name>
+    <message>
+        <source>missing field</source>
+        <translation>缺少字段</translation>
+    </message>
+    <message>
+        <source>expected a string</source>
+        <translation>应为字符串</translation>
+    </message>
+    <message>
+        <source>expected a number or null</source>
+        <translation>应为数值或 null</translation>
+    </message>
+    <message>
+        <source>must be a positive number</source>
+        <translation>必须为正数</translation>
+    </message>
+    <message>
+        <source>expected an array of numbers</source>
+        <translation>应为数值数组</translation>
+    </message>
+    <message>
+        <source>expected a number</source>
+        <translation>应为数值</translation>
+    </message>
+    <message>
+        <source>expected a finite number</source>
+        <translation>应为有限数值</translation>
+    </message>
+    <message>
+        <source>expected at least two points (0 and 100)</source>
+        <translation>应至少有两个点（0 和 100）</translation>
+    </message>
+    <message>
+        <source>the first point must be 0 (% of the cycle)</source>
+        <translation>第一个点必须为 0（周期的 %）</translation>
+    </message>
+    <message>
+        <source>the last point must be 100 (% of the cycle)</source>
+        <translation>最后一个点必须为 100（周期的 %）</translation>
+    </message>
+    <message>
+        <source>percents must increase</source>
+        <translation>百分比必须递增</translation>
+    </message>
+    <message>
+        <source>expected an object with mean and sd</source>
+        <translation>应为含 mean 和 sd 的对象</translation>
+    </message>
+    <message>
+        <source>missing field (and no &quot;percent&quot; for the band or the file)</source>
+        <translation>缺少字段（范围带和文件也都没有 &quot;percent&quot;）</translation>
+    </message>
+    <message>
+        <source>%1 values for %2 percent points</source>
+        <translation>有 %1 个值，但百分比点有 %2 个</translation>
+    </message>
+    <message>
+        <source>must not be negative</source>
+        <translation>不能为负数</translation>
+    </message>
+    <message>
+        <source>expected an object</source>
+        <translation>应为对象</translation>
+    </message>
+    <message>
+        <source>expected an object of gait variables with mean and sd</source>
+        <translation>应为由步态变量组成的对象（各含 mean 和 sd）</translation>
+    </message>
+    <message>
+        <source>unknown gait variable (expected %1)</source>
+        <translation>未知的步态变量（应为 %1 之一）</translation>
+    </message>
+    <message>
+        <source>expected &quot;%1&quot;, found &quot;%2&quot;</source>
+        <translation>应为 &quot;%1&quot;，实际为 &quot;%2&quot;</translation>
+    </message>
+    <message>
+        <source>expected an integer</source>
+        <translation>应为整数</translation>
+    </message>
+    <message>
+        <source>version %1 is newer than this Kinema reads (%2)</source>
+        <translation>版本 %1 比此版本的 Kinema 能读取的版本（%2）新</translation>
+    </message>
+    <message>
+        <source>expected a non-empty array of bands</source>
+        <translation>应为非空的范围带数组</translation>
+    </message>
+    <message>
+        <source>&quot;%1&quot; is used by another band</source>
+        <translation>&quot;%1&quot; 已被另一个范围带使用</translation>
+    </message>
+    <message>
+        <source>unknown gait band set &apos;%1&apos; (not a file; built-in sets in %2: %3)</source>
+        <translation>未知的步态范围带集 &apos;%1&apos;（不是文件；%2 中的内置集：%3）</translation>
+    </message>
+    <message>
+        <source>none</source>
+        <comment>no built-in gait band set</comment>
+        <translation>无</translation>
+    </message>
+</context>
+<context>
+    <name>kinema::io::GaitEventsFile</name>
+    <message>
+        <source>missing field</source>
+        <translation>缺少字段</translation>
+    </message>
+    <message>
+        <source>expected an object</source>
+        <translation>应为对象</translation>
+    </message>
+    <message>
+        <source>expected &quot;%1&quot;</source>
+        <translation>应为 &quot;%1&quot;</translation>
+    </message>
+    <message>
+        <source>expected %1 or lower</source>
+        <translation>应为 %1 或更低</translation>
+    </message>
+    <message>
+        <source>expected the capture&apos;s file name</source>
+        <translation>应为采集文件的文件名</translation>
+    </message>
+    <message>
+        <source>expected a whole number of frames</source>
+        <translation>应为整数帧数</translation>
+    </message>
+    <message>
+        <source>expected seconds per frame (&gt; 0)</source>
+        <translation>应为每帧秒数（&gt; 0）</translation>
+    </message>
+    <message>
+        <source>expected an array</source>
+        <translation>应为数组</translation>
+    </message>
+    <message>
+        <source>expected &quot;left&quot; or &quot;right&quot;</source>
+        <translation>应为 &quot;left&quot; 或 &quot;right&quot;</translation>
+    </message>
+    <message>
+        <source>expected &quot;foot_strike&quot; or &quot;foot_off&quot;</source>
+        <translation>应为 &quot;foot_strike&quot; 或 &quot;foot_off&quot;</translation>
+    </message>
+    <message>
+        <source>expected a frame number (0-based)</source>
+        <translation>应为帧号（从 0 开始）</translation>
+    </message>
+    <message>
+        <source>frame %1 is outside the capture&apos;s %2 frames</source>
+        <translation>帧 %1 超出了采集文件的 %2 帧</translation>
+    </message>
+    <message>
+        <source>expected true or false</source>
+        <translation>应为 true 或 false</translation>
+    </message>
+    <message>
+        <source>expected a number from 0 to 1</source>
+        <translation>应为 0 到 1 之间的数值</translation>
+    </message>
+</context>
+<context>
+    <name>kinema::io::GaitSession</name>
+    <message>
+        <source>reference frame %1 is beyond the last frame (%2 frames)</source>
+        <translation>参考帧 %1 超出了最后一帧（共 %2 帧）</translation>
+    </message>
+    <message>
+        <source>%1 was saved for %2 frames; the capture has %3</source>
+        <translation>%1 是按 %2 帧保存的；采集文件有 %3 帧</translation>
+    </message>
+</context>
+<context>
+    <name>kinema::io::ImageFile</name>
+    <message>
+        <source>cannot write %1: the image is empty</source>
+        <translation>无法写入 %1：图像为空</translation>
+    </message>
+    <message>
+        <source>cannot write %1: %2 channels (RGB or RGBA expected)</source>
+        <translation>无法写入 %1：%2 个通道（应为 RGB 或 RGBA）</translation>
+    </message>
+    <message>
+        <source>cannot write %1: rows overlap (row stride too small)</source>
+        <translation>无法写入 %1：行相互重叠（行跨度太小）</translation>
+    </message>
+    <message>
+        <source>the encoder failed</source>
+        <translation>编码器出错</translation>
+    </message>
+    <message>
+        <source>cannot write %1: %2</source>
+        <translation>无法写入 %1：%2</translation>
+    </message>
+    <message>
+        <source>%1: no extension (images: %2)</source>
+        <translation>%1：没有扩展名（图像：%2）</translation>
+    </message>
+    <message>
+        <source>%1: unsupported extension %2 (images: %3)</source>
+        <translation>%1：不支持的扩展名 %2（图像：%3）</translation>
+    </message>
+    <message>
+        <source>cannot write %1: no %2 encoder (%3)</source>
+        <translation>无法写入 %1：没有 %2 编码器（%3）</translation>
+    </message>
+    <message>
+        <source>cannot write %1: the GIF encoder wrote a stream that cannot be joined</source>
+        <translation>无法写入 %1：GIF 编码器写出的数据流无法拼接</translation>
+    </message>
+    <message>
+        <source>no GIF encoder (%1)</source>
+        <translation>没有 GIF 编码器（%1）</translation>
+    </message>
+    <message>
+        <source>%1: an animation is written as GIF; the name must end in .gif</source>
+        <translation>%1：动画以 GIF 格式写入；文件名必须以 .gif 结尾</translation>
+    </message>
+    <message>
+        <source>cannot write %1: bad size %2x%3</source>
+        <translation>无法写入 %1：尺寸 %2x%3 无效</translation>
+    </message>
+    <message>
+        <source>cannot write %1: bad frame rate %2 (more than 0, at most 100 frames per second)</source>
+        <translation>无法写入 %1：帧率 %2 无效（应大于 0，至多每秒 100 帧）</translation>
+    </message>
+    <message>
+        <source>cannot write %1: no GIF encoder (%2)</source>
+        <translation>无法写入 %1：没有 GIF 编码器（%2）</translation>
+    </message>
+    <message>
+        <source>cannot write %1: this OpenImageIO&apos;s GIF output cannot write animations</source>
+        <translation>无法写入 %1：此版本 OpenImageIO 的 GIF 输出无法写入动画</translation>
+    </message>
+    <message>
+        <source>cannot write %1: frame %2 is %3x%4, the animation %5x%6</source>
+        <translation>无法写入 %1：第 %2 帧为 %3x%4，而动画为 %5x%6</translation>
+    </message>
+    <message>
+        <source>cannot write %1: no frame to write</source>
+        <translation>无法写入 %1：没有可写入的帧</translation>
+    </message>
+</context>
+<context>
+    <name>kinema::io::JointMappingFile</name>
+    <message>
+        <source>missing field (an object role -&gt; joint name)</source>
+        <translation>缺少字段（一个“角色 -&gt; 关节名称”的对象）</translation>
+    </message>
+    <message>
+        <source>unknown role (e.g. pelvis, thorax, left_hip, right_knee)</source>
+        <translation>未知的角色（例如 pelvis、thorax、left_hip、right_knee）</translation>
+    </message>
+    <message>
+        <source>expected a joint name or null</source>
+        <translation>应为关节名称或 null</translation>
+    </message>
+    <message>
+        <source>the skeleton has no joint &apos;%1&apos;</source>
+        <translation>骨架中没有关节 &apos;%1&apos;</translation>
+    </message>
+</context>
+<context>
+    <name>kinema::io::JsonText</name>
+    <message>
+        <source>expected a number within ±1.8e308, found %1</source>
+        <translation>应为 ±1.8e308 以内的数值，实际为 %1</translation>
+    </message>
+    <message>
+        <source>invalid JSON: %1</source>
+        <translation>无效的 JSON：%1</translation>
+    </message>
+    <message>
+        <source>nesting deeper than %1</source>
+        <translation>嵌套深度超过 %1</translation>
+    </message>
+</context>
+<context>
+    <name>kinema::io::NormSetFile</name>
+    <message>
+        <source>missing field</source>
+        <translation>缺少字段</translation>
+    </message>
+    <message>
+        <source>expected a string</source>
+        <translation>应为字符串</translation>
+    </message>
+    <message>
+        <source>expected a number (degrees)</source>
+        <translation>应为数值（度）</translation>
+    </message>
+    <message>
+        <source>expected an object</source>
+        <translation>应为对象</translation>
+    </message>
+    <message>
+        <source>must not be negative</source>
+        <translation>不能为负数</translation>
+    </message>
+    <message>
+        <source>expected an object of joints</source>
+        <translation>应为由关节组成的对象</translation>
+    </message>
+    <message>
+        <source>unknown joint (expected hip, knee, ankle, shoulder or elbow)</source>
+        <translation>未知的关节（应为 hip、knee、ankle、shoulder 或 elbow）</translation>
+    </message>
+    <message>
+        <source>expected an object of DOFs</source>
+        <translation>应为由自由度组成的对象</translation>
+    </message>
+    <message>
+        <source>unknown DOF (expected %1)</source>
+        <translation>未知的自由度（应为 %1 之一）</translation>
+    </message>
+    <message>
+        <source>expected an object with min and/or max</source>
+        <translation>应为含 min 和/或 max 的对象</translation>
+    </message>
+    <message>
+        <source>missing field: min or max (leave the DOF out when the source has none)</source>
+        <translation>缺少字段：min 或 max（来源中没有时请省略该自由度）</translation>
+    </message>
+    <message>
+        <source>min %1 &gt; max %2</source>
+        <translation>min %1 &gt; max %2</translation>
+    </message>
+    <message>
+        <source>expected an array of numbers or nulls</source>
+        <translation>应为由数值或 null 组成的数组</translation>
+    </message>
+    <message>
+        <source>expected numbers or nulls</source>
+        <translation>应为数值或 null</translation>
+    </message>
+    <message>
+        <source>%1 (gait)</source>
+        <comment>a gait norm&apos;s id</comment>
+        <translation>%1（步态）</translation>
+    </message>
+    <message>
+        <source>unknown norm set &apos;%1&apos; (not a file; built-in sets in %2: %3)</source>
+        <translation>未知的常模集 &apos;%1&apos;（不是文件；%2 中的内置集：%3）</translation>
+    </message>
+    <message>
+        <source>none</source>
+        <comment>no built-in norm set</comment>
+        <translation>无</translation>
+    </message>
+</context>
+<context>
     <name>kinema::ui::AboutDialog</name>
     <message>
         <source>About Kinema</source>

@@ -31,10 +31,13 @@ std::string slurp(const std::filesystem::path& p) {
 }
 
 /// Runs the program with `args` (shell words, quoted by the caller) without DISPLAY, WAYLAND_DISPLAY and
-/// QT_QPA_PLATFORM, in `dir`, with core dumps off (a failing run leaves no core file behind).
-ProgramRun runWithoutDisplay(const std::filesystem::path& dir, const std::string& args) {
+/// QT_QPA_PLATFORM, in `dir`, with core dumps off (a failing run leaves no core file behind); `environment`:
+/// NAME=value words for env(1).
+ProgramRun runWithoutDisplay(const std::filesystem::path& dir, const std::string& args,
+                             const std::string& environment = {}) {
     const std::string command = "cd '" + dir.string() + "' && ulimit -c 0 && env -u DISPLAY -u WAYLAND_DISPLAY "
-                                "-u QT_QPA_PLATFORM '" KINEMA_EXECUTABLE "' " + args + " > out.txt 2> err.txt";
+                                "-u QT_QPA_PLATFORM " + environment + " '" KINEMA_EXECUTABLE "' " + args +
+                                " > out.txt 2> err.txt";
     const int status = std::system(command.c_str());
     ProgramRun r;
     r.signalled = WIFSIGNALED(status) || (WIFEXITED(status) && WEXITSTATUS(status) >= 128);
@@ -87,6 +90,27 @@ TEST(DesktopStartCli, NoDisplayIsOneLineNamingTheCommandsThatWorkWithoutOne) {
         EXPECT_FALSE(std::filesystem::exists(dir / "shot.png"));
         EXPECT_FALSE(std::filesystem::exists(dir / "core"));
     }
+}
+
+// The user's language reaches the sentences io builds, not only the command line's own: a reader's error in
+// Chinese with its file:line:column as it is. (No stored setting: a fresh configuration folder.)
+TEST(DesktopStartCli, AReadersErrorIsInTheUsersLanguage) {
+    const auto dir = kinema::test::scratchDir("DesktopStartChinese");
+    {
+        std::ofstream bad(dir / "bad.bvh", std::ios::binary);
+        bad << "HIERARCHY\nROOT Hips\n{\n  OFFSET 0 0\n}\n";
+    }
+    const std::string fresh = "XDG_CONFIG_HOME='" + (dir / "config").string() + "' LC_ALL= LC_MESSAGES= LANGUAGE= ";
+    const ProgramRun chinese = runWithoutDisplay(dir, "info bad.bvh", fresh + "LANG=zh_CN.UTF-8");
+    const ProgramRun english = runWithoutDisplay(dir, "info bad.bvh", fresh + "LANG=C");
+    EXPECT_EQ(chinese.code, 1) << chinese.err;
+    EXPECT_EQ(english.code, 1) << english.err;
+    EXPECT_NE(english.err.find("bad.bvh:5:1: expected a number for OFFSET of joint Hips, found \"}\""), std::string::npos)
+        << english.err;
+    // The same place, in Chinese ("应为" = "expected"), and no English sentence left.
+    EXPECT_NE(chinese.err.find("bad.bvh:5:1: "), std::string::npos) << chinese.err;
+    EXPECT_NE(chinese.err.find("应为"), std::string::npos) << chinese.err;
+    EXPECT_EQ(chinese.err.find("expected"), std::string::npos) << chinese.err;
 }
 
 TEST(DesktopStartCli, ACommandStillRunsWithoutADisplay) {
