@@ -220,65 +220,89 @@ void addAnalyzeCommand(CLI::App& app, Commands& commands) {
         out << padded(translate("kinema::cli", "citation:"), 12) << norms.citation << "\n";
         if (const auto& band = in.analysis.judgedBand) {
             const double v = in.analysis.walkingSpeedMetresPerSecond;
-            char speed[96];
-            if (std::isfinite(v))
-                std::snprintf(speed, sizeof speed, "nearest to the walking speed %.2f m/s", v);
-            else
-                std::snprintf(speed, sizeof speed, "as the walking speed is not known");
-            std::snprintf(line, sizeof line,
-                          "gait band:  %s, %s; judged: the frames of %zu gait cycles against mean +- 2 SD at each %% "
-                          "of the cycle\n",
-                          band->name.c_str(), speed, in.analysis.gaitCycles.size());
-            out << line;
+            const std::string cycles = std::to_string(in.analysis.gaitCycles.size());
+            out << padded(translate("kinema::cli", "gait band:"), 12)
+                << (std::isfinite(v)
+                        ? format(translate(
+                                     "kinema::cli",
+                                     "%1, nearest to the walking speed %2 m/s; judged: the frames of %3 gait "
+                                     "cycles against mean +- 2 SD at each % of the cycle"),
+                                 {band->name, printed("%.2f", v), cycles})
+                        : format(translate(
+                                     "kinema::cli",
+                                     "%1, as the walking speed is not known; judged: the frames of %2 gait "
+                                     "cycles against mean +- 2 SD at each % of the cycle"),
+                                 {band->name, cycles}))
+                << "\n";
         }
-        std::snprintf(line, sizeof line,
-                      "frames:     %zu-%zu (%.3f-%.3f s), %zu leading reference frames excluded\n",
-                      rep.firstFrame + 1, rep.lastFrame, static_cast<double>(rep.firstFrame) * ft,  // 1-based, as the program
-                      static_cast<double>(rep.lastFrame - 1) * ft, o->from >= 0.0 ? std::size_t{0} : skipped);
-        out << line;
-        std::snprintf(line, sizeof line,
-                      "zero:       %s\ntolerance:  %.1f deg for (0, 0) entries; borderline margin %.1f deg\n",
-                      zero.c_str(), rep.zeroToleranceDeg, rep.borderlineMarginDeg);
-        out << line << "\n";
-        std::snprintf(line, sizeof line, "%-9s %-6s %-18s %8s %8s %8s %8s %8s %9s %9s %7s %9s %4s  %s\n",
-                      "joint", "side", "dof", "min", "max", "range", "norm_min", "norm_max", "outside%",
-                      "worst_deg", "frame", "time_s", "eps", "severity");
-        out << line;
+        out << padded(translate("kinema::cli", "frames:"), 12)
+            << format(translate("kinema::cli", "%1-%2 (%3-%4 s), %5 leading reference frames excluded"),
+                      {std::to_string(rep.firstFrame + 1),
+                       std::to_string(rep.lastFrame),  // 1-based, as the program
+                       printed("%.3f", static_cast<double>(rep.firstFrame) * ft),
+                       printed("%.3f", static_cast<double>(rep.lastFrame - 1) * ft),
+                       std::to_string(o->from >= 0.0 ? std::size_t{0} : skipped)})
+            << "\n";
+        out << padded(translate("kinema::cli", "zero:"), 12) << zero << "\n";
+        out << padded(translate("kinema::cli", "tolerance:"), 12)
+            << format(translate("kinema::cli", "%1 deg for (0, 0) entries; borderline margin %2 deg"),
+                      {printed("%.1f", rep.zeroToleranceDeg), printed("%.1f", rep.borderlineMarginDeg)})
+            << "\n\n";
+        // The table's headers are words to read; its cells are ids and numbers (--format csv for scripts).
+        out << padded(translate("kinema::cli::CmdAnalyze", "joint"), 9) << " "
+            << padded(translate("kinema::cli::CmdAnalyze", "side"), 6) << " "
+            << padded(translate("kinema::cli::CmdAnalyze", "dof"), 18) << " "
+            << rightAligned(translate("kinema::cli::CmdAnalyze", "min"), 8) << " "
+            << rightAligned(translate("kinema::cli::CmdAnalyze", "max"), 8) << " "
+            << rightAligned(translate("kinema::cli::CmdAnalyze", "range"), 8) << " "
+            << rightAligned(translate("kinema::cli::CmdAnalyze", "norm_min"), 8) << " "
+            << rightAligned(translate("kinema::cli::CmdAnalyze", "norm_max"), 8) << " "
+            << rightAligned(translate("kinema::cli::CmdAnalyze", "outside%"), 9) << " "
+            << rightAligned(translate("kinema::cli::CmdAnalyze", "worst_deg"), 9) << " "
+            << rightAligned(translate("kinema::cli::CmdAnalyze", "frame"), 7) << " "
+            << rightAligned(translate("kinema::cli::CmdAnalyze", "time_s"), 9) << " "
+            << rightAligned(translate("kinema::cli::CmdAnalyze", "eps"), 4) << "  "
+            << translate("kinema::cli::CmdAnalyze", "severity") << "\n";
+        const std::string zeroEntry = " " + translate("kinema::cli", "(0,0 +- tolerance)");
         for (const auto& r : rep.rows) {
             const bool any = r.worstExceedanceDeg > 0;
             std::snprintf(
                 line, sizeof line, "%-9s %-6s %-18s %8.1f %8.1f %8.1f %s %s %9.1f %9.1f %7s %9s %4zu  %s%s\n",
                 std::string(core::toString(r.dof.joint)).c_str(),
                 std::string(core::toString(r.dof.side)).c_str(),
-                std::string(core::dofName(r.dof.joint, r.dof.slot)).c_str(), core::withoutNegativeZero(r.minDeg),
-                core::withoutNegativeZero(r.maxDeg), core::withoutNegativeZero(r.rangeDeg),
-                fmt(r.normal.minDeg).c_str(), fmt(r.normal.maxDeg).c_str(), r.framesOutsidePct,
-                r.worstExceedanceDeg, any ? std::to_string(r.worstFrame + 1).c_str() : "-",  // 1-based, as the program
+                std::string(core::dofName(r.dof.joint, r.dof.slot)).c_str(),
+                core::withoutNegativeZero(r.minDeg), core::withoutNegativeZero(r.maxDeg),
+                core::withoutNegativeZero(r.rangeDeg), fmt(r.normal.minDeg).c_str(),
+                fmt(r.normal.maxDeg).c_str(), r.framesOutsidePct, r.worstExceedanceDeg,
+                any ? std::to_string(r.worstFrame + 1).c_str() : "-",  // 1-based, as the program
                 any ? fmt(r.worstTimeSeconds, 9).substr(0).c_str() : "-", r.episodes.size(),
-                std::string(core::toString(r.severity)).c_str(),
-                r.normal.isZero() ? " (0,0 +- tolerance)" : "");
+                std::string(core::toString(r.severity)).c_str(), r.normal.isZero() ? zeroEntry.c_str() : "");
             out << line;
         }
         out << "\n" << translate("kinema::cli", "per joint (worst DOF):") << "\n";
         for (const auto& s : rep.summaries) {
             std::snprintf(
-                line, sizeof line, "  %-9s %-6s %-10s worst %-18s %6.1f deg beyond, %5.1f%% of frames\n",
-                std::string(core::toString(s.joint)).c_str(), std::string(core::toString(s.side)).c_str(),
-                std::string(core::toString(s.severity)).c_str(),
-                std::string(core::dofName(s.joint, s.worstSlot)).c_str(), s.worstExceedanceDeg,
-                s.framesOutsidePct);
-            out << line;
+                line, sizeof line, "  %-9s %-6s %-10s ", std::string(core::toString(s.joint)).c_str(),
+                std::string(core::toString(s.side)).c_str(), std::string(core::toString(s.severity)).c_str());
+            out << line
+                << format(translate("kinema::cli", "worst %1 %2 deg beyond, %3% of frames"),
+                          {padded(std::string(core::dofName(s.joint, s.worstSlot)), 18),
+                           printed("%6.1f", s.worstExceedanceDeg), printed("%5.1f", s.framesOutsidePct)})
+                << "\n";
         }
         out << "\n" << translate("kinema::cli", "left-right asymmetry (left minus right):") << "\n";
         for (const auto& a : rep.asymmetries) {
-            std::snprintf(line, sizeof line,
-                          "  %-9s %-18s range %6.1f vs %6.1f (%+6.1f)  peak %6.1f vs %6.1f (%+6.1f)\n",
-                          std::string(core::toString(a.joint)).c_str(),
-                          std::string(core::dofName(a.joint, a.slot)).c_str(), core::withoutNegativeZero(a.rangeLeftDeg),
-                          core::withoutNegativeZero(a.rangeRightDeg), core::withoutNegativeZero(a.rangeDiffDeg),
-                          core::withoutNegativeZero(a.peakLeftDeg), core::withoutNegativeZero(a.peakRightDeg),
-                          core::withoutNegativeZero(a.peakDiffDeg));
-            out << line;
+            std::snprintf(line, sizeof line, "  %-9s %-18s ", std::string(core::toString(a.joint)).c_str(),
+                          std::string(core::dofName(a.joint, a.slot)).c_str());
+            out << line
+                << format(translate("kinema::cli", "range %1 vs %2 (%3)  peak %4 vs %5 (%6)"),
+                          {printed("%6.1f", core::withoutNegativeZero(a.rangeLeftDeg)),
+                           printed("%6.1f", core::withoutNegativeZero(a.rangeRightDeg)),
+                           printed("%+6.1f", core::withoutNegativeZero(a.rangeDiffDeg)),
+                           printed("%6.1f", core::withoutNegativeZero(a.peakLeftDeg)),
+                           printed("%6.1f", core::withoutNegativeZero(a.peakRightDeg)),
+                           printed("%+6.1f", core::withoutNegativeZero(a.peakDiffDeg))})
+                << "\n";
         }
         if (!rep.unassessed.empty()) {
             out << "\n" << translate("kinema::cli", "no norm in this set for:");

@@ -30,8 +30,9 @@ AngleInput loadAngleInput(const std::string& file, const std::string& mapping, l
     const core::Motion& m = in.doc.motion;
     if (referenceFrame >= 0) {
         if (static_cast<std::size_t>(referenceFrame) >= m.frameCount())
-            throw Error("--reference-frame " + std::to_string(referenceFrame) +
-                        " is beyond the last frame (" + std::to_string(m.frameCount()) + " frames)");
+            throw Error(
+                format(translate("kinema::cli", "--reference-frame %1 is beyond the last frame (%2 frames)"),
+                       {std::to_string(referenceFrame), std::to_string(m.frameCount())}));
         options.referenceFrame = static_cast<std::size_t>(referenceFrame);
     }
     in.poses = core::PoseCache(s, m);
@@ -94,8 +95,11 @@ void addAnglesCommand(CLI::App& app, Commands& commands) {
                 const std::string name = o->joints.substr(start, comma - start);
                 const auto j = core::clinicalJointFromString(name);
                 if (!j)
-                    throw Error("--joints: unknown joint '" + name +
-                                "' (expected hip, knee, ankle, shoulder, elbow)");
+                    throw Error(format(
+                        translate(
+                            "kinema::cli",
+                            "--joints: unknown joint '%1' (expected hip, knee, ankle, shoulder, elbow)"),
+                        {name}));
                 wanted[static_cast<std::size_t>(*j)] = true;
                 start = comma + 1;
             }

@@ -59,11 +59,14 @@ void addBakeCommand(CLI::App& app, Commands& commands) {
         const bool clip = set.timeBase() == core::TimeBase::ClipSeconds;
         const std::string base =
             !o->base.empty() ? o->base : (clip && !o->skeleton.empty() ? "motion" : "rest");
-        if (base == "motion" && o->skeleton.empty()) throw Error("--base motion needs --skeleton FILE.bvh");
+        if (base == "motion" && o->skeleton.empty())
+            throw Error(translate("kinema::cli", "--base motion needs --skeleton FILE.bvh"));
         if (base == "motion" && doc.motion.frameCount() == 0)
-            throw Error(o->skeleton + " has no motion frames to use as a base");
+            throw Error(
+                format(translate("kinema::cli", "%1 has no motion frames to use as a base"), {o->skeleton}));
         if (base == "motion" && o->fps > 0.0)
-            throw Error("--fps cannot change the frame rate of a base motion (use --base rest)");
+            throw Error(translate("kinema::cli",
+                                  "--fps cannot change the frame rate of a base motion (use --base rest)"));
 
         core::JointRoleMap roles = core::findJointRoles(doc.skeleton);
         if (!o->mapping.empty()) io::applyJointMappingFile(o->mapping, doc.skeleton, roles);
@@ -82,10 +85,29 @@ void addBakeCommand(CLI::App& app, Commands& commands) {
         double speed = 0.0;
         if (o->walk) speed = core::applyWalkingRoot(doc.skeleton, cal, motion);
         io::writeBvhFile(o->output, doc.skeleton, motion);
-        out << "wrote " << o->output << ": " << motion.frameCount() << " frames at "
-            << 1.0 / motion.frameTimeSeconds() << " fps, " << set.curves().size() << " curves, base " << base;
-        if (!clip) out << ", cycle " << options.cycleSeconds << " s";
-        if (o->walk) out << ", walking at " << speed << " units/s";
+        // The base is an option's word (rest, motion); the gait cycle's length only for a gait-cycle set.
+        const std::string frames = std::to_string(motion.frameCount()),
+                          fps = numberText(1.0 / motion.frameTimeSeconds()),
+                          curves = std::to_string(set.curves().size()),
+                          cycle = numberText(options.cycleSeconds), walking = numberText(speed);
+        if (clip && !o->walk)
+            out << format(translate("kinema::cli", "wrote %1: %2 frames at %3 fps, %4 curves, base %5"),
+                          {o->output, frames, fps, curves, base});
+        else if (clip)
+            out << format(
+                translate("kinema::cli",
+                          "wrote %1: %2 frames at %3 fps, %4 curves, base %5, walking at %6 units/s"),
+                {o->output, frames, fps, curves, base, walking});
+        else if (!o->walk)
+            out << format(
+                translate("kinema::cli", "wrote %1: %2 frames at %3 fps, %4 curves, base %5, cycle %6 s"),
+                {o->output, frames, fps, curves, base, cycle});
+        else
+            out << format(
+                translate(
+                    "kinema::cli",
+                    "wrote %1: %2 frames at %3 fps, %4 curves, base %5, cycle %6 s, walking at %7 units/s"),
+                {o->output, frames, fps, curves, base, cycle, walking});
         out << "\n";
         return kExitOk;
     });

@@ -21,8 +21,10 @@ void addConvertCommand(CLI::App& app, Commands& commands) {
         const io::BvhDocument doc = io::readBvhFile(o->input);
         for (const std::string& w : doc.warnings) err << translate("kinema::cli", "warning: ") << w << "\n";
         io::writeBvhFile(o->output, doc.skeleton, doc.motion);
-        out << "wrote " << o->output << ": " << doc.skeleton.realJointCount() << " joints, " << doc.motion.frameCount()
-            << " frames\n";
+        out << format(translate("kinema::cli", "wrote %1: %2 joints, %3 frames"),
+                      {o->output, std::to_string(doc.skeleton.realJointCount()),
+                       std::to_string(doc.motion.frameCount())})
+            << "\n";
         return kExitOk;
     });
 }

@@ -4,6 +4,7 @@
 #include <memory>
 
 #include "app/cli/Cli.h"
+#include "app/cli/Translate.h"
 #include "io/DemoGaits.h"
 
 namespace kinema::cli {
@@ -28,12 +29,16 @@ void addDemoCommand(CLI::App& app, Commands& commands) {
             return kExitOk;
         }
         if (o->output.empty()) {
-            err << "kinema demo: -o OUT.bvh is required to bake a demo\n" << sub->help();
+            err << "kinema demo: " << translate("kinema::cli", "-o OUT.bvh is required to bake a demo")
+                << "\n"
+                << sub->help();
             return kExitUsage;
         }
         const io::BvhDocument doc = io::bakeDemoGait(o->name, o->cycles, o->fps);
         io::writeBvhFile(o->output, doc.skeleton, doc.motion);
-        out << "wrote " << o->output << ": " << doc.motion.frameCount() << " frames of \"" << o->name << "\"\n";
+        out << format(translate("kinema::cli", "wrote %1: %2 frames of \"%3\""),
+                      {o->output, std::to_string(doc.motion.frameCount()), o->name})
+            << "\n";
         return kExitOk;
     });
 }

@@ -6,6 +6,7 @@
 #include <nlohmann/json.hpp>
 
 #include "app/cli/Cli.h"
+#include "app/cli/Translate.h"
 #include "io/SuitTransport.h"
 
 namespace kinema::cli {
@@ -13,6 +14,7 @@ namespace {
 
 using Json = nlohmann::ordered_json;
 
+/// The hint of the JSON's "message" (English, as all of the JSON; the text output says it translated).
 constexpr const char* kNoSuitHint =
     "Without a suit, 'kinema record --device emulator' records from the software suit.";
 
@@ -57,21 +59,33 @@ void addDevicesCommand(CLI::App& app, Commands& commands) {
             return kExitOk;
         }
         if (suits.empty()) {
-            out << why << "\n" << kNoSuitHint << "\n";
+            out << why << "\n"
+                << translate(
+                       "kinema::cli",
+                       "Without a suit, 'kinema record --device emulator' records from the software suit.")
+                << "\n";
             return kExitOk;
         }
-        out << suits.size() << (suits.size() == 1 ? " suit" : " suits") << " connected:\n";
+        const std::string count = std::to_string(suits.size());
+        out << (suits.size() == 1 ? format(translate("kinema::cli", "%1 suit connected:"), {count})
+                                  : format(translate("kinema::cli", "%1 suits connected:"), {count}))
+            << "\n";
+        out << padded(translate("kinema::cli::CmdDevices", "serial"), 18) << " "
+            << padded(translate("kinema::cli::CmdDevices", "product"), 30) << " "
+            << padded(translate("kinema::cli::CmdDevices", "path"), 16) << " "
+            << translate("kinema::cli::CmdDevices", "usage page:usage") << "\n";
         char line[512];
-        std::snprintf(line, sizeof line, "%-18s %-30s %-16s %s\n", "serial", "product", "path", "usage page:usage");
-        out << line;
         for (const io::suit::SuitDeviceInfo& s : suits) {
             std::snprintf(line, sizeof line, "%-18s %-30s %-16s 0x%s:0x%02X (USB %s:%s)\n", s.serial.c_str(),
                           productName(s).c_str(), s.path.c_str(), hex4(s.usagePage).c_str(), s.usage,
                           hex4(s.vendorId).c_str(), hex4(s.productId).c_str());
             out << line;
         }
-        out << "Record from one with 'kinema record --device SERIAL'. Opening it needs read and write access to "
-               "its /dev/hidraw node (resources/udev/70-kinema-suit.rules).\n";
+        out << translate("kinema::cli",
+                         "Record from one with 'kinema record --device SERIAL'. Opening it needs read and "
+                         "write access "
+                         "to its /dev/hidraw node (resources/udev/70-kinema-suit.rules).")
+            << "\n";
         return kExitOk;
     });
 }

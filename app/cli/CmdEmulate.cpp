@@ -9,6 +9,7 @@
 #include <memory>
 
 #include "app/cli/Cli.h"
+#include "app/cli/Translate.h"
 #include "core/SuitTrack.h"
 #include "io/Bvh.h"
 #include "io/SuitRawLog.h"
@@ -39,12 +40,17 @@ void addEmulateCommand(CLI::App& app, Commands& commands) {
     sub->add_flag("--uhid", o->uhid, "Play it in real time on a virtual HID device (/dev/uhid) instead of writing a log");
     commands.actions.emplace_back(sub, [o, sub](std::ostream& out, std::ostream& err) {
         if (o->uhid == !o->output.empty()) {
-            err << "kinema emulate: give either -o LOG.suitlog or --uhid\n" << sub->help();
+            err << "kinema emulate: " << translate("kinema::cli", "give either -o LOG.suitlog or --uhid")
+                << "\n"
+                << sub->help();
             return kExitUsage;
         }
         if (o->uhid && !io::suit::uhidAvailable()) {
-            err << "kinema emulate: --uhid needs /dev/uhid (the uhid kernel module, usually root), which this "
-                   "system does not have; write a log with -o LOG.suitlog instead\n";
+            err << "kinema emulate: "
+                << translate("kinema::cli",
+                             "--uhid needs /dev/uhid (the uhid kernel module, usually root), which this "
+                             "system does not have; write a log with -o LOG.suitlog instead")
+                << "\n";
             return kExitBadInput;
         }
         const io::BvhDocument doc = io::readBvhFile(o->input);
@@ -62,10 +68,13 @@ void addEmulateCommand(CLI::App& app, Commands& commands) {
         eo.impairments.seed = o->seed;
         core::suit::SuitEmulator emulator(std::move(track), eo);
         if (o->uhid) {
-            out << "playing " << o->input << " on a virtual suit (/dev/uhid, 1209:5EED, serial " << eo.serial << ") for "
-                << seconds << " s\n";
+            out << format(
+                       translate("kinema::cli",
+                                 "playing %1 on a virtual suit (/dev/uhid, 1209:5EED, serial %2) for %3 s"),
+                       {o->input, eo.serial, numberText(seconds)})
+                << "\n";
             const std::uint64_t n = io::suit::runUhidSuit(std::move(emulator), seconds);
-            out << "sent " << n << " reports\n";
+            out << format(translate("kinema::cli", "sent %1 reports"), {std::to_string(n)}) << "\n";
             return kExitOk;
         }
         // The log a host would have written: DEVICE_INFO at connection, then every report at its device time.
@@ -84,10 +93,17 @@ void addEmulateCommand(CLI::App& app, Commands& commands) {
         }
         io::suit::writeSuitRawLogFile(o->output, reports);
         const core::suit::EmulatorCounters& c = emulator.counters();
-        out << "wrote " << o->output << ": " << reports.size() << " reports, " << c.framesSent << " frames ("
-            << seconds << " s at " << o->rate << " Hz: " << truth.calibrationFrames << " frames standing still, then "
-            << truth.captureFrames << " of " << o->input << "), " << c.chunksLost << " chunks lost\n"
-            << "replay it with: kinema record --device replay:" << o->output << " -o OUT.bvh --seconds N\n";
+        out << format(translate("kinema::cli",
+                                "wrote %1: %2 reports, %3 frames (%4 s at %5 Hz: %6 frames standing "
+                                "still, then %7 of %8), %9 chunks lost"),
+                      {o->output, std::to_string(reports.size()), std::to_string(c.framesSent),
+                       numberText(seconds), std::to_string(o->rate), std::to_string(truth.calibrationFrames),
+                       std::to_string(truth.captureFrames), o->input, std::to_string(c.chunksLost)})
+            << "\n"
+            << format(translate("kinema::cli",
+                                "replay it with: kinema record --device replay:%1 -o OUT.bvh --seconds N"),
+                      {o->output})
+            << "\n";
         return kExitOk;
     });
 }

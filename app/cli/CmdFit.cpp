@@ -36,9 +36,10 @@ std::vector<int> parseColumns(const std::string& list) {
             }
         }
         if (!found)
-            throw Error(
-                "--joints: unknown joint or angle '" + name +
-                "' (expected hip, knee, ankle, shoulder, elbow or a column such as knee_left_flexion)");
+            throw Error(format(translate("kinema::cli",
+                                         "--joints: unknown joint or angle '%1' (expected hip, knee, "
+                                         "ankle, shoulder, elbow or a column such as knee_left_flexion)"),
+                               {name}));
     }
     return columns;
 }
@@ -52,9 +53,11 @@ std::string fixed3(double v) {
 std::pair<std::size_t, std::size_t> parseRange(const std::string& option, const std::string& spec,
                                                std::size_t frames) {
     if (spec.find(':') == std::string::npos)
-        throw Error(option + " expects FIRST:LAST (a half-open frame range)");
+        throw Error(
+            format(translate("kinema::cli", "%1 expects FIRST:LAST (a half-open frame range)"), {option}));
     const std::vector<std::size_t> rows = parseFrameSelection(spec, frames);
-    if (rows.size() < 2) throw Error(option + " " + spec + " holds fewer than 2 frames");
+    if (rows.size() < 2)
+        throw Error(format(translate("kinema::cli", "%1 %2 holds fewer than 2 frames"), {option, spec}));
     return {rows.front(), rows.back() + 1};
 }
 
@@ -93,8 +96,8 @@ void addFitCommand(CLI::App& app, Commands& commands) {
         core::SegmentCalibration cal;
         if (o->referenceFrame >= 0) {
             if (static_cast<std::size_t>(o->referenceFrame) >= m.frameCount())
-                throw Error("--reference-frame " + std::to_string(o->referenceFrame) +
-                            " is beyond the last frame");
+                throw Error(format(translate("kinema::cli", "--reference-frame %1 is beyond the last frame"),
+                                   {std::to_string(o->referenceFrame)}));
             const std::size_t ref = static_cast<std::size_t>(o->referenceFrame);
             cal = core::calibrateSegments(s, roles, m.frame(ref), ref);
         } else {
@@ -116,12 +119,25 @@ void addFitCommand(CLI::App& app, Commands& commands) {
         }
         const core::CurveSet set = core::fitClinicalAngles(series, fo);
         if (set.curves().empty())
-            throw Error("nothing to fit: none of the chosen joints was found in " + o->file);
+            throw Error(
+                format(translate("kinema::cli", "nothing to fit: none of the chosen joints was found in %1"),
+                       {o->file}));
         io::writeCurveSet(o->output, set);
-        out << "wrote " << o->output << ": " << set.curves().size() << " curves fitted to frames "
-            << fo.firstFrame << ".." << std::min(fo.lastFrame, m.frameCount())
-            << (fo.gaitCycle ? " (one gait cycle, 0-100 %)" : "") << " within " << o->tolerance << " deg\n";
-        out << "curve\tkeys\trms_deg\tmax_error_deg\n";
+        const std::initializer_list<std::string> wrote{
+            o->output, std::to_string(set.curves().size()), std::to_string(fo.firstFrame),
+            std::to_string(std::min(fo.lastFrame, m.frameCount())), numberText(o->tolerance)};
+        out << (fo.gaitCycle ? format(translate("kinema::cli",
+                                                "wrote %1: %2 curves fitted to frames %3..%4 (one gait "
+                                                "cycle, 0-100 %) within %5 deg"),
+                                      wrote)
+                             : format(translate("kinema::cli",
+                                                "wrote %1: %2 curves fitted to frames %3..%4 within %5 deg"),
+                                      wrote))
+            << "\n";
+        // The table's headers are words to read; its rows hold the curves' ids and numbers.
+        out << translate("kinema::cli::CmdFit", "curve") << "\t" << translate("kinema::cli::CmdFit", "keys")
+            << "\t" << translate("kinema::cli::CmdFit", "rms_deg") << "\t"
+            << translate("kinema::cli::CmdFit", "max_error_deg") << "\n";
         for (const core::CurveEntry& e : set.curves()) {
             out << e.joint << "_" << e.side << "_" << e.dof << "\t" << e.curve.size() << "\t"
                 << fixed3(e.fit->rmsDeg) << "\t" << fixed3(e.fit->maxErrorDeg) << "\n";

@@ -63,7 +63,9 @@ core::GaitBandSet loadBands(const GaitOptions& o) {
             known += (known.empty() ? "" : ", ") + b.id + " (" + b.speed + ")";
             found = found || b.id == o.speed || b.speed == o.speed;
         }
-        if (!found) throw Error("--speed " + o.speed + ": no such band in " + set.name + " (" + known + ")");
+        if (!found)
+            throw Error(format(translate("kinema::cli", "--speed %1: no such band in %2 (%3)"),
+                               {o.speed, set.name, known}));
     }
     return set;
 }
@@ -161,27 +163,38 @@ void printTable(std::ostream& out, const io::GaitSession& in, const std::string&
     const core::GaitAnalysis& g = in.gait;
     const double ft = in.doc.motion.frameTimeSeconds();
     char line[512];
-    out << "file:       " << file << "\n";
-    std::snprintf(line, sizeof line, "gait:       %s, %zu cycles (%zu left, %zu right)\n",
-                  std::string(core::toString(g.detection.locomotion)).c_str(), g.cycles.size(),
-                  g.cycleCount(core::Side::Left), g.cycleCount(core::Side::Right));
-    out << line;
-    out << "events:     " << in.eventsSource << "\n";
-    for (const core::GaitSpan& s : g.detection.excluded) {
-        std::snprintf(line, sizeof line, "left out:   frames %zu-%zu (%.2f-%.2f s): %s\n", s.first + 1,  // 1-based
-                      s.last > s.first ? s.last : s.first + 1, static_cast<double>(s.first) * ft,
-                      static_cast<double>(s.last) * ft, s.reason.c_str());
-        out << line;
-    }
-    out << "scaling:    " << g.scaling << "\n";
-    if (g.band) out << "band:       " << g.band->name << " [" << g.band->id << "], " << g.bandChoice << "\n";
-    for (const std::string& m : g.messages) out << "note:       " << m << "\n";
+    // The labels and the tables' headers are words to read; the cells are ids (left, walking) and numbers.
+    out << padded(translate("kinema::cli", "file:"), 12) << file << "\n";
+    out << padded(translate("kinema::cli", "gait:"), 12)
+        << format(translate("kinema::cli", "%1, %2 cycles (%3 left, %4 right)"),
+                  {std::string(core::toString(g.detection.locomotion)), std::to_string(g.cycles.size()),
+                   std::to_string(g.cycleCount(core::Side::Left)),
+                   std::to_string(g.cycleCount(core::Side::Right))})
+        << "\n";
+    out << padded(translate("kinema::cli", "events:"), 12) << in.eventsSource << "\n";
+    for (const core::GaitSpan& s : g.detection.excluded)
+        out << padded(translate("kinema::cli", "left out:"), 12)
+            << format(translate("kinema::cli", "frames %1-%2 (%3-%4 s): %5"),
+                      {std::to_string(s.first + 1),  // 1-based
+                       std::to_string(s.last > s.first ? s.last : s.first + 1),
+                       printed("%.2f", static_cast<double>(s.first) * ft),
+                       printed("%.2f", static_cast<double>(s.last) * ft), s.reason})
+            << "\n";
+    out << padded(translate("kinema::cli", "scaling:"), 12) << g.scaling << "\n";
+    if (g.band)
+        out << padded(translate("kinema::cli", "band:"), 12) << g.band->name << " [" << g.band->id << "], "
+            << g.bandChoice << "\n";
+    for (const std::string& m : g.messages) out << padded(translate("kinema::cli", "note:"), 12) << m << "\n";
     if (!g.hasCycles()) return;
 
-    out << "\ncycles:\n";
-    std::snprintf(line, sizeof line, "  %-6s %9s %9s %9s %10s %9s %10s\n", "side", "start", "foot_off", "end",
-                  "duration_s", "foot_off%", "confidence");
-    out << line;
+    out << "\n" << translate("kinema::cli", "cycles:") << "\n";
+    out << "  " << padded(translate("kinema::cli::CmdGait", "side"), 6) << " "
+        << rightAligned(translate("kinema::cli::CmdGait", "start"), 9) << " "
+        << rightAligned(translate("kinema::cli::CmdGait", "foot_off"), 9) << " "
+        << rightAligned(translate("kinema::cli::CmdGait", "end"), 9) << " "
+        << rightAligned(translate("kinema::cli::CmdGait", "duration_s"), 10) << " "
+        << rightAligned(translate("kinema::cli::CmdGait", "foot_off%"), 9) << " "
+        << rightAligned(translate("kinema::cli::CmdGait", "confidence"), 10) << "\n";
     for (const core::GaitCycle& c : g.cycles) {
         std::snprintf(line, sizeof line, "  %-6s %9.1f %9.1f %9.1f %10.3f %9.1f %10.2f\n",
                       std::string(core::toString(c.side)).c_str(), c.start + 1.0, c.footOff + 1.0, c.end + 1.0,  // 1-based
@@ -189,10 +202,16 @@ void printTable(std::ostream& out, const io::GaitSession& in, const std::string&
                       c.footOffPercent(), c.confidence);
         out << line;
     }
-    out << "\nspatio-temporal parameters (means over cycles; " << g.scaling << "):\n";
-    std::snprintf(line, sizeof line, "  %-22s %-10s %9s %9s %9s %9s\n", "parameter", "unit", "left", "right", "both",
-                  "SI%");
-    out << line;
+    out << "\n"
+        << format(translate("kinema::cli", "spatio-temporal parameters (means over cycles; %1):"),
+                  {g.scaling})
+        << "\n";
+    out << "  " << padded(translate("kinema::cli::CmdGait", "parameter"), 22) << " "
+        << padded(translate("kinema::cli::CmdGait", "unit"), 10) << " "
+        << rightAligned(translate("kinema::cli::CmdGait", "left"), 9) << " "
+        << rightAligned(translate("kinema::cli::CmdGait", "right"), 9) << " "
+        << rightAligned(translate("kinema::cli::CmdGait", "both"), 9) << " "
+        << rightAligned(translate("kinema::cli::CmdGait", "SI%"), 9) << "\n";
     for (const core::GaitParameter& p : g.parameters) {
         std::snprintf(line, sizeof line, "  %-22s %-10s %s %s %s %s\n", p.label.c_str(), p.unit.c_str(),
                       cell(p.left).c_str(), cell(p.right).c_str(), cell(p.both).c_str(),
@@ -200,33 +219,41 @@ void printTable(std::ostream& out, const io::GaitSession& in, const std::string&
         out << line;
     }
     if (g.band && !g.scores.refused) {
-        std::snprintf(line, sizeof line,
-                      "\nscores against %s (Baker 2009: RMS difference from the band's mean over %d points of the "
-                      "cycle, degrees; MCID %.1f):\n",
-                      g.band->id.c_str(), g.scores.points, core::kGpsMcidDeg);
-        out << line;
-        std::snprintf(line, sizeof line, "  %-22s %9s %9s\n", "variable (GVS)", "left", "right");
-        out << line;
+        out << "\n"
+            << format(translate("kinema::cli",
+                                "scores against %1 (Baker 2009: RMS difference from the band's mean over "
+                                "%2 points of the cycle, degrees; MCID %3):"),
+                      {g.band->id, std::to_string(g.scores.points), printed("%.1f", core::kGpsMcidDeg)})
+            << "\n";
+        out << "  " << padded(translate("kinema::cli::CmdGait", "variable (GVS)"), 22) << " "
+            << rightAligned(translate("kinema::cli::CmdGait", "left"), 9) << " "
+            << rightAligned(translate("kinema::cli::CmdGait", "right"), 9) << "\n";
         for (std::size_t i = 0; i < core::kGpsVariables.size(); ++i) {
             std::snprintf(line, sizeof line, "  %-22s %s %s\n",
                           std::string(core::gaitVariableLabel(core::kGpsVariables[i])).c_str(),
                           cell(g.scores.sides[0].meanGvs[i]).c_str(), cell(g.scores.sides[1].meanGvs[i]).c_str());
             out << line;
         }
-        std::snprintf(line, sizeof line, "  %-22s %s %s\n  %-22s %s\n", "GPS (side)",
-                      cell(g.scores.sides[0].meanGps).c_str(), cell(g.scores.sides[1].meanGps).c_str(),
-                      "GPS (overall)", cell(g.scores.overallGps).c_str());
-        out << line;
+        out << "  " << padded(translate("kinema::cli::CmdGait", "GPS (side)"), 22) << " "
+            << cell(g.scores.sides[0].meanGps) << " " << cell(g.scores.sides[1].meanGps) << "\n";
+        out << "  " << padded(translate("kinema::cli::CmdGait", "GPS (overall)"), 22) << " "
+            << cell(g.scores.overallGps) << "\n";
     }
 }
 
 void printComparison(std::ostream& out, const core::GaitComparison& c, const std::string& before,
                      const std::string& after) {
     char line[512];
-    out << "\ncomparison: before " << before << ", after " << after << " (after minus before; * beyond the MCID of "
-        << core::kGpsMcidDeg << " deg)\n";
-    std::snprintf(line, sizeof line, "  %-34s %-10s %9s %9s %9s\n", "", "unit", "before", "after", "change");
-    out << line;
+    out << "\n"
+        << format(
+               translate("kinema::cli",
+                         "comparison: before %1, after %2 (after minus before; * beyond the MCID of %3 deg)"),
+               {before, after, numberText(core::kGpsMcidDeg)})
+        << "\n";
+    out << "  " << padded("", 34) << " " << padded(translate("kinema::cli::CmdGait", "unit"), 10) << " "
+        << rightAligned(translate("kinema::cli::CmdGait", "before"), 9) << " "
+        << rightAligned(translate("kinema::cli::CmdGait", "after"), 9) << " "
+        << rightAligned(translate("kinema::cli::CmdGait", "change"), 9) << "\n";
     for (const auto* rows : {&c.parameters, &c.scores})
         for (const core::GaitComparisonRow& r : *rows) {
             std::snprintf(line, sizeof line, "  %-34s %-10s %s %s %s%s\n", r.label.c_str(), r.unit.c_str(),
@@ -309,7 +336,7 @@ void addGaitCommand(CLI::App& app, Commands& commands) {
             saved.events = in.gait.detection.events;
             const auto path = io::gaitEventsPathFor(opts.file);
             io::writeGaitEventsFile(path, saved);
-            err << "events written to " << path.string() << "\n";
+            err << format(translate("kinema::cli", "events written to %1"), {path.string()}) << "\n";
         }
         std::optional<io::GaitSession> other;
         if (!opts.compare.empty()) other = loadGait(opts.compare, opts, &bands, {}, err);

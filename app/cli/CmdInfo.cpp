@@ -1,7 +1,6 @@
 // kinema info FILE: what a BVH file holds.
 
 #include <CLI/CLI.hpp>
-#include <cstdio>
 #include <map>
 #include <memory>
 
@@ -42,7 +41,6 @@ void addInfoCommand(CLI::App& app, Commands& commands) {
             if (j.rotationOrder) ++orders[std::string(core::toString(*j.rotationOrder))];
             else if (j.rotationCount > 0) ++orders["partial"];
         }
-        char buf[256];
         out << label(translate("kinema::cli", "file:")) << *file << "\n";
         out << label(translate("kinema::cli", "joints:"))
             << format(translate("kinema::cli", "%1 (+%2 End Sites, %3 in all)"),
@@ -58,7 +56,7 @@ void addInfoCommand(CLI::App& app, Commands& commands) {
             first = false;
         }
         out << ")\n";
-        out << translate("kinema::cli", "rotation order:");
+        out << padded(translate("kinema::cli", "rotation order:"), kLabelColumns - 1);
         for (const auto& [name, count] : orders) out << " " << name << " x" << count;
         out << "\n";
         out << label(translate("kinema::cli", "frames:"))
@@ -66,11 +64,13 @@ void addInfoCommand(CLI::App& app, Commands& commands) {
                       {std::to_string(m.frameCount()), std::to_string(doc.declaredFrames)})
             << "\n";
         const double rate = 1.0 / m.frameTimeSeconds();
-        std::snprintf(buf, sizeof buf, "%.9g s (%.6g fps exact, nearest common rate %g fps)\n",
-                      m.frameTimeSeconds(), rate, core::nearestCommonFrameRate(m.frameTimeSeconds()));
-        out << label(translate("kinema::cli", "frame time:")) << buf;
-        std::snprintf(buf, sizeof buf, "%.3f s\n", m.durationSeconds());
-        out << label(translate("kinema::cli", "duration:")) << buf;
+        out << label(translate("kinema::cli", "frame time:"))
+            << format(translate("kinema::cli", "%1 s (%2 fps exact, nearest common rate %3 fps)"),
+                      {printed("%.9g", m.frameTimeSeconds()), printed("%.6g", rate),
+                       printed("%g", core::nearestCommonFrameRate(m.frameTimeSeconds()))})
+            << "\n";
+        out << label(translate("kinema::cli", "duration:"))
+            << format(translate("kinema::cli", "%1 s"), {printed("%.3f", m.durationSeconds())}) << "\n";
         const core::HeightEstimate h = core::estimateHeight(s, m);
         out << label(translate("kinema::cli", "units:")) << h.explanation << "\n";
         out << label(translate("kinema::cli", "warnings:")) << doc.warnings.size() << "\n";

@@ -1,10 +1,10 @@
 // kinema norms --list | --show NAME|FILE: the range-of-motion norm sets.
 
 #include <CLI/CLI.hpp>
-#include <cstdio>
 #include <memory>
 
 #include "app/cli/Cli.h"
+#include "app/cli/Translate.h"
 #include "core/Error.h"
 #include "io/NormSetFile.h"
 
@@ -26,19 +26,16 @@ void addNormsCommand(CLI::App& app, Commands& commands) {
             out << io::normSetToJson(io::loadNormSet(o->show));
             return kExitOk;
         }
-        if (!o->list) throw Error("give --list or --show NAME");
-        for (const core::NormSet& n : io::builtInNormSets()) {
-            char line[256];
-            std::snprintf(line, sizeof line, "%-10s %-28s tolerance %.1f deg  ", n.id.c_str(), n.name.c_str(),
-                          n.zeroToleranceDeg);
-            out << line << n.citation << "\n";
-        }
-        for (const core::NormSet& n : io::builtInGaitNormSets()) {
-            char line[256];
-            std::snprintf(line, sizeof line, "%-10s %-28s gait band: mean +- 2 SD per %% of the cycle  ", n.id.c_str(),
-                          n.name.c_str());
-            out << line << n.citation << "\n";
-        }
+        if (!o->list) throw Error(translate("kinema::cli", "give --list or --show NAME"));
+        // id, name, what the set holds, citation.
+        for (const core::NormSet& n : io::builtInNormSets())
+            out << padded(n.id, 10) << " " << padded(n.name, 28) << " "
+                << format(translate("kinema::cli", "tolerance %1 deg"), {printed("%.1f", n.zeroToleranceDeg)})
+                << "  " << n.citation << "\n";
+        for (const core::NormSet& n : io::builtInGaitNormSets())
+            out << padded(n.id, 10) << " " << padded(n.name, 28) << " "
+                << translate("kinema::cli", "gait band: mean +- 2 SD per % of the cycle") << "  "
+                << n.citation << "\n";
         return kExitOk;
     });
 }

@@ -8,13 +8,12 @@
 #include <chrono>
 #include <cmath>
 #include <cstring>
-#include <iomanip>
 #include <memory>
 #include <optional>
-#include <sstream>
 #include <thread>
 
 #include "app/cli/Cli.h"
+#include "app/cli/Translate.h"
 #include "core/Error.h"
 #include "io/AtomicFile.h"
 #include "io/JsonText.h"
@@ -73,14 +72,19 @@ void addRecordCommand(CLI::App& app, Commands& commands) {
     commands.actions.emplace_back(sub, [o](std::ostream& out, std::ostream& err) {
         const auto pose = core::suit::calibrationPoseFromString(o->pose);
         if (!pose) {
-            err << "kinema record: --pose must be npose or tpose, not \"" << o->pose << "\"\n";
+            err << "kinema record: "
+                << format(translate("kinema::cli", "--pose must be npose or tpose, not \"%1\""), {o->pose})
+                << "\n";
             return kExitUsage;
         }
         const bool emulator = o->device == "emulator";
         const bool replay = o->device.rfind(kReplayPrefix, 0) == 0;
         const double countdown = o->countdown >= 0 ? o->countdown : (emulator || replay ? 0.0 : 3.0);
         if (o->fast && !emulator && !replay) {
-            err << "kinema record: --fast is for --device emulator or replay:LOG; a suit streams in real time\n";
+            err << "kinema record: "
+                << translate("kinema::cli",
+                             "--fast is for --device emulator or replay:LOG; a suit streams in real time")
+                << "\n";
             return kExitUsage;
         }
         is::SessionOptions options;
@@ -103,15 +107,26 @@ void addRecordCommand(CLI::App& app, Commands& commands) {
             opener = [track, eo, realTime] { return is::openEmulatedSuit(core::suit::SuitEmulator(*track, eo), realTime); };
         } else if (replay) {
             const std::string log = o->device.substr(std::strlen(kReplayPrefix));
-            for (const std::string& w : is::readSuitRawLog(log).warnings) err << "kinema record: warning: " << w << "\n";
+            for (const std::string& w : is::readSuitRawLog(log).warnings)
+                err << "kinema record: " << translate("kinema::cli", "warning: ") << w << "\n";
             auto first = std::make_shared<std::unique_ptr<is::SuitTransport>>(is::openReplay(log, !o->fast));
             opener = [first] { return std::move(*first); };  // a log plays once
         } else {
             std::string why;
             auto first = std::make_shared<std::unique_ptr<is::SuitTransport>>(is::openHidSuit(o->device, &why));
             if (!*first) {
-                err << "kinema record: no suit " << o->device << " is connected" << (why.empty() ? "" : " (" + why + ")")
-                    << "; 'kinema devices' lists the suits, '--device emulator' records from the software suit\n";
+                err << "kinema record: "
+                    << (why.empty() ? format(translate("kinema::cli",
+                                                       "no suit %1 is connected; 'kinema devices' lists "
+                                                       "the suits, '--device emulator' records from the "
+                                                       "software suit"),
+                                             {o->device})
+                                    : format(translate("kinema::cli",
+                                                       "no suit %1 is connected (%2); 'kinema devices' "
+                                                       "lists the suits, '--device emulator' records from "
+                                                       "the software suit"),
+                                             {o->device, why}))
+                    << "\n";
                 return kExitBadInput;
             }
             const std::string serial = o->device;
@@ -125,8 +140,15 @@ void addRecordCommand(CLI::App& app, Commands& commands) {
         session.calibrate({*pose, o->calibrationSeconds, countdown, 3.0});
         session.startRecording({o->output, frames});
         session.start();
-        out << "calibrating: stand still in the " << core::suit::toString(*pose) << " for " << o->calibrationSeconds
-            << " s" << (countdown > 0 ? " after a countdown of " + std::to_string(static_cast<int>(countdown)) + " s" : "")
+        const std::string poseName(core::suit::toString(*pose));  // an id: n-pose, t-pose
+        out << (countdown > 0
+                    ? format(
+                          translate("kinema::cli",
+                                    "calibrating: stand still in the %1 for %2 s after a countdown of %3 s"),
+                          {poseName, numberText(o->calibrationSeconds),
+                           std::to_string(static_cast<int>(countdown))})
+                    : format(translate("kinema::cli", "calibrating: stand still in the %1 for %2 s"),
+                             {poseName, numberText(o->calibrationSeconds)}))
             << "\n";
         auto nextProgress = std::chrono::steady_clock::now() + kProgressEvery;
         std::string lastMessage;
@@ -138,15 +160,15 @@ void addRecordCommand(CLI::App& app, Commands& commands) {
             if (std::chrono::steady_clock::now() < nextProgress) continue;
             nextProgress += kProgressEvery;
             const is::AcquisitionCounters c = session.counters();
-            std::ostringstream line;
-            line << std::fixed << std::setprecision(1);
-            if (st.calibrated)
-                line << "recording " << static_cast<double>(st.recordedFrames) / o->rate << " s, " << st.recordedFrames
-                     << " frames, " << c.rateHz << " Hz, lost " << c.lostFrames;
-            else
-                line << toString(st.state) << ": " << st.message;
-            if (line.str() != lastMessage) out << line.str() << "\n" << std::flush;
-            lastMessage = line.str();
+            // Before the calibration: the session's state (an id) and its message.
+            const std::string line =
+                st.calibrated ? format(translate("kinema::cli", "recording %1 s, %2 frames, %3 Hz, lost %4"),
+                                       {fixedText(static_cast<double>(st.recordedFrames) / o->rate, 1),
+                                        std::to_string(st.recordedFrames), fixedText(c.rateHz, 1),
+                                        std::to_string(c.lostFrames)})
+                              : std::string(toString(st.state)) + ": " + st.message;
+            if (line != lastMessage) out << line << "\n" << std::flush;
+            lastMessage = line;
         }
         session.stop();
         st = session.status();
@@ -155,20 +177,36 @@ void addRecordCommand(CLI::App& app, Commands& commands) {
             return kExitBadInput;
         }
         if (!st.calibrated) {
-            err << "kinema record: the suit was never calibrated (" << st.message << "); nothing was recorded\n";
+            err << "kinema record: "
+                << format(
+                       translate("kinema::cli", "the suit was never calibrated (%1); nothing was recorded"),
+                       {st.message})
+                << "\n";
             return kExitBadInput;
         }
         const std::string metaPath = o->output + ".recording.json";
         const nlohmann::json meta = io::parseJsonText(io::readWholeFile(metaPath), metaPath);
         const nlohmann::json& c = meta["counters"];
         const auto rows = meta["frames"].get<std::uint64_t>();
-        out << "recorded " << o->output << ": " << rows << " frames (" << static_cast<double>(rows) / o->rate << " s at "
-            << o->rate << " Hz) from " << (meta["device"]["serial"].get<std::string>().empty() ? o->device : meta["device"]["serial"].get<std::string>())
-            << "; " << rangesText(meta["flagged"]["interpolated"]) << " interpolated, " << rangesText(meta["flagged"]["held"])
-            << " held, " << rangesText(meta["flagged"]["incomplete"]) << " incomplete; lost frames " << c["lost_frames"]
-            << ", CRC errors " << c["crc_errors"] << ", reconnects " << c["reconnects"] << "\n"
-            << "raw log " << o->output << ".suitlog, metadata " << metaPath << "\n";
-        if (rows < frames) out << "the stream ended after " << rows << " of the " << frames << " frames asked for\n";
+        const std::string serial = meta["device"]["serial"].get<std::string>();
+        // Two patterns: the sentence takes more arguments than one pattern holds (%1 to %9).
+        const std::string quality =
+            format(translate("kinema::cli",
+                             "%1 interpolated, %2 held, %3 incomplete; lost frames %4, CRC errors %5, "
+                             "reconnects %6"),
+                   {rangesText(meta["flagged"]["interpolated"]), rangesText(meta["flagged"]["held"]),
+                    rangesText(meta["flagged"]["incomplete"]), c["lost_frames"].dump(),
+                    c["crc_errors"].dump(), c["reconnects"].dump()});
+        out << format(translate("kinema::cli", "recorded %1: %2 frames (%3 s at %4 Hz) from %5; %6"),
+                      {o->output, std::to_string(rows), numberText(static_cast<double>(rows) / o->rate),
+                       std::to_string(o->rate), serial.empty() ? o->device : serial, quality})
+            << "\n"
+            << format(translate("kinema::cli", "raw log %1, metadata %2"), {o->output + ".suitlog", metaPath})
+            << "\n";
+        if (rows < frames)
+            out << format(translate("kinema::cli", "the stream ended after %1 of the %2 frames asked for"),
+                          {std::to_string(rows), std::to_string(frames)})
+                << "\n";
         return kExitOk;
     });
 }

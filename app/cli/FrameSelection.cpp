@@ -2,6 +2,7 @@
 
 #include <charconv>
 
+#include "app/cli/Translate.h"
 #include "core/Error.h"
 
 namespace kinema::cli {
@@ -11,11 +12,14 @@ long long parseRow(const std::string& item, const std::string& text, std::size_t
     long long v = 0;
     const auto r = std::from_chars(text.data(), text.data() + text.size(), v);
     if (r.ec != std::errc() || r.ptr != text.data() + text.size() || text.empty())
-        throw Error("--frames: \"" + item + "\" is not a frame row (use e.g. 0,10,-1 or 5:20)");
+        throw Error(
+            format(translate("kinema::cli", "--frames: \"%1\" is not a frame row (use e.g. 0,10,-1 or 5:20)"),
+                   {item}));
     const long long n = static_cast<long long>(frameCount);
     if (v < 0) v += n;
     if (v < 0 || v >= n)
-        throw Error("--frames: row " + text + " is outside the " + std::to_string(frameCount) + " frames of the file");
+        throw Error(format(translate("kinema::cli", "--frames: row %1 is outside the %2 frames of the file"),
+                           {text, std::to_string(frameCount)}));
     return v;
 }
 

@@ -10,6 +10,7 @@
 #include <CLI/CLI.hpp>
 #include <QString>
 
+#include "app/cli/Translate.h"
 #include "app/render/ImageCommands.h"
 #include "app/render/RenderCommands.h"
 #include "core/Error.h"
@@ -39,16 +40,18 @@ ui::FrameRange parseRange(const std::string& spec, int frames) {
     const std::string b = colon == std::string::npos ? std::string() : spec.substr(colon + 1);
     long first = 0, end = frames;
     if (!parseLong(a, first) || (colon != std::string::npos && !b.empty() && !parseLong(b, end)))
-        throw Error("--range \"" + spec +
-                    "\": not a frame range A:B (0-based, B excluded; e.g. 0:120 or 60:)");
+        throw Error(format(translate("kinema::cli",
+                                     "--range \"%1\": not a frame range A:B (0-based, B excluded; e.g. "
+                                     "0:120 or 60:)"),
+                           {spec}));
     if (colon == std::string::npos) end = first + 1;
     if (first < 0) first += frames;
     if (end < 0) end += frames;
     if (first < 0 || first >= frames || end > frames || end <= first)
-        throw Error("--range " + spec + ": outside the " + std::to_string(frames) +
-                    " frames of the motion, or empty "
-                    "(A:B draws frames A to B-1, 0 <= A < B <= " +
-                    std::to_string(frames) + ")");
+        throw Error(format(translate("kinema::cli",
+                                     "--range %1: outside the %2 frames of the motion, or empty (A:B "
+                                     "draws frames A to B-1, 0 <= A < B <= %2)"),
+                           {spec, std::to_string(frames)}));
     return {static_cast<int>(first), static_cast<int>(end - 1)};
 }
 
@@ -59,8 +62,10 @@ std::pair<core::Side, int> parseCycle(const std::string& spec) {
     long number = 1;
     if ((side != "left" && side != "right") ||
         (colon != std::string::npos && (!parseLong(spec.substr(colon + 1), number) || number < 1)))
-        throw Error("--cycle \"" + spec +
-                    "\": expected left or right, optionally with the cycle's number (right:2)");
+        throw Error(format(translate("kinema::cli",
+                                     "--cycle \"%1\": expected left or right, optionally with the "
+                                     "cycle's number (right:2)"),
+                           {spec}));
     return {side == "left" ? core::Side::Left : core::Side::Right, static_cast<int>(number)};
 }
 
@@ -123,8 +128,10 @@ void addAnimateCommand(CLI::App& app, Commands& commands) {
         // cycle.
         const QString suffix = QString::fromStdString(o->output).section(QLatin1Char('.'), -1).toLower();
         if (suffix != QLatin1String("gif") && suffix != QLatin1String("png"))
-            throw Error(o->output +
-                        ": an animation is written as .gif (animated GIF) or .png (a numbered sequence)");
+            throw Error(format(translate("kinema::cli",
+                                         "%1: an animation is written as .gif (animated GIF) or .png (a "
+                                         "numbered sequence)"),
+                               {o->output}));
         checkOutputFolder(o->output);
         ui::checkExportSize(request.size, QStringLiteral("--size"));
         std::optional<std::pair<core::Side, int>> cycle;
@@ -135,20 +142,24 @@ void addAnimateCommand(CLI::App& app, Commands& commands) {
         const ui::Document& doc = *loaded.document;
         if (cycle) {
             if (!loaded.gait)
-                throw Error(o->file + ": --cycle: no gait analysis: " + doc.analysisError().toStdString());
+                throw Error(format(translate("kinema::cli", "%1: --cycle: no gait analysis: %2"),
+                                   {o->file, doc.analysisError().toStdString()}));
             request.cycle = ui::gaitCycle(*loaded.gait, cycle->first, cycle->second);
         } else if (!o->range.empty()) {
             request.range = parseRange(o->range, doc.frameCount());
         }
         const ui::AnimationPlan plan = ui::planAnimation(doc, request);
         const QStringList files = ui::exportAnimation(doc, loaded.gait.get(), request);
-        out << "wrote "
-            << (files.size() == 1 ? files.front().toStdString()
-                                  : files.front().toStdString() + " ... " + files.back().toStdString())
-            << ": " << plan.frames.size() << " frames of " << request.size.width() << "x"
-            << request.size.height() << " at "
-            << QString::number(1.0 / plan.frameSeconds, 'g', 4).toStdString() << " fps (frames "
-            << plan.frames.front() << "-" << plan.frames.back() << ")\n";
+        // The files: the GIF, or the sequence's first and last.
+        const std::string written = files.size() == 1
+                                        ? files.front().toStdString()
+                                        : files.front().toStdString() + " ... " + files.back().toStdString();
+        out << format(translate("kinema::cli", "wrote %1: %2 frames of %3x%4 at %5 fps (frames %6-%7)"),
+                      {written, std::to_string(plan.frames.size()), std::to_string(request.size.width()),
+                       std::to_string(request.size.height()),
+                       QString::number(1.0 / plan.frameSeconds, 'g', 4).toStdString(),
+                       std::to_string(plan.frames.front()), std::to_string(plan.frames.back())})
+            << "\n";
         return kExitOk;
     });
 }

@@ -9,6 +9,7 @@
 #include <QFileInfo>
 #include <QString>
 
+#include "app/cli/Translate.h"
 #include "app/render/RenderCommands.h"
 #include "app/render/RenderSession.h"
 #include "core/Error.h"
@@ -57,11 +58,17 @@ void addReportCommand(CLI::App& app, Commands& commands) {
         options.paper = o->paper == "letter" ? ui::Paper::Letter : ui::Paper::A4;
         options.snapshots = !o->noFigures;
         const ui::Report report(loaded.document.get(), loaded.gait.get(), fields, options);
-        for (const QString& note : report.notes()) err << "note: " << note.toStdString() << "\n";
+        for (const QString& note : report.notes())
+            err << translate("kinema::cli", "note: ") << note.toStdString() << "\n";
         report.write(QString::fromStdString(o->output));
-        out << "wrote " << o->output << ": " << report.pageCount() << " pages";
-        if (!report.fileSha256().isEmpty()) out << ", " << QFileInfo(QString::fromStdString(o->file)).fileName().toStdString()
-                                                << " sha256 " << report.fileSha256().toStdString();
+        const std::string pages = std::to_string(report.pageCount());
+        if (report.fileSha256().isEmpty())
+            out << format(translate("kinema::cli", "wrote %1: %2 pages"), {o->output, pages});
+        else
+            out << format(
+                translate("kinema::cli", "wrote %1: %2 pages, %3 sha256 %4"),
+                {o->output, pages, QFileInfo(QString::fromStdString(o->file)).fileName().toStdString(),
+                 report.fileSha256().toStdString()});
         out << "\n";
         return kExitOk;
     });

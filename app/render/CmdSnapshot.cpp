@@ -10,6 +10,7 @@
 #include <CLI/CLI.hpp>
 #include <QString>
 
+#include "app/cli/Translate.h"
 #include "app/render/ImageCommands.h"
 #include "app/render/RenderCommands.h"
 #include "core/Error.h"
@@ -36,15 +37,18 @@ int chosenFrame(const SnapshotOptions& o, const CLI::App& sub, const ui::Documen
     if (sub.count("--time") > 0) {
         const double last = (frames - 1) * ft;
         if (!std::isfinite(o.time) || o.time < 0.0 || o.time > last + 0.5 * ft)
-            throw Error("--time " + QString::number(o.time).toStdString() + ": outside the motion (0 to " +
-                        QString::number(last, 'f', 3).toStdString() + " s)");
+            throw Error(
+                format(translate("kinema::cli", "--time %1: outside the motion (0 to %2 s)"),
+                       {QString::number(o.time).toStdString(), QString::number(last, 'f', 3).toStdString()}));
         return std::min(frames - 1, static_cast<int>(std::lround(o.time / ft)));
     }
     long f = o.frame;
     if (f < 0) f += frames;
     if (f < 0 || f >= frames)
-        throw Error("--frame " + std::to_string(o.frame) + ": outside the " + std::to_string(frames) +
-                    " frames of the motion (0 to " + std::to_string(frames - 1) + ", or -1 for the last)");
+        throw Error(
+            format(translate("kinema::cli",
+                             "--frame %1: outside the %2 frames of the motion (0 to %3, or -1 for the last)"),
+                   {std::to_string(o.frame), std::to_string(frames), std::to_string(frames - 1)}));
     return static_cast<int>(f);
 }
 
@@ -109,7 +113,9 @@ void addSnapshotCommand(CLI::App& app, Commands& commands) {
             image = renderer.render(f, size);
             description = ui::figureDescription(doc, f, options);
         } else if (o->what == "chart") {
-            if (!doc.analysis()) throw Error(o->file + ": no chart: " + doc.analysisError().toStdString());
+            if (!doc.analysis())
+                throw Error(format(translate("kinema::cli", "%1: no chart: %2"),
+                                   {o->file, doc.analysisError().toStdString()}));
             ui::ViewState view(&doc);
             view.setFrame(f);
             image = ui::renderChart(doc, view, loaded.gait.get(), size);
@@ -121,9 +127,12 @@ void addSnapshotCommand(CLI::App& app, Commands& commands) {
                 QStringLiteral("%1, deviation table against %2")
                     .arg(ui::captureName(doc), QString::fromStdString(doc.analysis()->norms().name));
         }
+        // The description goes into the image file (ImageDescription): English, as the file's other metadata.
         ui::writeImage(QString::fromStdString(o->output), image, description);
-        out << "wrote " << o->output << ": " << image.width() << "x" << image.height() << ", "
-            << description.toStdString() << "\n";
+        out << format(translate("kinema::cli", "wrote %1: %2x%3, %4"),
+                      {o->output, std::to_string(image.width()), std::to_string(image.height()),
+                       description.toStdString()})
+            << "\n";
         return kExitOk;
     });
 }

@@ -4,6 +4,7 @@
 
 #include <CLI/CLI.hpp>
 
+#include "app/cli/Translate.h"
 #include "core/Error.h"
 
 namespace kinema::cli {
@@ -22,8 +23,11 @@ CLI::Validator sizeValidator() {
             const std::size_t x = s.find_first_of("xX");
             int w = 0, h = 0;
             if (x == std::string::npos || !parseInt(s.substr(0, x), w) || !parseInt(s.substr(x + 1), h))
-                return "\"" + s + "\" is not a size WIDTHxHEIGHT in pixels (e.g. 1920x1080)";
-            if (w < 16 || h < 16) return "size " + s + " is too small (at least 16x16)";
+                return format(
+                    translate("kinema::cli", "\"%1\" is not a size WIDTHxHEIGHT in pixels (e.g. 1920x1080)"),
+                    {s});
+            if (w < 16 || h < 16)
+                return format(translate("kinema::cli", "size %1 is too small (at least 16x16)"), {s});
             return {};
         },
         "WxH");
@@ -33,7 +37,7 @@ QSize parseSize(const std::string& text) {
     const std::size_t x = text.find_first_of("xX");
     int w = 0, h = 0;
     if (x == std::string::npos || !parseInt(text.substr(0, x), w) || !parseInt(text.substr(x + 1), h))
-        throw Error("\"" + text + "\" is not a size WIDTHxHEIGHT");
+        throw Error(format(translate("kinema::cli", "\"%1\" is not a size WIDTHxHEIGHT"), {text}));
     return {w, h};
 }
 
@@ -51,7 +55,8 @@ ui::CameraPreset parseCameraPreset(const std::string& name) {
 
 void require3D(const std::string& command) {
     if (!RenderSession::can3D())
-        throw Error("cannot draw the 3D figure for " + command + ": " + RenderSession::no3DReason());
+        throw Error(format(translate("kinema::cli", "cannot draw the 3D figure for %1: %2"),
+                           {command, RenderSession::no3DReason()}));
 }
 
 }  // namespace kinema::cli

@@ -7,19 +7,20 @@
 #include <QApplication>
 #include <QFileInfo>
 
-#include "core/Error.h"
+#include "app/cli/Translate.h"
 #include "core/CurveBake.h"
+#include "core/Error.h"
 #include "io/CurveSetFile.h"
 #include "io/NormSetFile.h"
 #include "ui/document/Document.h"
 #include "ui/document/EditCommand.h"
 #include "ui/document/FileLoader.h"
 #include "ui/document/GaitModel.h"
+#include "ui/document/Language.h"
 #include "ui/document/MotionAnalysis.h"
 #include "ui/document/SetGaitSetCommand.h"
 #include "ui/document/UndoCommandIds.h"
 #include "ui/scene/Scene.h"
-#include "ui/document/Language.h"
 
 namespace kinema::cli {
 namespace {
@@ -55,8 +56,9 @@ bool RenderSession::can3D() { return ui::Scene::canRender(); }
 
 std::string RenderSession::no3DReason() {
     if (can3D()) return {};
-    return "no display to draw the 3D figure with (DISPLAY is not set) and no xvfb-run to start one "
-           "(Debian package xvfb)";
+    return translate("kinema::cli",
+                     "no display to draw the 3D figure with (DISPLAY is not set) and no xvfb-run to "
+                     "start one (Debian package xvfb)");
 }
 
 LoadedMotion::LoadedMotion() = default;
@@ -69,7 +71,7 @@ LoadedMotion& LoadedMotion::operator=(LoadedMotion&&) noexcept = default;
 LoadedMotion loadMotion(const std::string& source, const std::string& norms, bool withGait, std::ostream* warnings) {
     const QString qsource = QString::fromStdString(source);
     if (!qsource.startsWith(QStringLiteral("demo:")) && !QFileInfo::exists(qsource))
-        throw IoError(source + ": no such file");
+        throw IoError(format(translate("kinema::cli", "%1: no such file"), {source}));
     // The norm set first: a typing error there is found before a long load.
     auto normSet = std::make_shared<const core::NormSet>(io::loadNormSet(norms.empty() ? core::kDefaultNormSetId : norms));
     const std::atomic<bool> cancel{false};
@@ -87,8 +89,11 @@ LoadedMotion loadMotion(const std::string& source, const std::string& norms, boo
     if (analysed.analysis) {
         loaded.document->setAnalysis(std::move(analysed.analysis));
     } else {
-        *warnings << "warning: " << source << ": " << analysed.error
-                  << " (the figure is drawn with every joint not analysed)\n";
+        *warnings << translate("kinema::cli", "warning: ")
+                  << format(translate("kinema::cli",
+                                      "%1: %2 (the figure is drawn with every joint not analysed)"),
+                            {source, analysed.error})
+                  << "\n";
         loaded.document->setAnalysis(nullptr, QString::fromStdString(analysed.error));
     }
     if (loaded.gait) loaded.gait->waitForIdle();
@@ -99,8 +104,11 @@ void checkOutputFolder(const std::string& path) {
     const QFileInfo target(QString::fromStdString(path));
     const QFileInfo folder(target.absolutePath());
     if (!folder.isDir())
-        throw IoError("cannot write " + path + ": the folder " + folder.filePath().toStdString() +
-                      (folder.exists() ? " is not a folder" : " does not exist"));
+        throw IoError(folder.exists()
+                          ? format(translate("kinema::cli", "cannot write %1: the folder %2 is not a folder"),
+                                   {path, folder.filePath().toStdString()})
+                          : format(translate("kinema::cli", "cannot write %1: the folder %2 does not exist"),
+                                   {path, folder.filePath().toStdString()}));
 }
 
 void applyCurveSet(LoadedMotion& loaded, const std::string& setPath) {
@@ -109,8 +117,11 @@ void applyCurveSet(LoadedMotion& loaded, const std::string& setPath) {
     const auto analysis = doc.analysis();
     if (set->timeBase() == core::TimeBase::GaitCyclePercent) {
         if (!doc.gaitSet())
-            throw Error(setPath + ": its curves are over a gait cycle; they edit a gait made from curves (a demo "
-                                  "gait or a .cset opened as the motion), not a capture");
+            throw Error(format(translate("kinema::cli",
+                                         "%1: its curves are over a gait cycle; they edit a gait made "
+                                         "from curves (a demo gait or a .cset opened as the motion), not "
+                                         "a capture"),
+                               {setPath}));
         doc.undoStack()->push(new ui::SetGaitSetCommand(&doc, set, QObject::tr("Curves from %1").arg(QString::fromStdString(setPath)),
                                                         ui::kUndoNoMerge));
     } else {

@@ -9,6 +9,7 @@
 #include "app/cli/Cli.h"
 #include "app/cli/FrameSelection.h"
 #include "core/Error.h"
+#include "core/Translate.h"
 #include "io/Bvh.h"
 #include "support/CliRun.h"
 #include "support/TestData.h"
@@ -164,3 +165,44 @@ TEST(FoundationCli, VersionIsTheProjectVersion) {
     EXPECT_EQ(r.out, "kinema " + version + "\nResources: " + std::string(KINEMA_SOURCE_DIR) +
                          "/resources (build tree)\n");
 }
+
+namespace {
+
+/// A translation that marks what it was asked: "[context|text]".
+std::string marked(const char* context, const char* text, const char*, int) {
+    return std::string("[") + context + "|" + text + "]";
+}
+
+/// Uninstalls the hook when the test ends, even on a failure, so that the other tests stay English.
+struct HookGuard {
+    explicit HookGuard(kinema::core::TranslateHook hook) { kinema::core::setTranslateHook(hook); }
+    ~HookGuard() { kinema::core::setTranslateHook(nullptr); }
+    HookGuard(const HookGuard&) = delete;
+    HookGuard& operator=(const HookGuard&) = delete;
+};
+
+// The text table's value, a progress-like "wrote" line and an error that were English in every language: they
+// are looked up (app/cli/Translate.h), the numbers filled into the looked-up pattern after it.
+TEST(FoundationCli, LabelsValuesAndErrorsGoThroughTheTranslation) {
+    const std::string file = realFile("assimp_Boxing_Toes_100fps_frames_mismatch.bvh");
+    const HookGuard guard(&marked);
+    const CliRun info = run({"info", file});
+    ASSERT_EQ(info.code, 0) << info.err;
+    EXPECT_NE(info.out.find("[kinema::cli|frame time:]"), std::string::npos) << info.out;
+    EXPECT_NE(info.out.find("[kinema::cli|0.01 s (100 fps exact, nearest common rate 100 fps)]"),
+              std::string::npos)
+        << info.out;
+
+    const auto out = (kinema::test::scratchDir("FoundationCliTranslated") / "boxing.bvh").string();
+    const CliRun convert = run({"convert", file, "-o", out});
+    ASSERT_EQ(convert.code, 0) << convert.err;
+    EXPECT_EQ(convert.out, "[kinema::cli|wrote " + out + ": 21 joints, 3070 frames]\n");
+
+    const CliRun positions = run({"positions", file, "--frames", "5000"});
+    EXPECT_EQ(positions.code, 1);
+    EXPECT_NE(positions.err.find("[kinema::cli|--frames: row 5000 is outside the 3070 frames of the file]"),
+              std::string::npos)
+        << positions.err;
+}
+
+}  // namespace
