@@ -36,6 +36,31 @@ std::string rangesText(const nlohmann::json& ranges) {
     return std::to_string(frames);
 }
 
+/// A progress line before the calibration: the session's state and its message ("calibrating: Hold ...").
+std::string stateLine(is::SessionState state, const std::string& message) {
+    switch (state) {
+        case is::SessionState::Idle:
+            return format(translate("kinema::cli", "idle: %1"), {message});
+        case is::SessionState::Connecting:
+            return format(translate("kinema::cli", "connecting: %1"), {message});
+        case is::SessionState::Streaming:
+            return format(translate("kinema::cli", "streaming: %1"), {message});
+        case is::SessionState::Calibrating:
+            return format(translate("kinema::cli", "calibrating: %1"), {message});
+        case is::SessionState::Calibrated:
+            return format(translate("kinema::cli", "calibrated: %1"), {message});
+        case is::SessionState::Recording:
+            return format(translate("kinema::cli", "recording: %1"), {message});
+        case is::SessionState::Disconnected:
+            return format(translate("kinema::cli", "disconnected: %1"), {message});
+        case is::SessionState::Ended:
+            return format(translate("kinema::cli", "ended: %1"), {message});
+        case is::SessionState::Stopped:
+            return format(translate("kinema::cli", "stopped: %1"), {message});
+    }
+    return std::string(toString(state)) + ": " + message;
+}
+
 }  // namespace
 
 void addRecordCommand(CLI::App& app, Commands& commands) {
@@ -160,13 +185,12 @@ void addRecordCommand(CLI::App& app, Commands& commands) {
             if (std::chrono::steady_clock::now() < nextProgress) continue;
             nextProgress += kProgressEvery;
             const is::AcquisitionCounters c = session.counters();
-            // Before the calibration: the session's state (an id) and its message.
             const std::string line =
                 st.calibrated ? format(translate("kinema::cli", "recording %1 s, %2 frames, %3 Hz, lost %4"),
                                        {fixedText(static_cast<double>(st.recordedFrames) / o->rate, 1),
                                         std::to_string(st.recordedFrames), fixedText(c.rateHz, 1),
                                         std::to_string(c.lostFrames)})
-                              : std::string(toString(st.state)) + ": " + st.message;
+                              : stateLine(st.state, st.message);
             if (line != lastMessage) out << line << "\n" << std::flush;
             lastMessage = line;
         }
