@@ -9,6 +9,7 @@
 #include "core/Error.h"
 #include "core/ForwardKinematics.h"
 #include "core/JointRoles.h"
+#include "core/Translate.h"
 
 namespace kinema::core::suit {
 namespace {
@@ -70,10 +71,12 @@ std::string lower(std::string_view text) {
     return out;
 }
 
-void checkLength(const char* what, double cm, double heightCm) {
+// Error(sentence() with the length as %1 and the height as %2) unless 0 < cm < heightCm / 2; `sentence`
+// looks the sentence up (core/Translate.h) and is called only then.
+template <class Sentence>
+void checkLength(double cm, double heightCm, Sentence sentence) {
     if (!std::isfinite(cm) || cm <= 0.0 || cm >= heightCm * 0.5)
-        throw Error(std::string("the measured ") + what + " length (" + std::to_string(cm) +
-                    " cm) must be positive and below half the height (" + std::to_string(heightCm) + " cm)");
+        throw Error(core::format(sentence(), {std::to_string(cm), std::to_string(heightCm)}));
 }
 
 int findJoint(const Skeleton& s, const char* name, std::string& missing) {
@@ -90,6 +93,11 @@ std::string_view toString(SensorSlot slot) {
 
 std::string_view displayName(SensorSlot slot) {
     return kSlotNames[static_cast<std::size_t>(slot)].display;
+}
+
+std::string translatedDisplayName(SensorSlot slot) {
+    // The names are the vocabulary's words (ui/document/Vocabulary.cpp lists them for lupdate).
+    return core::translate("kinema::ui::Vocabulary", kSlotNames[static_cast<std::size_t>(slot)].display);
 }
 
 std::optional<SensorSlot> sensorSlotFromString(std::string_view text) {
@@ -132,6 +140,11 @@ std::string_view toString(CalibrationPose pose) {
     return pose == CalibrationPose::TPose ? "t-pose" : "n-pose";
 }
 
+std::string translatedPoseName(CalibrationPose pose) {
+    return pose == CalibrationPose::TPose ? core::translate("kinema::core::SuitBody", "t-pose")
+                                          : core::translate("kinema::core::SuitBody", "n-pose");
+}
+
 std::optional<CalibrationPose> calibrationPoseFromString(std::string_view text) {
     const std::string low = lower(text);
     if (low == "n-pose" || low == "npose" || low == "n") return CalibrationPose::NPose;
@@ -141,8 +154,10 @@ std::optional<CalibrationPose> calibrationPoseFromString(std::string_view text) 
 
 Skeleton makeSuitSkeleton(double heightCm, const SegmentLengths& lengths) {
     if (!std::isfinite(heightCm) || heightCm <= 0.0)
-        throw Error("the subject's height must be a positive number of centimetres (got " +
-                    std::to_string(heightCm) + ")");
+        throw Error(core::format(
+            core::translate("kinema::core::SuitBody",
+                            "the subject's height must be a positive number of centimetres (got %1)"),
+            {std::to_string(heightCm)}));
     Skeleton base = makeDefaultSkeleton(heightCm);
     if (!lengths.thighCm && !lengths.shankCm && !lengths.upperArmCm && !lengths.forearmCm && !lengths.footCm)
         return base;
@@ -153,16 +168,44 @@ Skeleton makeSuitSkeleton(double heightCm, const SegmentLengths& lengths) {
     };
     double legChange = 0.0;
     if (lengths.thighCm) {
-        checkLength("thigh", *lengths.thighCm, heightCm);
+        checkLength(*lengths.thighCm, heightCm, [] {
+            return core::translate(
+                "kinema::core::SuitBody",
+                "the measured thigh length (%1 cm) must be positive and below half the height "
+                "(%2 cm)");
+        });
         legChange += *lengths.thighCm - kThigh170 * s;
     }
     if (lengths.shankCm) {
-        checkLength("shank", *lengths.shankCm, heightCm);
+        checkLength(*lengths.shankCm, heightCm, [] {
+            return core::translate(
+                "kinema::core::SuitBody",
+                "the measured shank length (%1 cm) must be positive and below half the height "
+                "(%2 cm)");
+        });
         legChange += *lengths.shankCm - kShank170 * s;
     }
-    if (lengths.upperArmCm) checkLength("upper arm", *lengths.upperArmCm, heightCm);
-    if (lengths.forearmCm) checkLength("forearm", *lengths.forearmCm, heightCm);
-    if (lengths.footCm) checkLength("foot", *lengths.footCm, heightCm);
+    if (lengths.upperArmCm)
+        checkLength(*lengths.upperArmCm, heightCm, [] {
+            return core::translate(
+                "kinema::core::SuitBody",
+                "the measured upper arm length (%1 cm) must be positive and below half the "
+                "height (%2 cm)");
+        });
+    if (lengths.forearmCm)
+        checkLength(*lengths.forearmCm, heightCm, [] {
+            return core::translate(
+                "kinema::core::SuitBody",
+                "the measured forearm length (%1 cm) must be positive and below half the height "
+                "(%2 cm)");
+        });
+    if (lengths.footCm)
+        checkLength(*lengths.footCm, heightCm, [] {
+            return core::translate(
+                "kinema::core::SuitBody",
+                "the measured foot length (%1 cm) must be positive and below half the height "
+                "(%2 cm)");
+        });
     joint("Hips").offset.y += legChange;
     for (const std::string side : {"Left", "Right"}) {
         if (lengths.thighCm) joint(side + "Leg").offset = {0.0, -*lengths.thighCm, 0.0};
@@ -182,7 +225,9 @@ Skeleton makeSuitSkeleton(double heightCm, const SegmentLengths& lengths) {
 SegmentCalibration suitSegmentCalibration(const Skeleton& suitSkeleton) {
     SegmentCalibration cal = calibrateSegments(suitSkeleton, findJointRoles(suitSkeleton));
     cal.neutral.kind = Neutral::Kind::Construction;
-    cal.neutral.description = "the suit skeleton's N-pose (its rest pose), the pose the suit was calibrated on";
+    cal.neutral.description =
+        core::translate("kinema::core::SuitBody",
+                        "the suit skeleton's N-pose (its rest pose), the pose the suit was calibrated on");
     return cal;
 }
 
@@ -196,8 +241,11 @@ SuitBodyMap mapSuitBody(const Skeleton& suitSkeleton) {
     const int leftToe = findJoint(suitSkeleton, "LeftToeBase", missing);
     const int rightToe = findJoint(suitSkeleton, "RightToeBase", missing);
     if (!missing.empty())
-        throw Error("the suit skeleton lacks the joints " + missing +
-                    " (make it with the suit's default skeleton)");
+        throw Error(
+            core::format(core::translate("kinema::core::SuitBody",
+                                         "the suit skeleton lacks the joints %1 (make it with the suit's "
+                                         "default skeleton)"),
+                         {missing}));
     const SegmentCalibration cal = suitSegmentCalibration(suitSkeleton);
     std::vector<glm::dvec3> pos(static_cast<std::size_t>(suitSkeleton.jointCount()));
     std::vector<glm::dquat> rot(pos.size());
@@ -206,8 +254,14 @@ SuitBodyMap mapSuitBody(const Skeleton& suitSkeleton) {
         const auto k = static_cast<std::size_t>(i);
         const SegmentFrame& seg = cal.segment(kSlotSegments[k]);
         if (seg.joint < 0)
-            throw Error("the suit skeleton's " + std::string(displayName(sensorSlot(i))) +
-                        " has no anatomical frame: " + (cal.messages.empty() ? std::string("unknown") : cal.messages.front()));
+            throw Error(
+                cal.messages.empty()
+                    ? core::format(core::translate("kinema::core::SuitBody",
+                                                   "the suit skeleton's %1 has no anatomical frame: unknown"),
+                                   {translatedDisplayName(sensorSlot(i))})
+                    : core::format(core::translate("kinema::core::SuitBody",
+                                                   "the suit skeleton's %1 has no anatomical frame: %2"),
+                                   {translatedDisplayName(sensorSlot(i)), cal.messages.front()}));
         // The segment's axes at the rest pose, seen from the sensor's joint.
         const glm::dquat world = rot[static_cast<std::size_t>(seg.joint)] * seg.anatomical;
         map.bodyFrame[k] = glm::normalize(glm::conjugate(rot[static_cast<std::size_t>(map.joint[k])]) * world);
@@ -225,7 +279,10 @@ std::vector<double> calibrationPoseRow(const Skeleton& suitSkeleton, Calibration
     if (pose != CalibrationPose::TPose) return row;
     for (const auto& [name, sign] : {std::pair<const char*, double>{"LeftArm", 1.0}, {"RightArm", -1.0}}) {
         const int j = suitSkeleton.find(name);
-        if (j < 0) throw Error(std::string("the suit skeleton has no ") + name + " joint for the T-pose");
+        if (j < 0)
+            throw Error(core::format(
+                core::translate("kinema::core::SuitBody", "the suit skeleton has no %1 joint for the T-pose"),
+                {name}));
         const Joint& joint = suitSkeleton.joint(j);
         bool done = false;
         for (int k = 0; k < joint.rotationCount; ++k)
@@ -235,7 +292,10 @@ std::vector<double> calibrationPoseRow(const Skeleton& suitSkeleton, Calibration
                     sign * kTPoseAbductionDeg;
                 done = true;
             }
-        if (!done) throw Error(std::string("the suit skeleton's ") + name + " joint has no Zrotation channel");
+        if (!done)
+            throw Error(core::format(core::translate("kinema::core::SuitBody",
+                                                     "the suit skeleton's %1 joint has no Zrotation channel"),
+                                     {name}));
     }
     return row;
 }

@@ -50,8 +50,12 @@ constexpr SensorSlot sensorSlot(int index) { return static_cast<SensorSlot>(inde
 
 /// Stable name: "pelvis", "sternum", "head", "right_shoulder", "right_upper_arm", ..., "left_foot".
 std::string_view toString(SensorSlot slot);
-/// Display name for messages and panels: "pelvis", "sternum (T8)", "right upper arm", ...
+/// Display name for messages and panels: "pelvis", "sternum (T8)", "right upper arm", ... (English: the
+/// panels look it up in the program's vocabulary, ui/document/Vocabulary.h).
 std::string_view displayName(SensorSlot slot);
+/// displayName in the user's language (core/Translate.h), for the sentences core and io build: the
+/// program's vocabulary's translation (context "kinema::ui::Vocabulary"), the same word the panels show.
+std::string translatedDisplayName(SensorSlot slot);
 /// Parses toString's output (case-insensitive); nullopt when unknown.
 std::optional<SensorSlot> sensorSlotFromString(std::string_view text);
 
@@ -72,8 +76,10 @@ std::optional<RoleKey> followedRole(SensorSlot slot);
 /// The pose the subject stands in to calibrate: N-pose = the suit skeleton's rest pose (standing, legs
 /// straight, arms hanging, palms in); T-pose = the same with both arms raised sideways to horizontal.
 enum class CalibrationPose { NPose, TPose };
-/// "n-pose" / "t-pose".
+/// "n-pose" / "t-pose" (an id: metadata, options).
 std::string_view toString(CalibrationPose pose);
+/// "n-pose" / "t-pose" in the user's language (core/Translate.h), for sentences ("Hold still in the n-pose").
+std::string translatedPoseName(CalibrationPose pose);
 /// Parses "n-pose"/"npose"/"n" and "t-pose"/"tpose"/"t" (case-insensitive); nullopt when unknown.
 std::optional<CalibrationPose> calibrationPoseFromString(std::string_view text);
 

@@ -4,6 +4,8 @@
 #include <cmath>
 #include <cstdio>
 
+#include "core/Translate.h"
+
 namespace kinema::core::suit {
 namespace {
 
@@ -37,10 +39,12 @@ glm::dquat globalToRoomFromForward(const glm::dvec3& pelvisForwardGlobal) {
     const double length = glm::length(pelvisForwardGlobal);
     glm::dvec3 h(pelvisForwardGlobal.x, pelvisForwardGlobal.y, 0.0);
     if (!(length > 0.0) || glm::length(h) < length * std::sin(kMinHorizontalDeg / kRadToDeg))
-        throw CalibrationError("the pelvis sensor's forward axis points within " +
-                               std::to_string(static_cast<int>(kMinHorizontalDeg)) +
-                               " degrees of the vertical, so the heading is unknown: strap it with its x axis "
-                               "forward and stand upright");
+        throw CalibrationError(core::format(
+            core::translate(
+                "kinema::core::SuitCalibration",
+                "the pelvis sensor's forward axis points within %1 degrees of the vertical, so the "
+                "heading is unknown: strap it with its x axis forward and stand upright"),
+            {std::to_string(static_cast<int>(kMinHorizontalDeg))}));
     h = glm::normalize(h);
     const glm::dvec3 up(0.0, 0.0, 1.0);
     const glm::dvec3 left = glm::cross(up, h);
@@ -53,8 +57,9 @@ glm::dquat globalToRoomFromForward(const glm::dvec3& pelvisForwardGlobal) {
 SuitCalibration solveCalibration(const std::array<glm::dquat, kSensorCount>& meanSensorToGlobal,
                                  const std::array<bool, kSensorCount>& have, CalibrationPose pose) {
     if (!have[kPelvis])
-        throw CalibrationError("the pelvis sensor sent no orientation during the calibration: the heading "
-                               "comes from it");
+        throw CalibrationError(core::translate(
+            "kinema::core::SuitCalibration",
+            "the pelvis sensor sent no orientation during the calibration: the heading comes from it"));
     SuitCalibration cal;
     cal.pose = pose;
     cal.globalToRoom = globalToRoomFromForward(meanSensorToGlobal[kPelvis] * glm::dvec3(1.0, 0.0, 0.0));
@@ -71,16 +76,20 @@ SuitCalibration solveCalibration(const std::array<glm::dquat, kSensorCount>& mea
 
 SuitCalibration headingReset(const SuitCalibration& calibration, const SuitFrame& standing) {
     if (!calibration.calibrated[kPelvis])
-        throw CalibrationError("the pelvis sensor is not calibrated: calibrate the suit before a heading reset");
+        throw CalibrationError(core::translate(
+            "kinema::core::SuitCalibration",
+            "the pelvis sensor is not calibrated: calibrate the suit before a heading reset"));
     if (!usable(standing.status[kPelvis]))
-        throw CalibrationError("the pelvis sensor has no fresh orientation in this frame: the heading reset "
-                               "needs it");
+        throw CalibrationError(core::translate(
+            "kinema::core::SuitCalibration",
+            "the pelvis sensor has no fresh orientation in this frame: the heading reset needs it"));
     const glm::dvec3 anterior = standing.orientation[kPelvis] * calibration.sensorToSegment[kPelvis] *
                                 glm::dvec3(1.0, 0.0, 0.0);
     const glm::dvec3 room = calibration.globalToRoom * anterior;
     if (std::hypot(room.x, room.z) < glm::length(room) * std::sin(kMinHorizontalDeg / kRadToDeg))
-        throw CalibrationError("the pelvis faces up or down, so the heading is unknown: stand upright for "
-                               "the heading reset");
+        throw CalibrationError(core::translate(
+            "kinema::core::SuitCalibration",
+            "the pelvis faces up or down, so the heading is unknown: stand upright for the heading reset"));
     const double yaw = std::atan2(room.x, room.z);
     SuitCalibration out = calibration;
     out.globalToRoom =
@@ -94,11 +103,15 @@ CalibrationCollector::CalibrationCollector(CalibrationPose pose, double seconds,
                                            double countdownSeconds)
     : m_pose(pose), m_seconds(seconds), m_maxMotionDeg(maxMotionDeg), m_countdownSeconds(countdownSeconds) {
     if (!(seconds > 0.0) || !std::isfinite(seconds))
-        throw Error("the calibration must last a positive number of seconds");
+        throw Error(core::translate("kinema::core::SuitCalibration",
+                                    "the calibration must last a positive number of seconds"));
     if (!(maxMotionDeg > 0.0) || !std::isfinite(maxMotionDeg))
-        throw Error("the calibration's stillness limit must be a positive number of degrees");
+        throw Error(
+            core::translate("kinema::core::SuitCalibration",
+                            "the calibration's stillness limit must be a positive number of degrees"));
     if (!(countdownSeconds >= 0.0) || !std::isfinite(countdownSeconds))
-        throw Error("the calibration's countdown must be zero or more seconds");
+        throw Error(core::translate("kinema::core::SuitCalibration",
+                                    "the calibration's countdown must be zero or more seconds"));
 }
 
 void CalibrationCollector::restart() {
@@ -147,8 +160,10 @@ CalibrationCollector::State CalibrationCollector::push(const SuitFrame& frame) {
         if (m_count[k] == 0) m_reference[k] = q;
         const double moved = angleBetweenDeg(q, m_reference[k]);
         if (moved > m_maxMotionDeg) {
-            m_refusal = "The " + std::string(displayName(sensorSlot(s))) + " sensor moved " + oneDecimal(moved) +
-                        " degrees: stand still in the " + std::string(toString(m_pose)) + " and try again";
+            m_refusal = core::format(
+                core::translate("kinema::core::SuitCalibration",
+                                "The %1 sensor moved %2 degrees: stand still in the %3 and try again"),
+                {translatedDisplayName(sensorSlot(s)), oneDecimal(moved), translatedPoseName(m_pose)});
             m_collecting = false;
             return m_state = State::Moving;
         }
@@ -190,31 +205,41 @@ double CalibrationCollector::progress() const {
 }
 
 std::string CalibrationCollector::message() const {
-    const std::string pose(toString(m_pose));
+    const std::string pose = translatedPoseName(m_pose);
     switch (m_state) {
         case State::Done:
-            return "Calibrated in the " + pose + " (epoch " + std::to_string(m_epoch) + ")";
+            return core::format(
+                core::translate("kinema::core::SuitCalibration", "Calibrated in the %1 (epoch %2)"),
+                {pose, std::to_string(m_epoch)});
         case State::Moving:
             return m_refusal;
         case State::Waiting: {
-            if (!m_countdownStarted) return "Stand still in the " + pose + ": waiting for the suit";
+            if (!m_countdownStarted)
+                return core::format(core::translate("kinema::core::SuitCalibration",
+                                                    "Stand still in the %1: waiting for the suit"),
+                                    {pose});
             const double left = m_countdownSeconds -
                                 static_cast<double>(m_lastTimestampUs - m_countdownStartUs) / kMicrosecondsPerSecond;
             if (left > 0.0)
-                return "Stand still in the " + pose + ": collecting in " +
-                       std::to_string(static_cast<int>(std::ceil(left))) + " s";
-            return "Stand still in the " + pose + ": waiting for the pelvis sensor";
+                return core::format(core::translate("kinema::core::SuitCalibration",
+                                                    "Stand still in the %1: collecting in %2 s"),
+                                    {pose, std::to_string(static_cast<int>(std::ceil(left)))});
+            return core::format(core::translate("kinema::core::SuitCalibration",
+                                                "Stand still in the %1: waiting for the pelvis sensor"),
+                                {pose});
         }
         case State::Collecting:
             break;
     }
-    return "Hold still in the " + pose + ": " + oneDecimal(std::max(0.0, m_seconds * (1.0 - progress()))) +
-           " s left";
+    return core::format(core::translate("kinema::core::SuitCalibration", "Hold still in the %1: %2 s left"),
+                        {pose, oneDecimal(std::max(0.0, m_seconds * (1.0 - progress())))});
 }
 
 SuitCalibration CalibrationCollector::result() const {
     if (!m_result)
-        throw Error("the suit is not calibrated yet: " + message());
+        throw Error(core::format(
+            core::translate("kinema::core::SuitCalibration", "the suit is not calibrated yet: %1"),
+            {message()}));
     return *m_result;
 }
 

@@ -6,6 +6,7 @@
 #include <utility>
 
 #include "core/Error.h"
+#include "core/Translate.h"
 
 namespace kinema::core::suit {
 namespace {
@@ -29,15 +30,17 @@ glm::dquat axisAngle(int axis, double degrees) {
     return glm::angleAxis(glm::radians(degrees), v);
 }
 
-void checkProbability(double p, const char* what) {
-    if (!(p >= 0.0 && p <= 1.0))
-        throw Error(std::string("the ") + what + " probability " + std::to_string(p) + " is not between 0 and 1");
+// Error(sentence() with the value as %1) unless 0 <= p <= 1; `sentence` looks the sentence up
+// (core/Translate.h) and is called only then.
+template <class Sentence>
+void checkProbability(double p, Sentence sentence) {
+    if (!(p >= 0.0 && p <= 1.0)) throw Error(core::format(sentence(), {std::to_string(p)}));
 }
 
-void checkSensors(const std::vector<int>& sensors, const char* what) {
+template <class Sentence>
+void checkSensors(const std::vector<int>& sensors, Sentence sentence) {
     for (int s : sensors)
-        if (s < 0 || s >= kSensorCount)
-            throw Error(std::string("the ") + what + " sensor " + std::to_string(s) + " is not one of 0..16");
+        if (s < 0 || s >= kSensorCount) throw Error(core::format(sentence(), {std::to_string(s)}));
 }
 
 }  // namespace
@@ -56,19 +59,39 @@ SuitEmulator::SuitEmulator(SensorTrack track, EmulatorOptions options)
     : m_track(std::move(track)), m_options(std::move(options)), m_random(m_options.impairments.seed),
       m_rateHz(m_options.rateHz) {
     if (m_rateHz < 1 || m_rateHz > kEmulatorMaxRateHz)
-        throw Error("the emulator's rate of " + std::to_string(m_rateHz) + " Hz is not between 1 and " +
-                    std::to_string(kEmulatorMaxRateHz) + " Hz");
+        throw Error(core::format(core::translate("kinema::core::SuitEmulator",
+                                                 "the emulator's rate of %1 Hz is not between 1 and %2 Hz"),
+                                 {std::to_string(m_rateHz), std::to_string(kEmulatorMaxRateHz)}));
     if (!(m_track.frameTimeSeconds > 0.0) || !std::isfinite(m_track.frameTimeSeconds))
-        throw Error("the sensor track's frame time must be a positive number of seconds");
+        throw Error(core::translate("kinema::core::SuitEmulator",
+                                    "the sensor track's frame time must be a positive number of seconds"));
     const Impairments& imp = m_options.impairments;
-    checkProbability(imp.chunkLoss, "chunk loss");
-    checkProbability(imp.chunkDuplicate, "chunk duplication");
-    checkProbability(imp.chunkReorder, "chunk reordering");
-    checkProbability(imp.crcCorruption, "CRC corruption");
+    checkProbability(imp.chunkLoss, [] {
+        return core::translate("kinema::core::SuitEmulator",
+                               "the chunk loss probability %1 is not between 0 and 1");
+    });
+    checkProbability(imp.chunkDuplicate, [] {
+        return core::translate("kinema::core::SuitEmulator",
+                               "the chunk duplication probability %1 is not between 0 and 1");
+    });
+    checkProbability(imp.chunkReorder, [] {
+        return core::translate("kinema::core::SuitEmulator",
+                               "the chunk reordering probability %1 is not between 0 and 1");
+    });
+    checkProbability(imp.crcCorruption, [] {
+        return core::translate("kinema::core::SuitEmulator",
+                               "the CRC corruption probability %1 is not between 0 and 1");
+    });
     if (!(imp.noiseDeg >= 0.0) || !std::isfinite(imp.yawDriftDegPerMin))
-        throw Error("the emulator's noise must be zero or more degrees and its drift a finite number");
-    checkSensors(imp.staleSensors, "stale");
-    checkSensors(imp.absentSensors, "absent");
+        throw Error(core::translate(
+            "kinema::core::SuitEmulator",
+            "the emulator's noise must be zero or more degrees and its drift a finite number"));
+    checkSensors(imp.staleSensors, [] {
+        return core::translate("kinema::core::SuitEmulator", "the stale sensor %1 is not one of 0..16");
+    });
+    checkSensors(imp.absentSensors, [] {
+        return core::translate("kinema::core::SuitEmulator", "the absent sensor %1 is not one of 0..16");
+    });
     encodeDeviceInfo(DeviceInfo{kProtocolVersion, 0, 0, kSensorCount, kSensorsPerChunk, kChunksPerFrame,
                                 kQuaternionFormatQ14Wxyz, 1, 1, m_options.serial, identitySensorMap()});  // checks the serial
     for (int s = 0; s < kSensorCount; ++s) m_absent[static_cast<std::size_t>(s)] = !m_track.present[static_cast<std::size_t>(s)];

@@ -5,6 +5,7 @@
 #include <utility>
 
 #include "core/Error.h"
+#include "core/Translate.h"
 
 namespace kinema::core::suit {
 namespace {
@@ -19,8 +20,9 @@ constexpr std::size_t kHistoryFrames = 256;
 FrameAssembler::FrameAssembler(Sink sink, int reorderWindowFrames)
     : m_sink(std::move(sink)), m_window(reorderWindowFrames) {
     if (reorderWindowFrames < 1 || reorderWindowFrames > kMaxReorderWindow)
-        throw Error("the reorder window of " + std::to_string(reorderWindowFrames) +
-                    " frames is not between 1 and " + std::to_string(kMaxReorderWindow));
+        throw Error(core::format(core::translate("kinema::core::SuitFrames",
+                                                 "the reorder window of %1 frames is not between 1 and %2"),
+                                 {std::to_string(reorderWindowFrames), std::to_string(kMaxReorderWindow)}));
     m_pending.resize(static_cast<std::size_t>(m_window) + 1);
     m_history.resize(kHistoryFrames + static_cast<std::size_t>(m_window));
     m_lastOrientation.fill(glm::dquat(1, 0, 0, 0));

@@ -6,6 +6,7 @@
 #include <boost/crc.hpp>
 
 #include "core/Error.h"
+#include "core/Translate.h"
 
 namespace kinema::core::suit {
 namespace {
@@ -81,22 +82,28 @@ DecodeError checkHeader(const std::uint8_t* data, std::size_t size, ReportId id)
     return DecodeError::None;
 }
 
-std::uint16_t checkedU16(int v, const char* what) {
-    if (v < 0 || v > 0xFFFF) throw Error(std::string(what) + " " + std::to_string(v) + " does not fit in 0..65535");
+// The field as two bytes (checkedU16) or one (checkedU8); else Error(sentence() with the value as %1).
+// `sentence` looks the sentence up (core/Translate.h) and is called only when the value does not fit.
+template <class Sentence>
+std::uint16_t checkedU16(int v, Sentence sentence) {
+    if (v < 0 || v > 0xFFFF) throw Error(core::format(sentence(), {std::to_string(v)}));
     return static_cast<std::uint16_t>(v);
 }
-std::uint8_t checkedU8(int v, const char* what) {
-    if (v < 0 || v > 0xFF) throw Error(std::string(what) + " " + std::to_string(v) + " does not fit in 0..255");
+template <class Sentence>
+std::uint8_t checkedU8(int v, Sentence sentence) {
+    if (v < 0 || v > 0xFF) throw Error(core::format(sentence(), {std::to_string(v)}));
     return static_cast<std::uint8_t>(v);
 }
-void checkMask(std::uint32_t mask, const char* what) {
-    if ((mask & ~kAllSensorsMask) != 0)
-        throw Error(std::string(what) + " has bits beyond the 17 sensors");
+bool beyondTheSensors(std::uint32_t mask) {
+    return (mask & ~kAllSensorsMask) != 0;
 }
 void checkSensorMap(const std::array<std::uint8_t, kSensorCount>& map) {
     for (std::uint8_t segment : map)
         if (segment >= kSensorCount && segment != kUnassignedSegment)
-            throw Error("sensor map entry " + std::to_string(segment) + " names no body segment (0..16 or 255)");
+            throw Error(
+                core::format(core::translate("kinema::core::SuitProtocol",
+                                             "sensor map entry %1 names no body segment (0..16 or 255)"),
+                             {std::to_string(segment)}));
 }
 bool validSensorMap(const std::uint8_t* d, std::size_t at) {
     for (int s = 0; s < kSensorCount; ++s) {
@@ -108,10 +115,18 @@ bool validSensorMap(const std::uint8_t* d, std::size_t at) {
 
 // Status payload shared by 0x02 (at byte 2) and 0x12 (at byte 20): 20 bytes.
 void putStatus(Report& r, std::size_t at, const StatusReport& s) {
-    if (s.batteryPercent > 100) throw Error("battery level " + std::to_string(s.batteryPercent) + " % is above 100 %");
-    checkMask(s.sensorPresentMask, "the sensor-present mask");
+    if (s.batteryPercent > 100)
+        throw Error(
+            core::format(core::translate("kinema::core::SuitProtocol", "battery level %1 % is above 100 %"),
+                         {std::to_string(s.batteryPercent)}));
+    if (beyondTheSensors(s.sensorPresentMask))
+        throw Error(core::translate("kinema::core::SuitProtocol",
+                                    "the sensor-present mask has bits beyond the 17 sensors"));
     const double t = std::round(s.temperatureC / kTemperatureStep);
-    if (!(t >= -32768.0 && t <= 32767.0)) throw Error("temperature " + std::to_string(s.temperatureC) + " °C cannot be sent");
+    if (!(t >= -32768.0 && t <= 32767.0))
+        throw Error(
+            core::format(core::translate("kinema::core::SuitProtocol", "temperature %1 °C cannot be sent"),
+                         {std::to_string(s.temperatureC)}));
     put16(r, at, s.sequence);
     r[at + 2] = s.batteryPercent;
     put16(r, at + 3, s.batteryMillivolts);
@@ -174,23 +189,31 @@ std::array<std::uint8_t, kSensorCount> identitySensorMap() {
     return map;
 }
 
-std::string_view toString(DecodeError error) {
+std::string toString(DecodeError error) {
     switch (error) {
-    case DecodeError::None: return "the report is valid";
-    case DecodeError::WrongLength: return "the report is not 64 bytes long";
-    case DecodeError::UnknownId: return "the report ID is not the one expected";
-    case DecodeError::BadCrc: return "the report's checksum is wrong";
-    case DecodeError::BadVersion: return "the report is of another protocol version";
-    case DecodeError::BadLayout: return "a field of the report is out of its range";
+        case DecodeError::None:
+            return core::translate("kinema::core::SuitProtocol", "the report is valid");
+        case DecodeError::WrongLength:
+            return core::translate("kinema::core::SuitProtocol", "the report is not 64 bytes long");
+        case DecodeError::UnknownId:
+            return core::translate("kinema::core::SuitProtocol", "the report ID is not the one expected");
+        case DecodeError::BadCrc:
+            return core::translate("kinema::core::SuitProtocol", "the report's checksum is wrong");
+        case DecodeError::BadVersion:
+            return core::translate("kinema::core::SuitProtocol", "the report is of another protocol version");
+        case DecodeError::BadLayout:
+            return core::translate("kinema::core::SuitProtocol", "a field of the report is out of its range");
     }
-    return "the report is invalid";
+    return core::translate("kinema::core::SuitProtocol", "the report is invalid");
 }
 
 // ---- 0x01 frame chunk -------------------------------------------------------------------------------
 
 Report encodeChunk(const FrameChunk& chunk) {
     if (chunk.chunkIndex < 0 || chunk.chunkIndex >= kChunksPerFrame)
-        throw Error("chunk index " + std::to_string(chunk.chunkIndex) + " is not 0, 1 or 2");
+        throw Error(
+            core::format(core::translate("kinema::core::SuitProtocol", "chunk index %1 is not 0, 1 or 2"),
+                         {std::to_string(chunk.chunkIndex)}));
     Report r{};
     r[0] = static_cast<std::uint8_t>(ReportId::FrameChunk);
     r[1] = static_cast<std::uint8_t>(chunk.chunkIndex | ((kChunksPerFrame - 1) << kChunksShift) |
@@ -270,21 +293,48 @@ constexpr std::size_t kSerialOffset = 12, kInfoMapOffset = 28;
 
 Report encodeDeviceInfo(const DeviceInfo& info) {
     if (info.serial.size() > kSerialBytes)
-        throw Error("serial number \"" + info.serial + "\" is longer than 16 characters");
+        throw Error(core::format(core::translate("kinema::core::SuitProtocol",
+                                                 "serial number \"%1\" is longer than 16 characters"),
+                                 {info.serial}));
     for (char c : info.serial)
         if (static_cast<unsigned char>(c) < kFirstPrintable || static_cast<unsigned char>(c) > kLastPrintable)
-            throw Error("serial number \"" + info.serial + "\" has a character that is not printable ASCII");
+            throw Error(core::format(
+                core::translate("kinema::core::SuitProtocol",
+                                "serial number \"%1\" has a character that is not printable ASCII"),
+                {info.serial}));
     checkSensorMap(info.sensorToSegment);
     Report r = start(ReportId::DeviceInfo);
-    r[1] = checkedU8(info.protocolVersion, "protocol version");
-    r[2] = checkedU8(info.firmwareMajor, "firmware major version");
-    r[3] = checkedU8(info.firmwareMinor, "firmware minor version");
-    r[4] = checkedU8(info.sensorCount, "sensor count");
-    r[5] = checkedU8(info.sensorsPerChunk, "sensors per chunk");
-    r[6] = checkedU8(info.chunksPerFrame, "chunks per frame");
-    r[7] = checkedU8(info.quaternionFormat, "quaternion format");
-    put16(r, 8, checkedU16(info.defaultRateHz, "default rate"));
-    put16(r, 10, checkedU16(info.maxRateHz, "maximum rate"));
+    r[1] = checkedU8(info.protocolVersion, [] {
+        return core::translate("kinema::core::SuitProtocol", "protocol version %1 does not fit in 0..255");
+    });
+    r[2] = checkedU8(info.firmwareMajor, [] {
+        return core::translate("kinema::core::SuitProtocol",
+                               "firmware major version %1 does not fit in 0..255");
+    });
+    r[3] = checkedU8(info.firmwareMinor, [] {
+        return core::translate("kinema::core::SuitProtocol",
+                               "firmware minor version %1 does not fit in 0..255");
+    });
+    r[4] = checkedU8(info.sensorCount, [] {
+        return core::translate("kinema::core::SuitProtocol", "sensor count %1 does not fit in 0..255");
+    });
+    r[5] = checkedU8(info.sensorsPerChunk, [] {
+        return core::translate("kinema::core::SuitProtocol", "sensors per chunk %1 does not fit in 0..255");
+    });
+    r[6] = checkedU8(info.chunksPerFrame, [] {
+        return core::translate("kinema::core::SuitProtocol", "chunks per frame %1 does not fit in 0..255");
+    });
+    r[7] = checkedU8(info.quaternionFormat, [] {
+        return core::translate("kinema::core::SuitProtocol", "quaternion format %1 does not fit in 0..255");
+    });
+    put16(r, 8, checkedU16(info.defaultRateHz, [] {
+              return core::translate("kinema::core::SuitProtocol",
+                                     "default rate %1 does not fit in 0..65535");
+          }));
+    put16(r, 10, checkedU16(info.maxRateHz, [] {
+              return core::translate("kinema::core::SuitProtocol",
+                                     "maximum rate %1 does not fit in 0..65535");
+          }));
     std::memcpy(r.data() + kSerialOffset, info.serial.data(), info.serial.size());
     std::memcpy(r.data() + kInfoMapOffset, info.sensorToSegment.data(), kSensorCount);
     sealReport(r);
@@ -319,11 +369,15 @@ DecodeError decodeDeviceInfo(const std::uint8_t* data, std::size_t size, DeviceI
 
 Report encodeStreamControl(const StreamControl& control) {
     if (static_cast<int>(control.command) > static_cast<int>(StreamCommand::Restart))
-        throw Error("stream command " + std::to_string(static_cast<int>(control.command)) + " is not stop, start or restart");
+        throw Error(core::format(
+            core::translate("kinema::core::SuitProtocol", "stream command %1 is not stop, start or restart"),
+            {std::to_string(static_cast<int>(control.command))}));
     Report r = start(ReportId::StreamControl);
     r[2] = static_cast<std::uint8_t>(control.command);
     r[3] = control.testPattern ? kFlagTestPattern : 0;
-    put16(r, 4, checkedU16(control.rateHz, "rate"));
+    put16(r, 4, checkedU16(control.rateHz, [] {
+              return core::translate("kinema::core::SuitProtocol", "rate %1 does not fit in 0..65535");
+          }));
     sealReport(r);
     return r;
 }
@@ -346,10 +400,14 @@ constexpr std::size_t kDeviceStatusFieldsOffset = 20;  // the status fields, as 
 }
 
 Report encodeDeviceStatus(const DeviceStatus& status) {
-    checkMask(status.sensorStaleMask, "the stale-sensor mask");
+    if (beyondTheSensors(status.sensorStaleMask))
+        throw Error(core::translate("kinema::core::SuitProtocol",
+                                    "the stale-sensor mask has bits beyond the 17 sensors"));
     Report r = start(ReportId::DeviceStatus);
     r[2] = static_cast<std::uint8_t>((status.streaming ? kFlagStreaming : 0) | (status.testPattern ? kFlagTestPattern : 0));
-    put16(r, 4, checkedU16(status.rateHz, "rate"));
+    put16(r, 4, checkedU16(status.rateHz, [] {
+              return core::translate("kinema::core::SuitProtocol", "rate %1 does not fit in 0..65535");
+          }));
     put16(r, 6, status.nextSequence);
     put32(r, 8, status.framesSent);
     put32(r, 12, status.sensorStaleMask);
@@ -414,11 +472,15 @@ DecodeError decodeTimeSync(const std::uint8_t* data, std::size_t size, TimeSync&
 
 Report encodeCommand(const DeviceCommand& command) {
     if (command.kind != DeviceCommand::GyroBiasCalibration && command.kind != DeviceCommand::IdentifySensor)
-        throw Error("device command " + std::to_string(static_cast<int>(command.kind)) + " is unknown");
+        throw Error(
+            core::format(core::translate("kinema::core::SuitProtocol", "device command %1 is unknown"),
+                         {std::to_string(static_cast<int>(command.kind))}));
     const bool all = command.sensor == DeviceCommand::kAllSensors;
     if ((all && command.kind != DeviceCommand::GyroBiasCalibration) ||
         (!all && (command.sensor < 0 || command.sensor >= kSensorCount)))
-        throw Error("sensor " + std::to_string(command.sensor) + " is not one of the 17 sensors (0..16)");
+        throw Error(core::format(
+            core::translate("kinema::core::SuitProtocol", "sensor %1 is not one of the 17 sensors (0..16)"),
+            {std::to_string(command.sensor)}));
     Report r = start(ReportId::Command);
     r[2] = static_cast<std::uint8_t>(command.kind);
     r[3] = all ? kAllSensorsByte : static_cast<std::uint8_t>(command.sensor);

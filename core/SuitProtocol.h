@@ -165,8 +165,9 @@ enum class DecodeError {
     BadVersion,   ///< protocol version is not kProtocolVersion
     BadLayout     ///< a field outside its range (chunk index, chunks per frame, unused slot, mask, ...)
 };
-/// A sentence a user can read, e.g. "the report's checksum is wrong".
-std::string_view toString(DecodeError error);
+/// A sentence a user can read, e.g. "the report's checksum is wrong", in the user's language
+/// (core/Translate.h).
+std::string toString(DecodeError error);
 
 /// Decoders: fill `out` only when they return DecodeError::None. A decoded quaternion is normalised (a
 /// slot whose Q14 values are all zero or far from unit length decodes as identity). No allocation,

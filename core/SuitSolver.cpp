@@ -8,6 +8,7 @@
 #include "core/Error.h"
 #include "core/ForwardKinematics.h"
 #include "core/Rotation.h"
+#include "core/Translate.h"
 
 namespace kinema::core::suit {
 namespace {
@@ -25,7 +26,10 @@ SuitSolver::SuitSolver(Skeleton suitSkeleton, SuitCalibration calibration)
     const int n = m_skeleton.jointCount();
     const Joint& root = m_skeleton.joint(0);
     if (root.parent >= 0 || root.positionColumn[0] < 0 || root.positionColumn[1] < 0 || root.positionColumn[2] < 0)
-        throw Error("the suit skeleton's root joint " + root.name + " needs three position channels");
+        throw Error(
+            core::format(core::translate("kinema::core::SuitSolver",
+                                         "the suit skeleton's root joint %1 needs three position channels"),
+                         {root.name}));
     const auto size = static_cast<std::size_t>(n);
     m_drivenBy.assign(size, -1);
     m_between.assign(size, -1);

@@ -7,6 +7,7 @@
 #include "core/ClinicalAnalysis.h"
 #include "core/Error.h"
 #include "core/ForwardKinematics.h"
+#include "core/Translate.h"
 
 namespace kinema::core::suit {
 namespace {
@@ -84,13 +85,17 @@ glm::dquat seededMounting(std::uint64_t seed, int sensor, double spreadDeg) {
 SensorTrack sensorTrackFromMotion(const Skeleton& skeleton, const Motion& motion, const MountingOptions& options,
                                   TrackTruth* truth) {
     if (motion.frameCount() == 0 || skeleton.jointCount() == 0)
-        throw Error("the capture has no frames to play on the suit");
+        throw Error(
+            core::translate("kinema::core::SuitTrack", "the capture has no frames to play on the suit"));
     if (!(options.calibrationSeconds >= 0.0) || !std::isfinite(options.calibrationSeconds))
-        throw Error("the calibration time must be zero or more seconds");
+        throw Error(
+            core::translate("kinema::core::SuitTrack", "the calibration time must be zero or more seconds"));
     if (!std::isfinite(options.mountingSpreadDeg) || options.mountingSpreadDeg < 0.0)
-        throw Error("the mounting spread must be zero or more degrees");
+        throw Error(
+            core::translate("kinema::core::SuitTrack", "the mounting spread must be zero or more degrees"));
     if (!(motion.frameTimeSeconds() > 0.0) || !std::isfinite(motion.frameTimeSeconds()))
-        throw Error("the capture's frame time must be a positive number of seconds");
+        throw Error(core::translate("kinema::core::SuitTrack",
+                                    "the capture's frame time must be a positive number of seconds"));
 
     const PoseCache poses(skeleton, motion);
     const JointRoleSearch roles = findRoles(skeleton, poses);
@@ -98,8 +103,13 @@ SensorTrack sensorTrackFromMotion(const Skeleton& skeleton, const Motion& motion
     t.sourceCalibration = calibrate(skeleton, motion, poses, roles.roles);
     const SegmentCalibration& cal = t.sourceCalibration;
     if (cal.segment(Segment::Pelvis).joint < 0)
-        throw Error("the capture has no pelvis frame to put the suit on: " +
-                    (cal.messages.empty() ? std::string("no hips found") : cal.messages.front()));
+        throw Error(
+            cal.messages.empty()
+                ? core::translate("kinema::core::SuitTrack",
+                                  "the capture has no pelvis frame to put the suit on: no hips found")
+                : core::format(core::translate("kinema::core::SuitTrack",
+                                               "the capture has no pelvis frame to put the suit on: %1"),
+                               {cal.messages.front()}));
 
     const std::size_t frames = motion.frameCount();
     // What each sensor follows: an anatomical segment (joint, axes), a joint times a constant, or its parent.
@@ -120,10 +130,13 @@ SensorTrack sensorTrackFromMotion(const Skeleton& skeleton, const Motion& motion
         }
         followsParent[k] = joint[k] < 0;
         if (followsParent[k] && s != sensorIndex(SensorSlot::Pelvis))
-            t.messages.push_back("the " + std::string(displayName(slot)) + " sensor moves with the " +
-                                 std::string(displayName(sensorSlot(parentSensor(slot)))) +
-                                 (onClinicalSegment(slot) ? ": the capture has no such segment"
-                                                          : ": the capture has no such joint"));
+            t.messages.push_back(core::format(
+                onClinicalSegment(slot)
+                    ? core::translate("kinema::core::SuitTrack",
+                                      "the %1 sensor moves with the %2: the capture has no such segment")
+                    : core::translate("kinema::core::SuitTrack",
+                                      "the %1 sensor moves with the %2: the capture has no such joint"),
+                {translatedDisplayName(slot), translatedDisplayName(sensorSlot(parentSensor(slot)))}));
         t.sourceJoint[k] = joint[k];
     }
     // Body frames in the capture's world at frame f (parents first: a parent has a lower slot number).
