@@ -6,13 +6,14 @@
 #include <chrono>
 
 #include "core/Error.h"
+#include "core/Translate.h"
 
 namespace kinema::io::suit {
 
 namespace cs = core::suit;
 
 namespace {
-constexpr std::uint64_t kRateWindowUs = 1'000'000;  // the measured rate: frames over about a second
+constexpr std::uint64_t kRateWindowUs = 1000000;  // the measured rate: frames over about a second (1 s)
 constexpr double kMicrosecondsPerSecond = 1e6;
 }  // namespace
 
@@ -53,10 +54,16 @@ bool SuitAcquisition::pushTo(Ring& ring, const Item& item) {
 
 SuitAcquisition::SuitAcquisition(Opener opener, AcquisitionOptions options)
     : m_opener(std::move(opener)), m_options(options) {
-    if (!m_opener) throw Error("the suit acquisition needs a way to open the device");
+    if (!m_opener)
+        throw Error(core::translate("kinema::io::SuitAcquisition",
+                                    "the suit acquisition needs a way to open the device"));
     if (m_options.frameRingCapacity < 2 || m_options.rawRingCapacity < 2)
-        throw Error("the suit acquisition's rings need room for at least two entries");
-    if (m_options.rateHz <= 0) throw Error("the suit's rate must be positive, not " + std::to_string(m_options.rateHz));
+        throw Error(core::translate("kinema::io::SuitAcquisition",
+                                    "the suit acquisition's rings need room for at least two entries"));
+    if (m_options.rateHz <= 0)
+        throw Error(core::format(
+            core::translate("kinema::io::SuitAcquisition", "the suit's rate must be positive, not %1"),
+            {std::to_string(m_options.rateHz)}));
     m_rings = std::make_unique<Rings>(m_options.frameRingCapacity, m_options.rawRingCapacity);
     m_assembler = std::make_unique<cs::FrameAssembler>(
         [this](const cs::SuitFrame& frame) {
@@ -166,15 +173,21 @@ bool SuitAcquisition::connect() {
         m_transport = m_opener();
     } catch (const std::exception& e) {
         m_transport.reset();
-        setMessage(std::string("cannot open the suit: ") + e.what());
+        setMessage(core::format(core::translate("kinema::io::SuitAcquisition", "cannot open the suit: %1"),
+                                {e.what()}));
         return false;
     }
     if (!m_transport) {
         const std::string serial = this->serial();
-        setMessage(serial.empty() ? "the suit is not connected; looking for it every " +
-                                        std::to_string(m_options.reconnectEveryMs) + " ms"
-                                  : "the suit " + serial + " is not connected; looking for it every " +
-                                        std::to_string(m_options.reconnectEveryMs) + " ms");
+        const std::string every = std::to_string(m_options.reconnectEveryMs);
+        setMessage(
+            serial.empty()
+                ? core::format(core::translate("kinema::io::SuitAcquisition",
+                                               "the suit is not connected; looking for it every %1 ms"),
+                               {every})
+                : core::format(core::translate("kinema::io::SuitAcquisition",
+                                               "the suit %1 is not connected; looking for it every %2 ms"),
+                               {serial, every}));
         return false;
     }
     std::string said;
@@ -191,21 +204,45 @@ bool SuitAcquisition::connect() {
             !pushTo(m_rings->raw, RawReport{acquisitionClockUs(), info}))
             m_rawOverflows.fetch_add(1, std::memory_order_relaxed);
     } else {
-        said = got < 0 ? "the suit did not answer DEVICE_INFO (" + m_transport->lastError() + "); carrying on"
-                       : "the suit's DEVICE_INFO was refused: " + std::string(cs::toString(e)) + "; carrying on";
+        said = got < 0
+                   ? core::format(core::translate("kinema::io::SuitAcquisition",
+                                                  "the suit did not answer DEVICE_INFO (%1); carrying on"),
+                                  {m_transport->lastError()})
+                   : core::format(core::translate("kinema::io::SuitAcquisition",
+                                                  "the suit's DEVICE_INFO was refused: %1; carrying on"),
+                                  {cs::toString(e)});
     }
     {
         std::lock_guard<std::mutex> lock(m_mutex);
         if (!serial.empty()) m_serial = serial;
     }
     const cs::Report startReport = cs::encodeStreamControl({cs::StreamCommand::Start, m_options.rateHz, false});
-    if (m_transport->sendFeature(startReport.data(), startReport.size()) < 0)
-        said += (said.empty() ? "" : "; ") + std::string("the suit refused STREAM_CONTROL start (") +
-                m_transport->lastError() + "); reading what it sends";
+    if (m_transport->sendFeature(startReport.data(), startReport.size()) < 0) {
+        const std::string refused =
+            core::format(core::translate("kinema::io::SuitAcquisition",
+                                         "the suit refused STREAM_CONTROL start (%1); reading what it sends"),
+                         {m_transport->lastError()});
+        said = said.empty() ? refused
+                            : core::format(core::translate("kinema::io::SuitAcquisition", "%1; %2",
+                                                           "two messages, one after the other"),
+                                           {said, refused});
+    }
     m_deviceRate.store(m_options.rateHz, std::memory_order_relaxed);
-    const std::string who = serial.empty() ? std::string("the suit") : "suit " + serial;
-    setMessage(said.empty() ? "connected to " + who + " at " + std::to_string(m_options.rateHz) + " Hz"
-                            : "connected to " + who + ": " + said);
+    const std::string rate = std::to_string(m_options.rateHz);
+    if (serial.empty())
+        setMessage(said.empty() ? core::format(core::translate("kinema::io::SuitAcquisition",
+                                                               "connected to the suit at %1 Hz"),
+                                               {rate})
+                                : core::format(core::translate("kinema::io::SuitAcquisition",
+                                                               "connected to the suit: %1"),
+                                               {said}));
+    else
+        setMessage(said.empty() ? core::format(core::translate("kinema::io::SuitAcquisition",
+                                                               "connected to suit %1 at %2 Hz"),
+                                               {serial, rate})
+                                : core::format(core::translate("kinema::io::SuitAcquisition",
+                                                               "connected to suit %1: %2"),
+                                               {serial, said}));
     return true;
 }
 
@@ -243,8 +280,12 @@ void SuitAcquisition::run() noexcept {
                 m_assembler->reset();
                 m_rateWindowOpen = false;
                 m_reconnects.fetch_add(1, std::memory_order_relaxed);
-                setMessage(message() + "; reconnected: epoch " + std::to_string(m_epoch.load() + 1) +
-                           " (the sequence starts again; calibrate again if the suit was switched off)");
+                setMessage(core::format(
+                    core::translate(
+                        "kinema::io::SuitAcquisition",
+                        "%1; reconnected: epoch %2 (the sequence starts again; calibrate again if the "
+                        "suit was switched off)"),
+                    {message(), std::to_string(m_epoch.load() + 1)}));
             }
             connectedBefore = true;
             m_epoch.fetch_add(1, std::memory_order_relaxed);
@@ -257,22 +298,34 @@ void SuitAcquisition::run() noexcept {
             m_assembler->flush();
             publish(m_assembler->counters());
             if (replay) {
-                setMessage("the replayed log ended: " + why);
+                setMessage(core::format(
+                    core::translate("kinema::io::SuitAcquisition", "the replayed log ended: %1"), {why}));
                 m_state.store(AcquisitionState::Ended, std::memory_order_release);
                 return;
             }
             const std::string serial = this->serial();
-            setMessage((serial.empty() ? std::string("the suit") : "suit " + serial) +
-                       " was disconnected (" + why + "); looking for it again every " +
-                       std::to_string(m_options.reconnectEveryMs) + " ms");
+            const std::string every = std::to_string(m_options.reconnectEveryMs);
+            setMessage(
+                serial.empty()
+                    ? core::format(core::translate("kinema::io::SuitAcquisition",
+                                                   "the suit was disconnected (%1); looking for it again "
+                                                   "every %2 ms"),
+                                   {why, every})
+                    : core::format(
+                          core::translate("kinema::io::SuitAcquisition",
+                                          "suit %1 was disconnected (%2); looking for it again every "
+                                          "%3 ms"),
+                          {serial, why, every}));
             m_state.store(AcquisitionState::Disconnected, std::memory_order_release);
             waitReconnect();
         }
         if (m_transport) {
             const cs::Report stopReport = cs::encodeStreamControl({cs::StreamCommand::Stop, 0, false});
             if (m_transport->sendFeature(stopReport.data(), stopReport.size()) < 0)
-                setMessage(message() + "; stopped, but the suit refused STREAM_CONTROL stop (" +
-                           m_transport->lastError() + ")");
+                setMessage(core::format(
+                    core::translate("kinema::io::SuitAcquisition",
+                                    "%1; stopped, but the suit refused STREAM_CONTROL stop (%2)"),
+                    {message(), m_transport->lastError()}));
             m_transport.reset();
         }
         m_assembler->flush();
@@ -280,11 +333,14 @@ void SuitAcquisition::run() noexcept {
         m_state.store(AcquisitionState::Stopped, std::memory_order_release);
     } catch (const std::exception& e) {
         m_transport.reset();
-        setMessage(std::string("the acquisition stopped on an error: ") + e.what());
+        setMessage(core::format(
+            core::translate("kinema::io::SuitAcquisition", "the acquisition stopped on an error: %1"),
+            {e.what()}));
         m_state.store(AcquisitionState::Stopped, std::memory_order_release);
     } catch (...) {
         m_transport.reset();
-        setMessage("the acquisition stopped on an unknown error");
+        setMessage(
+            core::translate("kinema::io::SuitAcquisition", "the acquisition stopped on an unknown error"));
         m_state.store(AcquisitionState::Stopped, std::memory_order_release);
     }
 }

@@ -10,6 +10,7 @@
 #include <deque>
 #include <thread>
 
+#include "core/Translate.h"
 #include "io/SuitTransport.h"
 
 namespace kinema::io::suit {
@@ -40,7 +41,9 @@ public:
         }
         if (m_pending.empty()) {
             if (m_connected) return 0;
-            m_error = "the emulated suit " + m_serial + " was unplugged";
+            m_error = core::format(
+                core::translate("kinema::io::SuitEmulatedTransport", "the emulated suit %1 was unplugged"),
+                {m_serial});
             return -1;
         }
         const cs::Report& r = m_pending.front();
@@ -54,7 +57,10 @@ public:
         cs::Report out{};
         const int n = m_emulator.getFeature(id, out);
         if (n < 0) {
-            m_error = "the emulated suit stalled feature report " + std::to_string(id) + " (Broken pipe)";
+            m_error =
+                core::format(core::translate("kinema::io::SuitEmulatedTransport",
+                                             "the emulated suit stalled feature report %1 (Broken pipe)"),
+                             {std::to_string(id)});
             return -1;
         }
         const std::size_t copied = std::min({size, out.size(), static_cast<std::size_t>(n)});
@@ -68,12 +74,14 @@ public:
 
     int sendFeature(const std::uint8_t* data, std::size_t size) override {
         const int n = m_emulator.setFeature(data, size);
-        if (n < 0) m_error = "the emulated suit stalled a feature report (Broken pipe)";
+        if (n < 0)
+            m_error = core::translate("kinema::io::SuitEmulatedTransport",
+                                      "the emulated suit stalled a feature report (Broken pipe)");
         return n;
     }
 
     int write(const std::uint8_t*, std::size_t) override {
-        m_error = "the suit has no output reports";
+        m_error = core::translate("kinema::io::SuitEmulatedTransport", "the suit has no output reports");
         return -1;
     }
 

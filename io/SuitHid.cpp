@@ -10,6 +10,7 @@
 #include <utility>
 
 #include "core/SuitProtocol.h"
+#include "core/Translate.h"
 #include "io/SuitTransport.h"
 
 namespace kinema::io::suit {
@@ -28,7 +29,9 @@ bool initHidapi(std::string* error) {
     static std::once_flag once;
     static int result = 0;
     std::call_once(once, [] { result = hid_init(); });
-    if (result != 0 && error) *error = "The USB HID library (hidapi) could not be initialised.";
+    if (result != 0 && error)
+        *error =
+            core::translate("kinema::io::SuitHid", "The USB HID library (hidapi) could not be initialised.");
     return result == 0;
 }
 
@@ -60,7 +63,7 @@ std::string toUtf8(const wchar_t* w) {
 // The text of hidapi's last error (of `dev`, or of the last global call when null).
 std::string hidErrorText(hid_device* dev) {
     const std::string text = toUtf8(hid_error(dev));
-    return text.empty() ? std::string("unknown hidapi error") : text;
+    return text.empty() ? core::translate("kinema::io::SuitHid", "unknown hidapi error") : text;
 }
 
 bool isSuit(const hid_device_info& d) {
@@ -96,12 +99,21 @@ std::vector<SuitDeviceInfo> enumerateLocked(std::string* error) {
     if (suits.empty() && error) {
         const std::string hidapiSays = otherInterfaces ? std::string() : hidErrorText(nullptr);
         if (otherInterfaces)
-            *error = "No suit is connected: a USB device 1209:5EED is, but none of its interfaces is on the vendor "
-                     "usage page 0xFF00 (usage 0x01).";
-        else if (hidapiSays.rfind("No HID devices", 0) == 0)
-            *error = "No suit is connected (looked for USB HID 1209:5EED on the vendor usage page 0xFF00).";
+            *error =
+                core::translate("kinema::io::SuitHid",
+                                "No suit is connected: a USB device 1209:5EED is, but none of its interfaces "
+                                "is on the vendor usage page 0xFF00 (usage 0x01).");
+        else if (hidapiSays.rfind("No HID devices", 0) == 0)  // hidapi's own words
+            *error =
+                core::translate("kinema::io::SuitHid",
+                                "No suit is connected (looked for USB HID 1209:5EED on the vendor usage page "
+                                "0xFF00).");
         else
-            *error = "No suit was found: the HID devices could not be listed (hidapi: " + hidapiSays + ").";
+            *error = core::format(
+                core::translate("kinema::io::SuitHid",
+                                "No suit was found: the HID devices could not be listed (hidapi: "
+                                "%1)."),
+                {hidapiSays});
     }
     return suits;
 }
@@ -119,32 +131,49 @@ public:
         if (n < 0) {
             // hidraw reports an unplugged device as a poll error; hidapi then says "device disconnected".
             disconnected_ = true;
-            lastError_ = "The suit " + info_.serial + " (" + info_.path + ") is gone: " + hidErrorText(dev_);
+            lastError_ = core::format(core::translate("kinema::io::SuitHid", "The suit %1 (%2) is gone: %3"),
+                                      {info_.serial, info_.path, hidErrorText(dev_)});
             return -1;
         }
         return n;
     }
 
     int getFeature(std::uint8_t id, std::uint8_t* buffer, std::size_t size) override {
-        if (size == 0) return fail("feature report 0x" + hex(id) + ": the buffer is empty.");
+        if (size == 0)
+            return fail(core::format(
+                core::translate("kinema::io::SuitHid", "feature report 0x%1: the buffer is empty."),
+                {hex(id)}));
         buffer[0] = id;
         const int n = hid_get_feature_report(dev_, buffer, size);
         // A stalled (unknown) report: "ioctl (GFEATURE): Broken pipe"; the device stays usable.
-        if (n < 0) return fail("Reading feature report 0x" + hex(id) + " failed: " + hidErrorText(dev_));
+        if (n < 0)
+            return fail(
+                core::format(core::translate("kinema::io::SuitHid", "Reading feature report 0x%1 failed: %2"),
+                             {hex(id), hidErrorText(dev_)}));
         return n;
     }
 
     int sendFeature(const std::uint8_t* data, std::size_t size) override {
-        if (size == 0) return fail("Sending a feature report failed: it is empty.");
+        if (size == 0)
+            return fail(
+                core::translate("kinema::io::SuitHid", "Sending a feature report failed: it is empty."));
         const int n = hid_send_feature_report(dev_, data, size);
-        if (n < 0) return fail("Sending feature report 0x" + hex(data[0]) + " failed: " + hidErrorText(dev_));
+        if (n < 0)
+            return fail(
+                core::format(core::translate("kinema::io::SuitHid", "Sending feature report 0x%1 failed: %2"),
+                             {hex(data[0]), hidErrorText(dev_)}));
         return n;
     }
 
     int write(const std::uint8_t* data, std::size_t size) override {
-        if (size == 0) return fail("Sending an output report failed: it is empty.");
+        if (size == 0)
+            return fail(
+                core::translate("kinema::io::SuitHid", "Sending an output report failed: it is empty."));
         const int n = hid_write(dev_, data, size);
-        if (n < 0) return fail("Sending output report 0x" + hex(data[0]) + " failed: " + hidErrorText(dev_));
+        if (n < 0)
+            return fail(
+                core::format(core::translate("kinema::io::SuitHid", "Sending output report 0x%1 failed: %2"),
+                             {hex(data[0]), hidErrorText(dev_)}));
         return n;
     }
 
@@ -189,13 +218,22 @@ std::unique_ptr<SuitTransport> openHidSuit(const std::string& serialOrPath, std:
         if (!found && s.path == serialOrPath) found = &s;
     if (!found) {
         if (error) {
-            *error = "No suit with serial number or path '" + serialOrPath + "' is connected";
             if (suits.empty()) {
-                *error += ". " + why;
+                *error =
+                    core::format(core::translate("kinema::io::SuitHid",
+                                                 "No suit with serial number or path '%1' is connected. %2"),
+                                 {serialOrPath, why});
             } else {
-                *error += " (connected:";
-                for (const SuitDeviceInfo& s : suits) *error += " " + s.serial + " at " + s.path;
-                *error += ").";
+                std::string connected;  // " SERIAL at PATH" for each
+                for (const SuitDeviceInfo& s : suits)
+                    connected +=
+                        " " + core::format(core::translate("kinema::io::SuitHid", "%1 at %2",
+                                                           "a connected suit: its serial at its path"),
+                                           {s.serial, s.path});
+                *error = core::format(core::translate("kinema::io::SuitHid",
+                                                      "No suit with serial number or path '%1' is connected "
+                                                      "(connected:%2)."),
+                                      {serialOrPath, connected});
             }
         }
         return nullptr;
@@ -204,8 +242,11 @@ std::unique_ptr<SuitTransport> openHidSuit(const std::string& serialOrPath, std:
     if (!dev) {
         // Most often the permissions of /dev/hidrawN: resources/udev/70-kinema-suit.rules grants them.
         if (error)
-            *error = "The suit " + found->serial + " at " + found->path + " could not be opened: " +
-                     hidErrorText(nullptr) + " (without root, install resources/udev/70-kinema-suit.rules).";
+            *error = core::format(
+                core::translate("kinema::io::SuitHid",
+                                "The suit %1 at %2 could not be opened: %3 (without root, install "
+                                "resources/udev/70-kinema-suit.rules)."),
+                {found->serial, found->path, hidErrorText(nullptr)});
         return nullptr;
     }
     return std::make_unique<HidTransport>(dev, *found);

@@ -70,6 +70,9 @@ public:
     const std::filesystem::path& path() const { return m_path; }
 
 private:
+    /// Throws IoError "PATH: cannot write the raw suit log: " + strerror(error).
+    [[noreturn]] void failWrite(int error) const;
+
     std::filesystem::path m_path;
     std::FILE* m_file = nullptr;
     std::uint64_t m_count = 0;

@@ -9,6 +9,7 @@
 #include <nlohmann/json.hpp>
 
 #include "core/Error.h"
+#include "core/Translate.h"
 #include "io/AtomicFile.h"
 #include "io/Bvh.h"
 
@@ -56,7 +57,9 @@ SuitRecorder::SuitRecorder(std::filesystem::path bvhPath, core::Skeleton skeleto
       m_info(std::move(info)),
       m_options(options) {
     if (!(m_frameTime > 0) || !std::isfinite(m_frameTime))
-        throw Error(m_path.string() + ": the recording's frame time must be positive");
+        throw Error(core::format(
+            core::translate("kinema::io::SuitRecorder", "%1: the recording's frame time must be positive"),
+            {m_path.string()}));
     m_channels = static_cast<std::size_t>(m_skeleton.channelCount());
     m_row.assign(m_channels, 0.0);
     m_lastRow.assign(m_channels, 0.0);
@@ -66,15 +69,25 @@ SuitRecorder::SuitRecorder(std::filesystem::path bvhPath, core::Skeleton skeleto
 
     std::string header = writeBvhText(m_skeleton, core::Motion(std::vector<double>{}, m_channels, m_frameTime));
     const std::size_t at = header.rfind(kFramesLine);
-    if (at == std::string::npos) throw Error(m_path.string() + ": the BVH writer wrote no \"Frames:\" line");
+    if (at == std::string::npos)
+        throw Error(core::format(
+            core::translate("kinema::io::SuitRecorder", "%1: the BVH writer wrote no \"Frames:\" line"),
+            {m_path.string()}));
     const std::size_t field = at + std::strlen("\nFrames: ");
     header.replace(field, 1, countField(0));
     m_countOffset = static_cast<long>(field);
 
     m_file = std::fopen(m_path.string().c_str(), "w+b");
-    if (!m_file) throw IoError(m_path.string() + ": cannot create the recording: " + std::strerror(errno));
-    if (std::fwrite(header.data(), 1, header.size(), m_file) != header.size()) failWrite("cannot write the header");
-    if (std::fflush(m_file) != 0) failWrite("cannot write the header");
+    if (!m_file)
+        failWrite([] {
+            return core::translate("kinema::io::SuitRecorder", "%1: cannot create the recording: %2");
+        });
+    if (std::fwrite(header.data(), 1, header.size(), m_file) != header.size())
+        failWrite(
+            [] { return core::translate("kinema::io::SuitRecorder", "%1: cannot write the header: %2"); });
+    if (std::fflush(m_file) != 0)
+        failWrite(
+            [] { return core::translate("kinema::io::SuitRecorder", "%1: cannot write the header: %2"); });
     if (m_options.rawLog) m_log = std::make_unique<SuitRawLogWriter>(rawLogPath());
     writeMetadata(false, nullptr);
 }
@@ -91,8 +104,9 @@ SuitRecorder::~SuitRecorder() {
 std::filesystem::path SuitRecorder::rawLogPath() const { return m_path.string() + ".suitlog"; }
 std::filesystem::path SuitRecorder::metadataPath() const { return m_path.string() + ".recording.json"; }
 
-void SuitRecorder::failWrite(const std::string& what) const {
-    throw IoError(m_path.string() + ": " + what + ": " + std::strerror(errno));
+void SuitRecorder::failWrite(std::string (*pattern)()) const {
+    const int e = errno;  // before the look-up, which may set errno
+    throw IoError(core::format(pattern(), {m_path.string(), std::strerror(e)}));
 }
 
 void SuitRecorder::writeRow(const double* row, RowFlag flag) {
@@ -102,7 +116,8 @@ void SuitRecorder::writeRow(const double* row, RowFlag flag) {
         appendNumber(m_text, row[c]);
     }
     m_text += '\n';
-    if (std::fwrite(m_text.data(), 1, m_text.size(), m_file) != m_text.size()) failWrite("cannot write a frame");
+    if (std::fwrite(m_text.data(), 1, m_text.size(), m_file) != m_text.size())
+        failWrite([] { return core::translate("kinema::io::SuitRecorder", "%1: cannot write a frame: %2"); });
     if (flag != RowFlag::Received) addToRanges(m_ranges[static_cast<std::size_t>(flag)], m_rows);
     ++m_rows;
     if (++m_rowsSincePatch >= m_patchEveryRows) checkpoint();
@@ -128,7 +143,9 @@ void SuitRecorder::fillGap(const cs::SuitFrame& next, std::size_t missing) {
 }
 
 const double* SuitRecorder::addFrame(const cs::SuitFrame& frame, std::uint32_t epoch, std::uint64_t hostUs) {
-    if (m_finished) throw Error(m_path.string() + ": the recording is finished");
+    if (m_finished)
+        throw Error(core::format(core::translate("kinema::io::SuitRecorder", "%1: the recording is finished"),
+                                 {m_path.string()}));
     std::size_t missing = 0;
     if (!m_haveLast) {
         m_firstSequence = frame.sequence;
@@ -172,12 +189,16 @@ void SuitRecorder::checkpoint() {
     if (!m_file) return;
     if (m_log) m_log->flush();
     if (m_rows == m_patchedRows) return;
-    if (std::fflush(m_file) != 0) failWrite("cannot write the frames");
+    if (std::fflush(m_file) != 0)
+        failWrite(
+            [] { return core::translate("kinema::io::SuitRecorder", "%1: cannot write the frames: %2"); });
     const std::string field = countField(m_rows);
     if (std::fseek(m_file, m_countOffset, SEEK_SET) != 0 ||
         std::fwrite(field.data(), 1, field.size(), m_file) != field.size() || std::fflush(m_file) != 0 ||
         std::fseek(m_file, 0, SEEK_END) != 0)
-        failWrite("cannot update the frame count");
+        failWrite([] {
+            return core::translate("kinema::io::SuitRecorder", "%1: cannot update the frame count: %2");
+        });
     m_patchedRows = m_rows;
     m_rowsSincePatch = 0;
 }
@@ -187,7 +208,9 @@ void SuitRecorder::finish(const AcquisitionCounters& counters) {
     checkpoint();
     const int closed = std::fclose(m_file);
     m_file = nullptr;
-    if (closed != 0) failWrite("cannot close the recording");
+    if (closed != 0)
+        failWrite(
+            [] { return core::translate("kinema::io::SuitRecorder", "%1: cannot close the recording: %2"); });
     if (m_log) m_log->close();
     m_finished = true;
     writeMetadata(true, &counters);

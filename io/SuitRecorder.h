@@ -103,7 +103,9 @@ private:
     void writeRow(const double* row, RowFlag flag);
     void fillGap(const core::suit::SuitFrame& next, std::size_t missing);
     void writeMetadata(bool complete, const AcquisitionCounters* counters);
-    [[noreturn]] void failWrite(const std::string& what) const;
+    /// Throws IoError(pattern() with the path as %1 and strerror(errno) as %2); errno is read first, then
+    /// pattern() looks the sentence up (core/Translate.h).
+    [[noreturn]] void failWrite(std::string (*pattern)()) const;
 
     std::filesystem::path m_path;
     core::Skeleton m_skeleton;

@@ -10,6 +10,7 @@
 #include <thread>
 
 #include "core/Error.h"
+#include "core/Translate.h"
 #include "io/SuitRawLog.h"
 #include "io/SuitTransport.h"
 
@@ -37,13 +38,19 @@ public:
             }
         }
         // A cut-short tail is said where a user of the transport looks for what went wrong.
-        for (const std::string& w : m_warnings) m_error += (m_error.empty() ? "" : "; ") + w;
+        for (const std::string& w : m_warnings)
+            m_error = m_error.empty() ? w
+                                      : core::format(core::translate("kinema::io::SuitReplay", "%1; %2",
+                                                                     "two messages, one after the other"),
+                                                     {m_error, w});
         m_start = std::chrono::steady_clock::now();
     }
 
     int read(std::uint8_t* buffer, std::size_t size, int timeoutMs) override {
         if (m_next >= m_input.size()) {
-            m_error = m_path.string() + ": the log ended after " + std::to_string(m_input.size()) + " reports";
+            m_error =
+                core::format(core::translate("kinema::io::SuitReplay", "%1: the log ended after %2 reports"),
+                             {m_path.string(), std::to_string(m_input.size())});
             return -1;
         }
         const RawReport& r = m_input[m_next];
@@ -66,7 +73,9 @@ public:
     int getFeature(std::uint8_t id, std::uint8_t* buffer, std::size_t size) override {
         const auto it = m_features.find(id);
         if (it == m_features.end()) {
-            m_error = m_path.string() + ": the log holds no answer to feature report " + std::to_string(id);
+            m_error = core::format(
+                core::translate("kinema::io::SuitReplay", "%1: the log holds no answer to feature report %2"),
+                {m_path.string(), std::to_string(id)});
             return -1;
         }
         const std::size_t n = std::min(size, it->second.size());

@@ -8,6 +8,7 @@
 
 #include "core/Error.h"
 #include "core/SuitSolver.h"
+#include "core/Translate.h"
 
 namespace kinema::io::suit {
 
@@ -15,7 +16,7 @@ namespace cs = core::suit;
 
 namespace {
 constexpr auto kIdleSleep = std::chrono::microseconds(500);  // nothing in the rings: look again after this
-constexpr std::uint64_t kIdleCheckpointUs = 50'000;           // no frame for this long: flush the recording
+constexpr std::uint64_t kIdleCheckpointUs = 50000;  // no frame for this long (50 ms): flush the recording
 constexpr std::uint64_t kLatencyBucketUs = 10;
 }  // namespace
 
@@ -194,8 +195,11 @@ void SuitSession::applyCommands() {
                 std::lock_guard<std::mutex> lock(m_mutex);
                 m_status.recording = true;
                 m_status.recordedFrames = 0;
-                m_status.message = "recording to " + c.recording.bvhPath.string() +
-                                   (m_calibration ? "" : " once the suit is calibrated");
+                m_status.message = core::format(
+                    m_calibration ? core::translate("kinema::io::SuitSession", "recording to %1")
+                                  : core::translate("kinema::io::SuitSession",
+                                                    "recording to %1 once the suit is calibrated"),
+                    {c.recording.bvhPath.string()});
                 break;
             }
             case Command::StopRecording: finishRecording(); break;
@@ -222,7 +226,8 @@ void SuitSession::finishRecording() {
     m_status.recording = false;
     m_status.recordedFrames = rows;
     ++m_status.recordingsFinished;
-    m_status.message = "recorded " + std::to_string(rows) + " frames to " + path;
+    m_status.message = core::format(core::translate("kinema::io::SuitSession", "recorded %1 frames to %2"),
+                                    {std::to_string(rows), path});
     if (m_status.state == SessionState::Recording) m_status.state = SessionState::Calibrated;
 }
 
@@ -236,9 +241,11 @@ void SuitSession::process(const AcquiredFrame& f) {
                 std::lock_guard<std::mutex> lock(m_mutex);
                 m_publishedCalibration = m_calibration;
             }
-            say("heading reset: forward is where the subject faces now");
+            say(core::translate("kinema::io::SuitSession",
+                                "heading reset: forward is where the subject faces now"));
         } catch (const cs::CalibrationError& e) {
-            say(std::string("the heading could not be reset: ") + e.what());
+            say(core::format(core::translate("kinema::io::SuitSession", "the heading could not be reset: %1"),
+                             {e.what()}));
         }
     }
     SessionState state = m_recorder && m_solver ? SessionState::Recording
@@ -354,7 +361,8 @@ void SuitSession::run() noexcept {
         std::lock_guard<std::mutex> lock(m_mutex);
         if (m_status.state != SessionState::Ended) m_status.state = SessionState::Stopped;
     } catch (const std::exception& e) {
-        fail(std::string("the suit session stopped: ") + e.what());
+        fail(core::format(core::translate("kinema::io::SuitSession", "the suit session stopped: %1"),
+                          {e.what()}));
         try {
             if (m_recorder) m_recorder->checkpoint();
         } catch (const std::exception&) {  // the first error is the one said

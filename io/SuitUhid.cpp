@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "core/Error.h"
+#include "core/Translate.h"
 
 namespace kinema::io::suit {
 namespace {
@@ -40,8 +41,11 @@ std::vector<std::uint8_t> reportDescriptor() {
 }
 
 void send(std::FILE* f, const uhid_event& ev) {
-    if (std::fwrite(&ev, sizeof ev, 1, f) != 1)
-        throw IoError(std::string(kUhidPath) + ": cannot write: " + std::strerror(errno));
+    if (std::fwrite(&ev, sizeof ev, 1, f) != 1) {
+        const int e = errno;  // before the look-up, which may set errno
+        throw IoError(core::format(core::translate("kinema::io::SuitUhid", "%1: cannot write: %2"),
+                                   {kUhidPath, std::strerror(e)}));
+    }
 }
 
 }  // namespace
@@ -53,7 +57,11 @@ bool uhidAvailable() {
 
 std::uint64_t runUhidSuit(cs::SuitEmulator emulator, double seconds, const std::function<bool()>& keepGoing) {
     std::FILE* f = std::fopen(kUhidPath, "r+b");
-    if (!f) throw IoError(std::string(kUhidPath) + ": cannot open: " + std::strerror(errno));
+    if (!f) {
+        const int e = errno;  // before the look-up, which may set errno
+        throw IoError(core::format(core::translate("kinema::io::SuitUhid", "%1: cannot open: %2"),
+                                   {kUhidPath, std::strerror(e)}));
+    }
     std::setvbuf(f, nullptr, _IONBF, 0);
     std::uint64_t written = 0;
     try {
