@@ -10,6 +10,7 @@
 #include "core/SuitEmulator.h"
 #include "core/SuitSolver.h"
 #include "core/SuitTrack.h"
+#include "core/Translate.h"
 #include "io/SuitDemoTrack.h"
 
 using namespace kinema;
@@ -131,6 +132,62 @@ TEST(SuitCalibration, RefusesAMovingSubjectAndNamesTheSensor) {
     while (collector.push(frameOf(track, 0, i + still)) != CalibrationCollector::State::Done) ++still;
     EXPECT_EQ(still + 1, 120u);
     EXPECT_NO_THROW(collector.result());
+}
+
+namespace {
+
+/// A translation that marks what it was asked: "[context|text]".
+std::string bracketed(const char* context, const char* text, const char*, int) {
+    return std::string("[") + context + "|" + text + "]";
+}
+
+/// Uninstalls the hook when the test ends, even when it fails, so that the other tests stay English.
+struct HookGuard {
+    explicit HookGuard(core::TranslateHook hook) { core::setTranslateHook(hook); }
+    ~HookGuard() { core::setTranslateHook(nullptr); }
+    HookGuard(const HookGuard&) = delete;
+    HookGuard& operator=(const HookGuard&) = delete;
+};
+
+}  // namespace
+
+// The messages under the Acquisition panel's calibration bar are whole sentences looked up in the user's
+// language, the pose and the sensor named in it in that language too (the sensor by the program's
+// vocabulary), the numbers filled in afterwards.
+TEST(SuitCalibration, ItsMessagesAreLookedUpAndThenFilledIn) {
+    const SensorTrack track = io::suit::demoSensorTrack(MountingOptions{});
+    const HookGuard guard(&bracketed);
+    const std::string pose = "[kinema::core::SuitBody|n-pose]";
+    CalibrationCollector collector(CalibrationPose::NPose, 1.0, 3.0);
+    EXPECT_EQ(collector.message(),
+              "[kinema::core::SuitCalibration|Stand still in the " + pose + ": waiting for the suit]");
+    ASSERT_EQ(collector.push(frameOf(track, 0, 0)), CalibrationCollector::State::Collecting);
+    EXPECT_EQ(collector.message(),
+              "[kinema::core::SuitCalibration|Hold still in the " + pose + ": 1.0 s left]");
+    // The right forearm turns 0.5 degrees a frame: refused at 3.5 degrees (the limit is 3).
+    const auto forearm = static_cast<std::size_t>(sensorIndex(SensorSlot::RightForearm));
+    CalibrationCollector::State state = CalibrationCollector::State::Collecting;
+    for (std::size_t i = 1; i < 20 && state == CalibrationCollector::State::Collecting; ++i) {
+        SuitFrame f = frameOf(track, 0, i);
+        f.orientation[forearm] =
+            glm::angleAxis(0.5 * static_cast<double>(i) * kPi / 180.0, glm::dvec3(0.0, 1.0, 0.0)) *
+            f.orientation[forearm];
+        state = collector.push(f);
+    }
+    ASSERT_EQ(state, CalibrationCollector::State::Moving);
+    const std::string refusal =
+        "[kinema::core::SuitCalibration|The [kinema::ui::Vocabulary|right forearm] sensor moved 3.5 degrees: "
+        "stand "
+        "still in the " +
+        pose + " and try again]";
+    EXPECT_EQ(collector.message(), refusal);
+    try {
+        collector.result();
+        ADD_FAILURE() << "an uncalibrated collector gave a result";
+    } catch (const Error& e) {
+        EXPECT_EQ(std::string(e.what()),
+                  "[kinema::core::SuitCalibration|the suit is not calibrated yet: " + refusal + "]");
+    }
 }
 
 TEST(SuitCalibration, CountsDownAndIgnoresStaleSamples) {
