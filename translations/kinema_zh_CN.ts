@@ -1248,6 +1248,590 @@
         <source>no display (DISPLAY is not set), so the desktop program cannot start; these commands work without one: %1.</source>
         <translation>没有显示器（未设置 DISPLAY），桌面程序无法启动；以下命令无需显示器即可使用：%1。</translation>
     </message>
+    <message>
+        <source>gait band:</source>
+        <translation>范围带：</translation>
+    </message>
+    <message>
+        <source>%1, nearest to the walking speed %2 m/s; judged: the frames of %3 gait cycles against mean +- 2 SD at each % of the cycle</source>
+        <translation>%1，与步行速度 %2 m/s 最接近；判定方式：%3 个步态周期的各帧对照周期每个 % 处的均值 ± 2 SD</translation>
+    </message>
+    <message>
+        <source>%1, as the walking speed is not known; judged: the frames of %2 gait cycles against mean +- 2 SD at each % of the cycle</source>
+        <translation>%1，因步行速度未知；判定方式：%2 个步态周期的各帧对照周期每个 % 处的均值 ± 2 SD</translation>
+    </message>
+    <message>
+        <source>%1-%2 (%3-%4 s), %5 leading reference frames excluded</source>
+        <translation>%1-%2（%3-%4 秒），已排除开头 %5 帧参考姿势</translation>
+    </message>
+    <message>
+        <source>zero:</source>
+        <translation>零位：</translation>
+    </message>
+    <message>
+        <source>tolerance:</source>
+        <translation>容差：</translation>
+    </message>
+    <message>
+        <source>%1 deg for (0, 0) entries; borderline margin %2 deg</source>
+        <translation>(0, 0) 项 %1°；临界容差 %2°</translation>
+    </message>
+    <message>
+        <source>(0,0 +- tolerance)</source>
+        <translation>（0,0 ± 容差）</translation>
+    </message>
+    <message>
+        <source>worst %1 %2 deg beyond, %3% of frames</source>
+        <translation>最差 %1 超出 %2°，占 %3% 的帧</translation>
+    </message>
+    <message>
+        <source>range %1 vs %2 (%3)  peak %4 vs %5 (%6)</source>
+        <translation>活动范围 %1 对 %2（%3）  峰值 %4 对 %5（%6）</translation>
+    </message>
+    <message>
+        <source>--reference-frame %1 is beyond the last frame (%2 frames)</source>
+        <translation>--reference-frame %1 超出了最后一帧（共 %2 帧）</translation>
+    </message>
+    <message>
+        <source>--joints: unknown joint &apos;%1&apos; (expected hip, knee, ankle, shoulder, elbow)</source>
+        <translation>--joints：未知关节 &apos;%1&apos;（应为 hip、knee、ankle、shoulder、elbow）</translation>
+    </message>
+    <message>
+        <source>--base motion needs --skeleton FILE.bvh</source>
+        <translation>--base motion 需要 --skeleton FILE.bvh</translation>
+    </message>
+    <message>
+        <source>%1 has no motion frames to use as a base</source>
+        <translation>%1 没有可用作基础的运动帧</translation>
+    </message>
+    <message>
+        <source>--fps cannot change the frame rate of a base motion (use --base rest)</source>
+        <translation>--fps 不能改变基础运动的帧率（请使用 --base rest）</translation>
+    </message>
+    <message>
+        <source>wrote %1: %2 frames at %3 fps, %4 curves, base %5</source>
+        <translation>已写入 %1：%2 帧，%3 fps，%4 条曲线，基础 %5</translation>
+    </message>
+    <message>
+        <source>wrote %1: %2 frames at %3 fps, %4 curves, base %5, walking at %6 units/s</source>
+        <translation>已写入 %1：%2 帧，%3 fps，%4 条曲线，基础 %5，步行速度 %6 单位/秒</translation>
+    </message>
+    <message>
+        <source>wrote %1: %2 frames at %3 fps, %4 curves, base %5, cycle %6 s</source>
+        <translation>已写入 %1：%2 帧，%3 fps，%4 条曲线，基础 %5，周期 %6 秒</translation>
+    </message>
+    <message>
+        <source>wrote %1: %2 frames at %3 fps, %4 curves, base %5, cycle %6 s, walking at %7 units/s</source>
+        <translation>已写入 %1：%2 帧，%3 fps，%4 条曲线，基础 %5，周期 %6 秒，步行速度 %7 单位/秒</translation>
+    </message>
+    <message>
+        <source>wrote %1: %2 joints, %3 frames</source>
+        <translation>已写入 %1：%2 个关节，%3 帧</translation>
+    </message>
+    <message>
+        <source>-o OUT.bvh is required to bake a demo</source>
+        <translation>烘焙示例需要 -o OUT.bvh</translation>
+    </message>
+    <message>
+        <source>wrote %1: %2 frames of &quot;%3&quot;</source>
+        <translation>已写入 %1：“%3”的 %2 帧</translation>
+    </message>
+    <message>
+        <source>Without a suit, &apos;kinema record --device emulator&apos; records from the software suit.</source>
+        <translation>没有动捕服时，&apos;kinema record --device emulator&apos; 从软件模拟服录制。</translation>
+    </message>
+    <message>
+        <source>%1 suit connected:</source>
+        <translation>已连接 %1 套动捕服：</translation>
+    </message>
+    <message>
+        <source>%1 suits connected:</source>
+        <translation>已连接 %1 套动捕服：</translation>
+    </message>
+    <message>
+        <source>Record from one with &apos;kinema record --device SERIAL&apos;. Opening it needs read and write access to its /dev/hidraw node (resources/udev/70-kinema-suit.rules).</source>
+        <translation>用 &apos;kinema record --device SERIAL&apos; 从其中一套录制。打开它需要对其 /dev/hidraw 节点有读写权限（resources/udev/70-kinema-suit.rules）。</translation>
+    </message>
+    <message>
+        <source>give either -o LOG.suitlog or --uhid</source>
+        <translation>请给出 -o LOG.suitlog 或 --uhid 二者之一</translation>
+    </message>
+    <message>
+        <source>--uhid needs /dev/uhid (the uhid kernel module, usually root), which this system does not have; write a log with -o LOG.suitlog instead</source>
+        <translation>--uhid 需要 /dev/uhid（uhid 内核模块，通常需要 root 权限），本系统没有；请改用 -o LOG.suitlog 写入日志</translation>
+    </message>
+    <message>
+        <source>playing %1 on a virtual suit (/dev/uhid, 1209:5EED, serial %2) for %3 s</source>
+        <translation>正在虚拟动捕服（/dev/uhid，1209:5EED，序列号 %2）上播放 %1，时长 %3 秒</translation>
+    </message>
+    <message>
+        <source>sent %1 reports</source>
+        <translation>已发送 %1 个报告</translation>
+    </message>
+    <message>
+        <source>wrote %1: %2 reports, %3 frames (%4 s at %5 Hz: %6 frames standing still, then %7 of %8), %9 chunks lost</source>
+        <translation>已写入 %1：%2 个报告，%3 帧（%4 秒，%5 Hz：先静止站立 %6 帧，然后是 %8 的 %7 帧），丢失 %9 个数据块</translation>
+    </message>
+    <message>
+        <source>replay it with: kinema record --device replay:%1 -o OUT.bvh --seconds N</source>
+        <translation>回放方法：kinema record --device replay:%1 -o OUT.bvh --seconds N</translation>
+    </message>
+    <message>
+        <source>--joints: unknown joint or angle &apos;%1&apos; (expected hip, knee, ankle, shoulder, elbow or a column such as knee_left_flexion)</source>
+        <translation>--joints：未知关节或角度 &apos;%1&apos;（应为 hip、knee、ankle、shoulder、elbow 或 knee_left_flexion 这样的列名）</translation>
+    </message>
+    <message>
+        <source>%1 expects FIRST:LAST (a half-open frame range)</source>
+        <translation>%1 需要 FIRST:LAST（左闭右开的帧范围）</translation>
+    </message>
+    <message>
+        <source>%1 %2 holds fewer than 2 frames</source>
+        <translation>%1 %2 不足 2 帧</translation>
+    </message>
+    <message>
+        <source>--reference-frame %1 is beyond the last frame</source>
+        <translation>--reference-frame %1 超出了最后一帧</translation>
+    </message>
+    <message>
+        <source>nothing to fit: none of the chosen joints was found in %1</source>
+        <translation>没有可拟合的内容：在 %1 中找不到所选的任何关节</translation>
+    </message>
+    <message>
+        <source>wrote %1: %2 curves fitted to frames %3..%4 (one gait cycle, 0-100 %) within %5 deg</source>
+        <translation>已写入 %1：%2 条曲线拟合第 %3..%4 帧（一个步态周期，0-100 %），误差在 %5° 以内</translation>
+    </message>
+    <message>
+        <source>wrote %1: %2 curves fitted to frames %3..%4 within %5 deg</source>
+        <translation>已写入 %1：%2 条曲线拟合第 %3..%4 帧，误差在 %5° 以内</translation>
+    </message>
+    <message>
+        <source>--speed %1: no such band in %2 (%3)</source>
+        <translation>--speed %1：%2 中没有该范围带（%3）</translation>
+    </message>
+    <message>
+        <source>gait:</source>
+        <translation>步态：</translation>
+    </message>
+    <message>
+        <source>%1, %2 cycles (%3 left, %4 right)</source>
+        <translation>%1，%2 个周期（左侧 %3，右侧 %4）</translation>
+    </message>
+    <message>
+        <source>events:</source>
+        <translation>事件：</translation>
+    </message>
+    <message>
+        <source>left out:</source>
+        <translation>已排除：</translation>
+    </message>
+    <message>
+        <source>frames %1-%2 (%3-%4 s): %5</source>
+        <translation>第 %1-%2 帧（%3-%4 秒）：%5</translation>
+    </message>
+    <message>
+        <source>scaling:</source>
+        <translation>缩放：</translation>
+    </message>
+    <message>
+        <source>band:</source>
+        <translation>范围带：</translation>
+    </message>
+    <message>
+        <source>note:</source>
+        <translation>说明：</translation>
+    </message>
+    <message>
+        <source>cycles:</source>
+        <translation>周期：</translation>
+    </message>
+    <message>
+        <source>spatio-temporal parameters (means over cycles; %1):</source>
+        <translation>时空参数（各周期的均值；%1）：</translation>
+    </message>
+    <message>
+        <source>scores against %1 (Baker 2009: RMS difference from the band&apos;s mean over %2 points of the cycle, degrees; MCID %3):</source>
+        <translation>对照 %1 的评分（Baker 2009：周期 %2 个点上与范围带均值之差的均方根，单位为度；MCID %3）：</translation>
+    </message>
+    <message>
+        <source>comparison: before %1, after %2 (after minus before; * beyond the MCID of %3 deg)</source>
+        <translation>比较：之前 %1，之后 %2（之后减之前；* 表示超出 %3° 的 MCID）</translation>
+    </message>
+    <message>
+        <source>events written to %1</source>
+        <translation>事件已写入 %1</translation>
+    </message>
+    <message>
+        <source>%1 s (%2 fps exact, nearest common rate %3 fps)</source>
+        <translation>%1 秒（精确为 %2 fps，最接近的常用帧率为 %3 fps）</translation>
+    </message>
+    <message>
+        <source>%1 s</source>
+        <translation>%1 秒</translation>
+    </message>
+    <message>
+        <source>give --list or --show NAME</source>
+        <translation>请给出 --list 或 --show NAME</translation>
+    </message>
+    <message>
+        <source>tolerance %1 deg</source>
+        <translation>容差 %1°</translation>
+    </message>
+    <message>
+        <source>gait band: mean +- 2 SD per % of the cycle</source>
+        <translation>步态范围带：周期每个 % 处的均值 ± 2 SD</translation>
+    </message>
+    <message>
+        <source>idle: %1</source>
+        <translation>空闲：%1</translation>
+    </message>
+    <message>
+        <source>connecting: %1</source>
+        <translation>正在连接：%1</translation>
+    </message>
+    <message>
+        <source>streaming: %1</source>
+        <translation>正在接收数据：%1</translation>
+    </message>
+    <message>
+        <source>calibrating: %1</source>
+        <translation>正在校准：%1</translation>
+    </message>
+    <message>
+        <source>calibrated: %1</source>
+        <translation>已校准：%1</translation>
+    </message>
+    <message>
+        <source>recording: %1</source>
+        <translation>正在录制：%1</translation>
+    </message>
+    <message>
+        <source>disconnected: %1</source>
+        <translation>连接已断开：%1</translation>
+    </message>
+    <message>
+        <source>ended: %1</source>
+        <translation>已结束：%1</translation>
+    </message>
+    <message>
+        <source>stopped: %1</source>
+        <translation>已停止：%1</translation>
+    </message>
+    <message>
+        <source>--pose must be npose or tpose, not &quot;%1&quot;</source>
+        <translation>--pose 必须为 npose 或 tpose，而不是 &quot;%1&quot;</translation>
+    </message>
+    <message>
+        <source>--fast is for --device emulator or replay:LOG; a suit streams in real time</source>
+        <translation>--fast 用于 --device emulator 或 replay:LOG；动捕服按实时传输数据</translation>
+    </message>
+    <message>
+        <source>no suit %1 is connected; &apos;kinema devices&apos; lists the suits, &apos;--device emulator&apos; records from the software suit</source>
+        <translation>未连接动捕服 %1；&apos;kinema devices&apos; 列出已连接的动捕服，&apos;--device emulator&apos; 从软件模拟服录制</translation>
+    </message>
+    <message>
+        <source>no suit %1 is connected (%2); &apos;kinema devices&apos; lists the suits, &apos;--device emulator&apos; records from the software suit</source>
+        <translation>未连接动捕服 %1（%2）；&apos;kinema devices&apos; 列出已连接的动捕服，&apos;--device emulator&apos; 从软件模拟服录制</translation>
+    </message>
+    <message>
+        <source>calibrating: stand still in the %1 for %2 s after a countdown of %3 s</source>
+        <translation>正在校准：倒计时 %3 秒后，请以 %1 保持静止 %2 秒</translation>
+    </message>
+    <message>
+        <source>calibrating: stand still in the %1 for %2 s</source>
+        <translation>正在校准：请以 %1 保持静止 %2 秒</translation>
+    </message>
+    <message>
+        <source>recording %1 s, %2 frames, %3 Hz, lost %4</source>
+        <translation>正在录制 %1 秒，%2 帧，%3 Hz，丢帧 %4</translation>
+    </message>
+    <message>
+        <source>the suit was never calibrated (%1); nothing was recorded</source>
+        <translation>动捕服始终未完成校准（%1）；未录制任何内容</translation>
+    </message>
+    <message>
+        <source>%1 interpolated, %2 held, %3 incomplete; lost frames %4, CRC errors %5, reconnects %6</source>
+        <translation>插值 %1 帧，保持 %2 帧，不完整 %3 帧；丢帧 %4，CRC 错误 %5，重新连接 %6 次</translation>
+    </message>
+    <message>
+        <source>recorded %1: %2 frames (%3 s at %4 Hz) from %5; %6</source>
+        <translation>已录制 %1：来自 %5 的 %2 帧（%3 秒，%4 Hz）；%6</translation>
+    </message>
+    <message>
+        <source>raw log %1, metadata %2</source>
+        <translation>原始日志 %1，元数据 %2</translation>
+    </message>
+    <message>
+        <source>the stream ended after %1 of the %2 frames asked for</source>
+        <translation>数据流在要求的 %2 帧中的第 %1 帧后结束</translation>
+    </message>
+    <message>
+        <source>--frames: &quot;%1&quot; is not a frame row (use e.g. 0,10,-1 or 5:20)</source>
+        <translation>--frames：&quot;%1&quot; 不是帧行号（可用例如 0,10,-1 或 5:20）</translation>
+    </message>
+    <message>
+        <source>--frames: row %1 is outside the %2 frames of the file</source>
+        <translation>--frames：行 %1 超出了文件的 %2 帧</translation>
+    </message>
+    <message>
+        <source>--range &quot;%1&quot;: not a frame range A:B (0-based, B excluded; e.g. 0:120 or 60:)</source>
+        <translation>--range &quot;%1&quot;：不是帧范围 A:B（从 0 起计，不含 B；例如 0:120 或 60:）</translation>
+    </message>
+    <message>
+        <source>--range %1: outside the %2 frames of the motion, or empty (A:B draws frames A to B-1, 0 &lt;= A &lt; B &lt;= %2)</source>
+        <translation>--range %1：超出了运动的 %2 帧，或为空（A:B 绘制第 A 到 B-1 帧，0 &lt;= A &lt; B &lt;= %2）</translation>
+    </message>
+    <message>
+        <source>--cycle &quot;%1&quot;: expected left or right, optionally with the cycle&apos;s number (right:2)</source>
+        <translation>--cycle &quot;%1&quot;：应为 left 或 right，可附带周期编号（right:2）</translation>
+    </message>
+    <message>
+        <source>%1: an animation is written as .gif (animated GIF) or .png (a numbered sequence)</source>
+        <translation>%1：动画只能写为 .gif（GIF 动画）或 .png（编号序列）</translation>
+    </message>
+    <message>
+        <source>%1: --cycle: no gait analysis: %2</source>
+        <translation>%1：--cycle：没有步态分析：%2</translation>
+    </message>
+    <message>
+        <source>wrote %1: %2 frames of %3x%4 at %5 fps (frames %6-%7)</source>
+        <translation>已写入 %1：%2 帧 %3x%4，%5 fps（第 %6-%7 帧）</translation>
+    </message>
+    <message>
+        <source>wrote %1: %2 pages</source>
+        <translation>已写入 %1：%2 页</translation>
+    </message>
+    <message>
+        <source>wrote %1: %2 pages, %3 sha256 %4</source>
+        <translation>已写入 %1：%2 页，%3 的 sha256 为 %4</translation>
+    </message>
+    <message>
+        <source>--time %1: outside the motion (0 to %2 s)</source>
+        <translation>--time %1：超出了运动范围（0 到 %2 秒）</translation>
+    </message>
+    <message>
+        <source>--frame %1: outside the %2 frames of the motion (0 to %3, or -1 for the last)</source>
+        <translation>--frame %1：超出了运动的 %2 帧（0 到 %3，或用 -1 表示最后一帧）</translation>
+    </message>
+    <message>
+        <source>%1: no chart: %2</source>
+        <translation>%1：没有图表：%2</translation>
+    </message>
+    <message>
+        <source>wrote %1: %2x%3, %4</source>
+        <translation>已写入 %1：%2x%3，%4</translation>
+    </message>
+    <message>
+        <source>&quot;%1&quot; is not a size WIDTHxHEIGHT in pixels (e.g. 1920x1080)</source>
+        <translation>&quot;%1&quot; 不是以像素为单位的尺寸 WIDTHxHEIGHT（例如 1920x1080）</translation>
+    </message>
+    <message>
+        <source>size %1 is too small (at least 16x16)</source>
+        <translation>尺寸 %1 太小（至少 16x16）</translation>
+    </message>
+    <message>
+        <source>&quot;%1&quot; is not a size WIDTHxHEIGHT</source>
+        <translation>&quot;%1&quot; 不是尺寸 WIDTHxHEIGHT</translation>
+    </message>
+    <message>
+        <source>cannot draw the 3D figure for %1: %2</source>
+        <translation>无法为 %1 绘制三维人体：%2</translation>
+    </message>
+    <message>
+        <source>no display to draw the 3D figure with (DISPLAY is not set) and no xvfb-run to start one (Debian package xvfb)</source>
+        <translation>没有可用于绘制三维人体的显示器（未设置 DISPLAY），也没有可启动显示器的 xvfb-run（Debian 软件包 xvfb）</translation>
+    </message>
+    <message>
+        <source>%1: %2 (the figure is drawn with every joint not analysed)</source>
+        <translation>%1：%2（人体图照常绘制，所有关节显示为未分析）</translation>
+    </message>
+    <message>
+        <source>cannot write %1: the folder %2 is not a folder</source>
+        <translation>无法写入 %1：%2 不是文件夹</translation>
+    </message>
+    <message>
+        <source>cannot write %1: the folder %2 does not exist</source>
+        <translation>无法写入 %1：文件夹 %2 不存在</translation>
+    </message>
+    <message>
+        <source>%1: its curves are over a gait cycle; they edit a gait made from curves (a demo gait or a .cset opened as the motion), not a capture</source>
+        <translation>%1：其曲线以步态周期为时间基准；只能编辑由曲线生成的步态（示例步态或作为运动打开的 .cset），不能编辑捕捉数据</translation>
+    </message>
+</context>
+<context>
+    <name>kinema::cli::CmdAnalyze</name>
+    <message>
+        <source>joint</source>
+        <translation>关节</translation>
+    </message>
+    <message>
+        <source>side</source>
+        <translation>侧</translation>
+    </message>
+    <message>
+        <source>dof</source>
+        <translation>自由度</translation>
+    </message>
+    <message>
+        <source>min</source>
+        <translation>最小</translation>
+    </message>
+    <message>
+        <source>max</source>
+        <translation>最大</translation>
+    </message>
+    <message>
+        <source>range</source>
+        <translation>活动范围</translation>
+    </message>
+    <message>
+        <source>norm_min</source>
+        <translation>常模最小</translation>
+    </message>
+    <message>
+        <source>norm_max</source>
+        <translation>常模最大</translation>
+    </message>
+    <message>
+        <source>outside%</source>
+        <translation>超出%</translation>
+    </message>
+    <message>
+        <source>worst_deg</source>
+        <translation>最差/°</translation>
+    </message>
+    <message>
+        <source>frame</source>
+        <translation>帧</translation>
+    </message>
+    <message>
+        <source>time_s</source>
+        <translation>时间/秒</translation>
+    </message>
+    <message>
+        <source>eps</source>
+        <translation>时段</translation>
+    </message>
+    <message>
+        <source>severity</source>
+        <translation>严重程度</translation>
+    </message>
+</context>
+<context>
+    <name>kinema::cli::CmdDevices</name>
+    <message>
+        <source>serial</source>
+        <translation>序列号</translation>
+    </message>
+    <message>
+        <source>product</source>
+        <translation>产品</translation>
+    </message>
+    <message>
+        <source>path</source>
+        <translation>路径</translation>
+    </message>
+    <message>
+        <source>usage page:usage</source>
+        <translation>用途页:用途</translation>
+    </message>
+</context>
+<context>
+    <name>kinema::cli::CmdFit</name>
+    <message>
+        <source>curve</source>
+        <translation>曲线</translation>
+    </message>
+    <message>
+        <source>keys</source>
+        <translation>关键点</translation>
+    </message>
+    <message>
+        <source>rms_deg</source>
+        <translation>均方根/°</translation>
+    </message>
+    <message>
+        <source>max_error_deg</source>
+        <translation>最大误差/°</translation>
+    </message>
+</context>
+<context>
+    <name>kinema::cli::CmdGait</name>
+    <message>
+        <source>side</source>
+        <translation>侧</translation>
+    </message>
+    <message>
+        <source>start</source>
+        <translation>开始</translation>
+    </message>
+    <message>
+        <source>foot_off</source>
+        <translation>足离地</translation>
+    </message>
+    <message>
+        <source>end</source>
+        <translation>结束</translation>
+    </message>
+    <message>
+        <source>duration_s</source>
+        <translation>时长/秒</translation>
+    </message>
+    <message>
+        <source>foot_off%</source>
+        <translation>足离地%</translation>
+    </message>
+    <message>
+        <source>confidence</source>
+        <translation>置信度</translation>
+    </message>
+    <message>
+        <source>parameter</source>
+        <translation>参数</translation>
+    </message>
+    <message>
+        <source>unit</source>
+        <translation>单位</translation>
+    </message>
+    <message>
+        <source>left</source>
+        <translation>左</translation>
+    </message>
+    <message>
+        <source>right</source>
+        <translation>右</translation>
+    </message>
+    <message>
+        <source>both</source>
+        <translation>双侧</translation>
+    </message>
+    <message>
+        <source>SI%</source>
+        <translation>对称指数%</translation>
+    </message>
+    <message>
+        <source>variable (GVS)</source>
+        <translation>变量（GVS）</translation>
+    </message>
+    <message>
+        <source>GPS (side)</source>
+        <translation>GPS（单侧）</translation>
+    </message>
+    <message>
+        <source>GPS (overall)</source>
+        <translation>GPS（总体）</translation>
+    </message>
+    <message>
+        <source>before</source>
+        <translation>之前</translation>
+    </message>
+    <message>
+        <source>after</source>
+        <translation>之后</translation>
+    </message>
+    <message>
+        <source>change</source>
+        <translation>变化</translation>
+    </message>
 </context>
 <context>
     <name>kinema::core::ClinicalAnalysis</name>
@@ -1954,6 +2538,331 @@
     </message>
 </context>
 <context>
+    <name>kinema::core::SuitBody</name>
+    <message>
+        <source>t-pose</source>
+        <translation>T 姿势</translation>
+    </message>
+    <message>
+        <source>n-pose</source>
+        <translation>N 姿势</translation>
+    </message>
+    <message>
+        <source>the subject&apos;s height must be a positive number of centimetres (got %1)</source>
+        <translation>受试者的身高必须为正的厘米数（实际为 %1）</translation>
+    </message>
+    <message>
+        <source>the measured thigh length (%1 cm) must be positive and below half the height (%2 cm)</source>
+        <translation>测得的大腿长度（%1 cm）必须为正且小于身高的一半（%2 cm）</translation>
+    </message>
+    <message>
+        <source>the measured shank length (%1 cm) must be positive and below half the height (%2 cm)</source>
+        <translation>测得的小腿长度（%1 cm）必须为正且小于身高的一半（%2 cm）</translation>
+    </message>
+    <message>
+        <source>the measured upper arm length (%1 cm) must be positive and below half the height (%2 cm)</source>
+        <translation>测得的上臂长度（%1 cm）必须为正且小于身高的一半（%2 cm）</translation>
+    </message>
+    <message>
+        <source>the measured forearm length (%1 cm) must be positive and below half the height (%2 cm)</source>
+        <translation>测得的前臂长度（%1 cm）必须为正且小于身高的一半（%2 cm）</translation>
+    </message>
+    <message>
+        <source>the measured foot length (%1 cm) must be positive and below half the height (%2 cm)</source>
+        <translation>测得的足部长度（%1 cm）必须为正且小于身高的一半（%2 cm）</translation>
+    </message>
+    <message>
+        <source>the suit skeleton&apos;s N-pose (its rest pose), the pose the suit was calibrated on</source>
+        <translation>动捕服骨架的 N 姿势（即其静息姿势），也就是动捕服校准时所用的姿势</translation>
+    </message>
+    <message>
+        <source>the suit skeleton lacks the joints %1 (make it with the suit&apos;s default skeleton)</source>
+        <translation>动捕服骨架缺少关节 %1（请用动捕服的默认骨架创建它）</translation>
+    </message>
+    <message>
+        <source>the suit skeleton&apos;s %1 has no anatomical frame: unknown</source>
+        <translation>动捕服骨架的%1没有解剖坐标系：原因不明</translation>
+    </message>
+    <message>
+        <source>the suit skeleton&apos;s %1 has no anatomical frame: %2</source>
+        <translation>动捕服骨架的%1没有解剖坐标系：%2</translation>
+    </message>
+    <message>
+        <source>the suit skeleton has no %1 joint for the T-pose</source>
+        <translation>动捕服骨架没有用于 T 姿势的 %1 关节</translation>
+    </message>
+    <message>
+        <source>the suit skeleton&apos;s %1 joint has no Zrotation channel</source>
+        <translation>动捕服骨架的 %1 关节没有 Zrotation 通道</translation>
+    </message>
+</context>
+<context>
+    <name>kinema::core::SuitCalibration</name>
+    <message>
+        <source>the pelvis sensor&apos;s forward axis points within %1 degrees of the vertical, so the heading is unknown: strap it with its x axis forward and stand upright</source>
+        <translation>骨盆传感器的前向轴与竖直方向的夹角在 %1 度以内，因此无法确定航向：请将其 x 轴朝前绑好，并直立站立</translation>
+    </message>
+    <message>
+        <source>the pelvis sensor sent no orientation during the calibration: the heading comes from it</source>
+        <translation>骨盆传感器在校准期间没有发送任何姿态：航向由它得出</translation>
+    </message>
+    <message>
+        <source>the pelvis sensor is not calibrated: calibrate the suit before a heading reset</source>
+        <translation>骨盆传感器尚未校准：请先校准动捕服，再进行航向重置</translation>
+    </message>
+    <message>
+        <source>the pelvis sensor has no fresh orientation in this frame: the heading reset needs it</source>
+        <translation>骨盆传感器在此帧中没有新的姿态：航向重置需要它</translation>
+    </message>
+    <message>
+        <source>the pelvis faces up or down, so the heading is unknown: stand upright for the heading reset</source>
+        <translation>骨盆朝上或朝下，因此无法确定航向：航向重置时请直立站立</translation>
+    </message>
+    <message>
+        <source>the calibration must last a positive number of seconds</source>
+        <translation>校准时长必须为正的秒数</translation>
+    </message>
+    <message>
+        <source>the calibration&apos;s stillness limit must be a positive number of degrees</source>
+        <translation>校准的静止限度必须为正的度数</translation>
+    </message>
+    <message>
+        <source>the calibration&apos;s countdown must be zero or more seconds</source>
+        <translation>校准的倒计时必须为零秒或更长</translation>
+    </message>
+    <message>
+        <source>The %1 sensor moved %2 degrees: stand still in the %3 and try again</source>
+        <translation>%1传感器移动了 %2 度：请以 %3保持静止，然后重试</translation>
+    </message>
+    <message>
+        <source>Calibrated in the %1 (epoch %2)</source>
+        <translation>已以 %1完成校准（第 %2 次）</translation>
+    </message>
+    <message>
+        <source>Stand still in the %1: waiting for the suit</source>
+        <translation>请以 %1保持静止：正在等待动捕服</translation>
+    </message>
+    <message>
+        <source>Stand still in the %1: collecting in %2 s</source>
+        <translation>请以 %1保持静止：%2 秒后开始采集</translation>
+    </message>
+    <message>
+        <source>Stand still in the %1: waiting for the pelvis sensor</source>
+        <translation>请以 %1保持静止：正在等待骨盆传感器</translation>
+    </message>
+    <message>
+        <source>Hold still in the %1: %2 s left</source>
+        <translation>请以 %1保持静止：还剩 %2 秒</translation>
+    </message>
+    <message>
+        <source>the suit is not calibrated yet: %1</source>
+        <translation>动捕服尚未校准：%1</translation>
+    </message>
+</context>
+<context>
+    <name>kinema::core::SuitEmulator</name>
+    <message>
+        <source>the emulator&apos;s rate of %1 Hz is not between 1 and %2 Hz</source>
+        <translation>模拟器的帧率 %1 Hz 不在 1 到 %2 Hz 之间</translation>
+    </message>
+    <message>
+        <source>the sensor track&apos;s frame time must be a positive number of seconds</source>
+        <translation>传感器轨迹的帧时长必须为正的秒数</translation>
+    </message>
+    <message>
+        <source>the chunk loss probability %1 is not between 0 and 1</source>
+        <translation>数据块丢失概率 %1 不在 0 到 1 之间</translation>
+    </message>
+    <message>
+        <source>the chunk duplication probability %1 is not between 0 and 1</source>
+        <translation>数据块重复概率 %1 不在 0 到 1 之间</translation>
+    </message>
+    <message>
+        <source>the chunk reordering probability %1 is not between 0 and 1</source>
+        <translation>数据块乱序概率 %1 不在 0 到 1 之间</translation>
+    </message>
+    <message>
+        <source>the CRC corruption probability %1 is not between 0 and 1</source>
+        <translation>CRC 损坏概率 %1 不在 0 到 1 之间</translation>
+    </message>
+    <message>
+        <source>the emulator&apos;s noise must be zero or more degrees and its drift a finite number</source>
+        <translation>模拟器的噪声必须为零度或更大，其漂移必须为有限数</translation>
+    </message>
+    <message>
+        <source>the stale sensor %1 is not one of 0..16</source>
+        <translation>过时传感器 %1 不在 0..16 之内</translation>
+    </message>
+    <message>
+        <source>the absent sensor %1 is not one of 0..16</source>
+        <translation>缺失传感器 %1 不在 0..16 之内</translation>
+    </message>
+</context>
+<context>
+    <name>kinema::core::SuitFrames</name>
+    <message>
+        <source>the reorder window of %1 frames is not between 1 and %2</source>
+        <translation>%1 帧的重排窗口不在 1 到 %2 之间</translation>
+    </message>
+</context>
+<context>
+    <name>kinema::core::SuitProtocol</name>
+    <message>
+        <source>sensor map entry %1 names no body segment (0..16 or 255)</source>
+        <translation>传感器映射项 %1 未指向任何身体节段（0..16 或 255）</translation>
+    </message>
+    <message>
+        <source>battery level %1 % is above 100 %</source>
+        <translation>电池电量 %1 % 超过 100 %</translation>
+    </message>
+    <message>
+        <source>the sensor-present mask has bits beyond the 17 sensors</source>
+        <translation>传感器在位掩码中有超出 17 个传感器的位</translation>
+    </message>
+    <message>
+        <source>temperature %1 °C cannot be sent</source>
+        <translation>无法发送温度 %1 °C</translation>
+    </message>
+    <message>
+        <source>the report is valid</source>
+        <translation>报告有效</translation>
+    </message>
+    <message>
+        <source>the report is not 64 bytes long</source>
+        <translation>报告长度不是 64 字节</translation>
+    </message>
+    <message>
+        <source>the report ID is not the one expected</source>
+        <translation>报告 ID 不是预期的 ID</translation>
+    </message>
+    <message>
+        <source>the report&apos;s checksum is wrong</source>
+        <translation>报告的校验和错误</translation>
+    </message>
+    <message>
+        <source>the report is of another protocol version</source>
+        <translation>报告属于另一个协议版本</translation>
+    </message>
+    <message>
+        <source>a field of the report is out of its range</source>
+        <translation>报告的某个字段超出其取值范围</translation>
+    </message>
+    <message>
+        <source>the report is invalid</source>
+        <translation>报告无效</translation>
+    </message>
+    <message>
+        <source>chunk index %1 is not 0, 1 or 2</source>
+        <translation>数据块序号 %1 不是 0、1 或 2</translation>
+    </message>
+    <message>
+        <source>serial number &quot;%1&quot; is longer than 16 characters</source>
+        <translation>序列号 &quot;%1&quot; 超过 16 个字符</translation>
+    </message>
+    <message>
+        <source>serial number &quot;%1&quot; has a character that is not printable ASCII</source>
+        <translation>序列号 &quot;%1&quot; 含有不可打印的 ASCII 字符</translation>
+    </message>
+    <message>
+        <source>protocol version %1 does not fit in 0..255</source>
+        <translation>协议版本 %1 超出 0..255</translation>
+    </message>
+    <message>
+        <source>firmware major version %1 does not fit in 0..255</source>
+        <translation>固件主版本号 %1 超出 0..255</translation>
+    </message>
+    <message>
+        <source>firmware minor version %1 does not fit in 0..255</source>
+        <translation>固件次版本号 %1 超出 0..255</translation>
+    </message>
+    <message>
+        <source>sensor count %1 does not fit in 0..255</source>
+        <translation>传感器数量 %1 超出 0..255</translation>
+    </message>
+    <message>
+        <source>sensors per chunk %1 does not fit in 0..255</source>
+        <translation>每个数据块的传感器数 %1 超出 0..255</translation>
+    </message>
+    <message>
+        <source>chunks per frame %1 does not fit in 0..255</source>
+        <translation>每帧的数据块数 %1 超出 0..255</translation>
+    </message>
+    <message>
+        <source>quaternion format %1 does not fit in 0..255</source>
+        <translation>四元数格式 %1 超出 0..255</translation>
+    </message>
+    <message>
+        <source>default rate %1 does not fit in 0..65535</source>
+        <translation>默认帧率 %1 超出 0..65535</translation>
+    </message>
+    <message>
+        <source>maximum rate %1 does not fit in 0..65535</source>
+        <translation>最大帧率 %1 超出 0..65535</translation>
+    </message>
+    <message>
+        <source>stream command %1 is not stop, start or restart</source>
+        <translation>数据流命令 %1 不是停止、开始或重新开始</translation>
+    </message>
+    <message>
+        <source>rate %1 does not fit in 0..65535</source>
+        <translation>帧率 %1 超出 0..65535</translation>
+    </message>
+    <message>
+        <source>the stale-sensor mask has bits beyond the 17 sensors</source>
+        <translation>过时传感器掩码中有超出 17 个传感器的位</translation>
+    </message>
+    <message>
+        <source>device command %1 is unknown</source>
+        <translation>设备命令 %1 未知</translation>
+    </message>
+    <message>
+        <source>sensor %1 is not one of the 17 sensors (0..16)</source>
+        <translation>传感器 %1 不是 17 个传感器（0..16）之一</translation>
+    </message>
+</context>
+<context>
+    <name>kinema::core::SuitSolver</name>
+    <message>
+        <source>the suit skeleton&apos;s root joint %1 needs three position channels</source>
+        <translation>动捕服骨架的根关节 %1 需要三个位置通道</translation>
+    </message>
+</context>
+<context>
+    <name>kinema::core::SuitTrack</name>
+    <message>
+        <source>the capture has no frames to play on the suit</source>
+        <translation>采集数据中没有可在动捕服上播放的帧</translation>
+    </message>
+    <message>
+        <source>the calibration time must be zero or more seconds</source>
+        <translation>校准时间必须为零秒或更长</translation>
+    </message>
+    <message>
+        <source>the mounting spread must be zero or more degrees</source>
+        <translation>安装偏差范围必须为零度或更大</translation>
+    </message>
+    <message>
+        <source>the capture&apos;s frame time must be a positive number of seconds</source>
+        <translation>采集数据的帧时长必须为正的秒数</translation>
+    </message>
+    <message>
+        <source>the capture has no pelvis frame to put the suit on: no hips found</source>
+        <translation>采集数据中没有可放置动捕服的骨盆坐标系：未找到髋部</translation>
+    </message>
+    <message>
+        <source>the capture has no pelvis frame to put the suit on: %1</source>
+        <translation>采集数据中没有可放置动捕服的骨盆坐标系：%1</translation>
+    </message>
+    <message>
+        <source>the %1 sensor moves with the %2: the capture has no such segment</source>
+        <translation>%1传感器随%2一起运动：采集数据中没有该节段</translation>
+    </message>
+    <message>
+        <source>the %1 sensor moves with the %2: the capture has no such joint</source>
+        <translation>%1传感器随%2一起运动：采集数据中没有该关节</translation>
+    </message>
+</context>
+<context>
     <name>kinema::io::AtomicFile</name>
     <message>
         <source>cannot write %1: the folder %2 is not a folder</source>
@@ -2562,6 +3471,313 @@
         <source>none</source>
         <comment>no built-in norm set</comment>
         <translation>无</translation>
+    </message>
+</context>
+<context>
+    <name>kinema::io::SuitAcquisition</name>
+    <message>
+        <source>the suit acquisition needs a way to open the device</source>
+        <translation>动捕服采集需要一种打开设备的方式</translation>
+    </message>
+    <message>
+        <source>the suit acquisition&apos;s rings need room for at least two entries</source>
+        <translation>动捕服采集的环形缓冲区至少需要容纳两项</translation>
+    </message>
+    <message>
+        <source>the suit&apos;s rate must be positive, not %1</source>
+        <translation>动捕服的帧率必须为正数，而不是 %1</translation>
+    </message>
+    <message>
+        <source>cannot open the suit: %1</source>
+        <translation>无法打开动捕服：%1</translation>
+    </message>
+    <message>
+        <source>the suit is not connected; looking for it every %1 ms</source>
+        <translation>动捕服未连接；每 %1 毫秒查找一次</translation>
+    </message>
+    <message>
+        <source>the suit %1 is not connected; looking for it every %2 ms</source>
+        <translation>动捕服 %1 未连接；每 %2 毫秒查找一次</translation>
+    </message>
+    <message>
+        <source>the suit did not answer DEVICE_INFO (%1); carrying on</source>
+        <translation>动捕服未应答 DEVICE_INFO（%1）；继续进行</translation>
+    </message>
+    <message>
+        <source>the suit&apos;s DEVICE_INFO was refused: %1; carrying on</source>
+        <translation>动捕服的 DEVICE_INFO 被拒收：%1；继续进行</translation>
+    </message>
+    <message>
+        <source>the suit refused STREAM_CONTROL start (%1); reading what it sends</source>
+        <translation>动捕服拒绝了 STREAM_CONTROL start（%1）；读取它发送的数据</translation>
+    </message>
+    <message>
+        <source>%1; %2</source>
+        <comment>two messages, one after the other</comment>
+        <translation>%1；%2</translation>
+    </message>
+    <message>
+        <source>connected to the suit at %1 Hz</source>
+        <translation>已连接到动捕服，%1 Hz</translation>
+    </message>
+    <message>
+        <source>connected to the suit: %1</source>
+        <translation>已连接到动捕服：%1</translation>
+    </message>
+    <message>
+        <source>connected to suit %1 at %2 Hz</source>
+        <translation>已连接到动捕服 %1，%2 Hz</translation>
+    </message>
+    <message>
+        <source>connected to suit %1: %2</source>
+        <translation>已连接到动捕服 %1：%2</translation>
+    </message>
+    <message>
+        <source>%1; reconnected: epoch %2 (the sequence starts again; calibrate again if the suit was switched off)</source>
+        <translation>%1；已重新连接：第 %2 次连接（序号重新开始；如果动捕服曾关机，请重新校准）</translation>
+    </message>
+    <message>
+        <source>the replayed log ended: %1</source>
+        <translation>回放的日志已结束：%1</translation>
+    </message>
+    <message>
+        <source>the suit was disconnected (%1); looking for it again every %2 ms</source>
+        <translation>动捕服已断开（%1）；每 %2 毫秒重新查找一次</translation>
+    </message>
+    <message>
+        <source>suit %1 was disconnected (%2); looking for it again every %3 ms</source>
+        <translation>动捕服 %1 已断开（%2）；每 %3 毫秒重新查找一次</translation>
+    </message>
+    <message>
+        <source>%1; stopped, but the suit refused STREAM_CONTROL stop (%2)</source>
+        <translation>%1；已停止，但动捕服拒绝了 STREAM_CONTROL stop（%2）</translation>
+    </message>
+    <message>
+        <source>the acquisition stopped on an error: %1</source>
+        <translation>采集因错误而停止：%1</translation>
+    </message>
+    <message>
+        <source>the acquisition stopped on an unknown error</source>
+        <translation>采集因未知错误而停止</translation>
+    </message>
+</context>
+<context>
+    <name>kinema::io::SuitEmulatedTransport</name>
+    <message>
+        <source>the emulated suit %1 was unplugged</source>
+        <translation>模拟动捕服 %1 已被拔出</translation>
+    </message>
+    <message>
+        <source>the emulated suit stalled feature report %1 (Broken pipe)</source>
+        <translation>模拟动捕服未接受特征报告 %1（Broken pipe）</translation>
+    </message>
+    <message>
+        <source>the emulated suit stalled a feature report (Broken pipe)</source>
+        <translation>模拟动捕服未接受一个特征报告（Broken pipe）</translation>
+    </message>
+    <message>
+        <source>the suit has no output reports</source>
+        <translation>动捕服没有输出报告</translation>
+    </message>
+</context>
+<context>
+    <name>kinema::io::SuitHid</name>
+    <message>
+        <source>The USB HID library (hidapi) could not be initialised.</source>
+        <translation>无法初始化 USB HID 库（hidapi）。</translation>
+    </message>
+    <message>
+        <source>unknown hidapi error</source>
+        <translation>未知的 hidapi 错误</translation>
+    </message>
+    <message>
+        <source>No suit is connected: a USB device 1209:5EED is, but none of its interfaces is on the vendor usage page 0xFF00 (usage 0x01).</source>
+        <translation>未连接动捕服：已连接一个 USB 设备 1209:5EED，但它的接口都不在厂商用途页 0xFF00（用途 0x01）上。</translation>
+    </message>
+    <message>
+        <source>No suit is connected (looked for USB HID 1209:5EED on the vendor usage page 0xFF00).</source>
+        <translation>未连接动捕服（已在厂商用途页 0xFF00 上查找 USB HID 1209:5EED）。</translation>
+    </message>
+    <message>
+        <source>No suit was found: the HID devices could not be listed (hidapi: %1).</source>
+        <translation>未找到动捕服：无法列出 HID 设备（hidapi：%1）。</translation>
+    </message>
+    <message>
+        <source>The suit %1 (%2) is gone: %3</source>
+        <translation>动捕服 %1（%2）已断开：%3</translation>
+    </message>
+    <message>
+        <source>feature report 0x%1: the buffer is empty.</source>
+        <translation>特征报告 0x%1：缓冲区为空。</translation>
+    </message>
+    <message>
+        <source>Reading feature report 0x%1 failed: %2</source>
+        <translation>读取特征报告 0x%1 失败：%2</translation>
+    </message>
+    <message>
+        <source>Sending a feature report failed: it is empty.</source>
+        <translation>发送特征报告失败：报告为空。</translation>
+    </message>
+    <message>
+        <source>Sending feature report 0x%1 failed: %2</source>
+        <translation>发送特征报告 0x%1 失败：%2</translation>
+    </message>
+    <message>
+        <source>Sending an output report failed: it is empty.</source>
+        <translation>发送输出报告失败：报告为空。</translation>
+    </message>
+    <message>
+        <source>Sending output report 0x%1 failed: %2</source>
+        <translation>发送输出报告 0x%1 失败：%2</translation>
+    </message>
+    <message>
+        <source>No suit with serial number or path &apos;%1&apos; is connected. %2</source>
+        <translation>未连接序列号或路径为 &apos;%1&apos; 的动捕服。%2</translation>
+    </message>
+    <message>
+        <source>%1 at %2</source>
+        <comment>a connected suit: its serial at its path</comment>
+        <translation>%1（位于 %2）</translation>
+    </message>
+    <message>
+        <source>No suit with serial number or path &apos;%1&apos; is connected (connected:%2).</source>
+        <translation>未连接序列号或路径为 &apos;%1&apos; 的动捕服（已连接：%2）。</translation>
+    </message>
+    <message>
+        <source>The suit %1 at %2 could not be opened: %3 (without root, install resources/udev/70-kinema-suit.rules).</source>
+        <translation>无法打开位于 %2 的动捕服 %1：%3（非 root 用户请安装 resources/udev/70-kinema-suit.rules）。</translation>
+    </message>
+</context>
+<context>
+    <name>kinema::io::SuitRawLog</name>
+    <message>
+        <source>%1: offset %2: %3</source>
+        <translation>%1：偏移 %2：%3</translation>
+    </message>
+    <message>
+        <source>not a Kinema raw suit log (it does not begin with &quot;KSUITLOG&quot; and a 24-byte header)</source>
+        <translation>不是 Kinema 动捕服原始日志（它不以 &quot;KSUITLOG&quot; 和 24 字节的文件头开始）</translation>
+    </message>
+    <message>
+        <source>raw log version %1 is not supported (this Kinema reads version %2)</source>
+        <translation>不支持原始日志版本 %1（此版本的 Kinema 读取版本 %2）</translation>
+    </message>
+    <message>
+        <source>reports of %1 bytes; the suit&apos;s are %2</source>
+        <translation>报告为 %1 字节；动捕服的报告为 %2 字节</translation>
+    </message>
+    <message>
+        <source>the last record has %1 of %2 bytes (the log was cut short, e.g. by a crash); it was dropped, %3 complete reports were read</source>
+        <translation>最后一条记录只有 %1/%2 字节（日志被截断，例如因程序崩溃）；已丢弃该记录，读取了 %3 个完整的报告</translation>
+    </message>
+    <message>
+        <source>%1: cannot create the raw suit log: %2</source>
+        <translation>%1：无法创建动捕服原始日志：%2</translation>
+    </message>
+    <message>
+        <source>%1: the raw suit log is closed</source>
+        <translation>%1：动捕服原始日志已关闭</translation>
+    </message>
+    <message>
+        <source>%1: offset %2: cannot write the raw suit log: %3</source>
+        <translation>%1：偏移 %2：无法写入动捕服原始日志：%3</translation>
+    </message>
+    <message>
+        <source>%1: cannot write the raw suit log: %2</source>
+        <translation>%1：无法写入动捕服原始日志：%2</translation>
+    </message>
+</context>
+<context>
+    <name>kinema::io::SuitRecorder</name>
+    <message>
+        <source>%1: the recording&apos;s frame time must be positive</source>
+        <translation>%1：录制的帧时长必须为正数</translation>
+    </message>
+    <message>
+        <source>%1: the BVH writer wrote no &quot;Frames:&quot; line</source>
+        <translation>%1：BVH 写入器没有写出 &quot;Frames:&quot; 行</translation>
+    </message>
+    <message>
+        <source>%1: cannot create the recording: %2</source>
+        <translation>%1：无法创建录制文件：%2</translation>
+    </message>
+    <message>
+        <source>%1: cannot write the header: %2</source>
+        <translation>%1：无法写入文件头：%2</translation>
+    </message>
+    <message>
+        <source>%1: cannot write a frame: %2</source>
+        <translation>%1：无法写入一帧：%2</translation>
+    </message>
+    <message>
+        <source>%1: the recording is finished</source>
+        <translation>%1：录制已结束</translation>
+    </message>
+    <message>
+        <source>%1: cannot write the frames: %2</source>
+        <translation>%1：无法写入各帧：%2</translation>
+    </message>
+    <message>
+        <source>%1: cannot update the frame count: %2</source>
+        <translation>%1：无法更新帧数：%2</translation>
+    </message>
+    <message>
+        <source>%1: cannot close the recording: %2</source>
+        <translation>%1：无法关闭录制文件：%2</translation>
+    </message>
+</context>
+<context>
+    <name>kinema::io::SuitReplay</name>
+    <message>
+        <source>%1; %2</source>
+        <comment>two messages, one after the other</comment>
+        <translation>%1；%2</translation>
+    </message>
+    <message>
+        <source>%1: the log ended after %2 reports</source>
+        <translation>%1：日志在 %2 个报告之后结束</translation>
+    </message>
+    <message>
+        <source>%1: the log holds no answer to feature report %2</source>
+        <translation>%1：日志中没有对特征报告 %2 的应答</translation>
+    </message>
+</context>
+<context>
+    <name>kinema::io::SuitSession</name>
+    <message>
+        <source>recording to %1</source>
+        <translation>正在录制到 %1</translation>
+    </message>
+    <message>
+        <source>recording to %1 once the suit is calibrated</source>
+        <translation>动捕服校准后将录制到 %1</translation>
+    </message>
+    <message>
+        <source>recorded %1 frames to %2</source>
+        <translation>已录制 %1 帧到 %2</translation>
+    </message>
+    <message>
+        <source>heading reset: forward is where the subject faces now</source>
+        <translation>航向已重置：受试者当前面朝的方向即为前方</translation>
+    </message>
+    <message>
+        <source>the heading could not be reset: %1</source>
+        <translation>无法重置航向：%1</translation>
+    </message>
+    <message>
+        <source>the suit session stopped: %1</source>
+        <translation>动捕服会话已停止：%1</translation>
+    </message>
+</context>
+<context>
+    <name>kinema::io::SuitUhid</name>
+    <message>
+        <source>%1: cannot write: %2</source>
+        <translation>%1：无法写入：%2</translation>
+    </message>
+    <message>
+        <source>%1: cannot open: %2</source>
+        <translation>%1：无法打开：%2</translation>
     </message>
 </context>
 <context>
@@ -5032,6 +6248,34 @@ Home / End：第一帧 / 最后一帧；PageUp / PageDown：后退 / 前进一�
     <message>
         <source>PNG, JPEG, TIFF and GIF images</source>
         <translation>PNG、JPEG、TIFF 和 GIF 图像</translation>
+    </message>
+    <message>
+        <source>reference pose</source>
+        <translation>参考姿势</translation>
+    </message>
+    <message>
+        <source>standing</source>
+        <translation>站立</translation>
+    </message>
+    <message>
+        <source>turning</source>
+        <translation>转身</translation>
+    </message>
+    <message>
+        <source>not walking</source>
+        <translation>非行走</translation>
+    </message>
+    <message>
+        <source>starting</source>
+        <translation>起步</translation>
+    </message>
+    <message>
+        <source>stopping</source>
+        <translation>停步</translation>
+    </message>
+    <message>
+        <source>slowing down</source>
+        <translation>减速</translation>
     </message>
 </context>
 </TS>

@@ -47,6 +47,8 @@ TEST(GlTranslationTest, TheSettingsChoiceOfChineseGivesChineseMenusAtTheNextStar
         EXPECT_EQ(ui::shownDofName(core::ClinicalJoint::Ankle, 0), QStringLiteral("背屈"));
         EXPECT_EQ(ui::rangeStateName(core::RangeState::Outside), QStringLiteral("超出常模范围"));
         EXPECT_EQ(t.translate("kinema::cli", "warning: "), QStringLiteral("警告："));
+        // Why the gait analysis left frames out (an id of core, shown in the gait panel).
+        EXPECT_EQ(ui::vocabulary("turning"), QStringLiteral("转身"));
         EXPECT_EQ(t.translate("QObject", "%n frame(s)", nullptr, 3), QStringLiteral("3 帧"));
         t.uninstall();  // the other tests stay in English
         ui::Translations english;

@@ -41,6 +41,11 @@ constexpr const char* kContext = "kinema::ui::Vocabulary";
     QT_TRANSLATE_NOOP("kinema::ui::Vocabulary", "outside"),
     QT_TRANSLATE_NOOP("kinema::ui::Vocabulary", "walking"), QT_TRANSLATE_NOOP("kinema::ui::Vocabulary", "running"),
     QT_TRANSLATE_NOOP("kinema::ui::Vocabulary", "none"),
+    // Why the gait detection left frames out (core::GaitSpan::reason, core/GaitEvents.cpp).
+    QT_TRANSLATE_NOOP("kinema::ui::Vocabulary", "reference pose"), QT_TRANSLATE_NOOP("kinema::ui::Vocabulary", "standing"),
+    QT_TRANSLATE_NOOP("kinema::ui::Vocabulary", "turning"), QT_TRANSLATE_NOOP("kinema::ui::Vocabulary", "not walking"),
+    QT_TRANSLATE_NOOP("kinema::ui::Vocabulary", "starting"), QT_TRANSLATE_NOOP("kinema::ui::Vocabulary", "stopping"),
+    QT_TRANSLATE_NOOP("kinema::ui::Vocabulary", "slowing down"),
     // Gait variables (core::gaitVariableLabel).
     QT_TRANSLATE_NOOP("kinema::ui::Vocabulary", "Pelvic tilt"), QT_TRANSLATE_NOOP("kinema::ui::Vocabulary", "Pelvic obliquity"),
     QT_TRANSLATE_NOOP("kinema::ui::Vocabulary", "Pelvic rotation"), QT_TRANSLATE_NOOP("kinema::ui::Vocabulary", "Hip flexion"),

@@ -105,7 +105,7 @@ void GaitPanel::refresh() {
                  .arg(a->cycleCount(core::Side::Right))
                  .arg(m_model->eventsSource().toHtmlEscaped());
     for (const core::GaitSpan& s : a->detection.excluded)
-        lines << tr("Left out: frames %1–%2, %3.").arg(s.first + 1).arg(s.last > s.first ? s.last : s.first + 1).arg(QString::fromStdString(s.reason).toHtmlEscaped());
+        lines << tr("Left out: frames %1–%2, %3.").arg(s.first + 1).arg(s.last > s.first ? s.last : s.first + 1).arg(vocabulary(s.reason).toHtmlEscaped());
     lines << QString::fromStdString(a->scaling).toHtmlEscaped();
     if (a->band)
         lines << tr("Band: %1, %2.").arg(vocabulary(a->band->name).toHtmlEscaped(), QString::fromStdString(a->bandChoice).toHtmlEscaped());
