@@ -226,14 +226,17 @@ void BM_DragStepInWindow(benchmark::State& state) {
     const auto& keys = chart.editedCurve()->keys();
     const core::Key key = keys[keys.size() / 2];
     window.viewState().setFrame(static_cast<int>(key.time / window.document().frameTimeSeconds()));
+    // Until the step's analysis is installed and drawn; the gait analysis waits for the drag to pause
+    // (GaitModel::kEditPauseMs) and is not part of a step.
     auto settle = [&] {
-        while (!window.document().analysisIsCurrent() || window.isBusy()) {
+        while (!window.document().analysisIsCurrent()) {
             QCoreApplication::processEvents(QEventLoop::AllEvents, 5);
             QThread::usleep(50);
         }
         QCoreApplication::processEvents();  // the chart's and the table's pending paints
         window.sceneView().scene().finish();
     };
+    while (window.isBusy()) QCoreApplication::processEvents(QEventLoop::AllEvents, 10);
     settle();
     const QPointF at = chart.toPixel(std::max(lane, 0), key.time, key.value);
     auto send = [&](QEvent::Type type, QPointF p, Qt::MouseButton b, Qt::MouseButtons bs) {
@@ -250,9 +253,8 @@ void BM_DragStepInWindow(benchmark::State& state) {
         send(QEvent::MouseMove, QPointF(at.x(), at.y() + (step % 2 ? 1.0 : -1.0) * (1 + step % 7)), Qt::NoButton,
              Qt::LeftButton);
         moveMs += clock.nsecsElapsed() / 1e6;
-        while (!window.document().analysisIsCurrent()) QCoreApplication::processEvents(QEventLoop::AllEvents, 5);
-        analysedMs += clock.nsecsElapsed() / 1e6;
         settle();
+        analysedMs += clock.nsecsElapsed() / 1e6;
     }
     state.counters["move_ms"] = moveMs / step;
     state.counters["analysed_ms"] = analysedMs / step;

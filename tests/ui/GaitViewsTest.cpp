@@ -4,6 +4,7 @@
 // the crouch demo's knees in the deviation table.
 
 #include <atomic>
+#include <QElapsedTimer>
 #include <filesystem>
 
 #include <gtest/gtest.h>
@@ -229,4 +230,37 @@ TEST(GaitViewsTest, TheGaitNormJudgesTheCrouchDemosKneesInTheTable) {
     ASSERT_GE(knee, 0);
     const auto states = analysis->jointStates(static_cast<int>(std::lround(c.start + 0.3 * (c.end - c.start))));
     EXPECT_EQ(states[static_cast<std::size_t>(knee)], ui::RangeState::Outside);
+}
+
+// While edits come in (the steps of a drag), the gait waits for them to pause: no gait job competes with
+// the steps or makes the next one wait for it; once they pause, the gait follows the edited motion.
+TEST(GaitViewsTest, TheGaitIsAnalysedAgainOnceEditsPause) {
+    Program p;
+    ASSERT_TRUE(p.open(walkCopy("GaitViewsEditPause")));
+    const auto before = p.gait.analysis();
+    const core::DofId knee{core::ClinicalJoint::Knee, Side::Left, 0};
+    const int first = p.doc.frameCount() / 3;
+    int checked = 0;
+    for (int step = 1; step <= 12; ++step) {
+        // A drag step every 15 ms: the knee over 40 frames bent a little more each time.
+        QElapsedTimer sinceEdit;
+        sinceEdit.start();
+        const std::vector<double> values(40, 20.0 + step);
+        p.doc.applyEdits(p.doc.dofCurveEdit(knee, first, values));
+        p.updater.waitForIdle();
+        while (sinceEdit.elapsed() < 15) QCoreApplication::processEvents(QEventLoop::AllEvents, 5);
+        // A machine slow enough (a sanitizer build) to pause longer than that between edits may analyse.
+        if (sinceEdit.elapsed() >= ui::GaitModel::kEditPauseMs) break;
+        EXPECT_EQ(p.gait.analysis(), before) << "step " << step << ": the gait was analysed during the edits";
+        EXPECT_TRUE(p.gait.isBusy());
+        ++checked;
+    }
+    EXPECT_GE(checked, 1) << "every step took longer than the pause";
+    p.gait.waitForIdle();
+    ASSERT_NE(p.gait.analysis(), before);
+    EXPECT_FALSE(p.gait.isBusy());
+    // The knee of the edited frames as the gait's variables read it now.
+    EXPECT_NEAR(p.gait.analysis()->variables.value(static_cast<std::size_t>(first + 20), core::GaitVariable::KneeFlexion,
+                                                   Side::Left),
+                32.0, 1e-6);
 }

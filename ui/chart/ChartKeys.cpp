@@ -184,7 +184,7 @@ void ChartView::dragHandleTo(QPointF p, bool breakTangent) {
     previewCurve(core::setHandle(m_edit->atPress, index, side, offset, breakTangent));
     setMessage(breakTangent ? tr("Alt: the tangent is broken (handle type Free); Chart ▸ Unify tangents aligns it again.")
                             : tr("Dragging a handle turns the tangent (Aligned); Alt breaks it; Esc cancels."));
-    update();
+    updateAfterEdit();
 }
 
 }  // namespace kinema::ui

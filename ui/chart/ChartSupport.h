@@ -35,10 +35,7 @@ inline constexpr core::ClinicalJoint kPaperJoints[] = {core::ClinicalJoint::Hip,
 inline constexpr int kMaxEditFrames = 20000;
 inline constexpr double kPickPixels = 6.0;
 
-/// Margins and rows of the chart, from its font.
-struct Layout {
-    double legend = 0.0, axis = 0.0, left = 0.0, right = 0.0, title = 0.0, gap = 0.0;
-};
+/// Margins and rows of the chart (chart::Layout, ChartView.h), from its font.
 inline Layout layoutFor(const QFontMetricsF& fm) {
     Layout l;
     l.legend = fm.height() * 1.6;

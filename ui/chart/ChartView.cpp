@@ -44,7 +44,9 @@ ChartView::ChartView(Document* document, ViewState* viewState, QWidget* parent)
     setToolTip(QString());  // tooltips come from event()
     connect(document, &Document::contentReset, this, &ChartView::onContentReset);
     connect(document, &Document::analysisChanged, this, &ChartView::onEditsOrAnalysis);
-    connect(document, &Document::framesChanged, this, [this] { update(); });
+    connect(document, &Document::framesChanged, this, &ChartView::updateAfterEdit);
+    m_editRepaint.setSingleShot(true);
+    connect(&m_editRepaint, &QTimer::timeout, this, qOverload<>(&QWidget::update));
     connect(document->undoStack(), &QUndoStack::indexChanged, this, [this] {
         if (m_applying || !m_edit || draggingCurve()) return;
         if (m_edit->setMode) return reloadFromSet();  // the set follows undo: its keys are still the motion's
@@ -76,7 +78,15 @@ void ChartView::onEditsOrAnalysis() {
     // A new analysis may live where the one it replaced did (AnalysisUpdater reuses its memory): the caches
     // are keyed on this count, not on the analysis' address.
     ++m_analysisGeneration;
+    m_editRepaint.stop();
     update();
+}
+
+void ChartView::updateAfterEdit() {
+    if (draggingCurve() && m_document->analysis() && !m_document->isLive())
+        m_editRepaint.start(kEditRepaintWaitMs);
+    else
+        update();
 }
 
 double ChartView::frameTime() const { return m_document->frameTimeSeconds(); }
@@ -145,26 +155,36 @@ void ChartView::zoomTime(double factor, double aroundSeconds) {
 QRectF ChartView::plotRect(int index) const {
     const std::vector<Lane> ls = lanes();
     if (index < 0 || index >= static_cast<int>(ls.size())) return {};
-    QFont f = font();
-    f.setPointSizeF(f.pointSizeF() * scale());
-    const Layout l = layoutFor(QFontMetricsF(f));
+    const Metrics& m = metrics();
+    const chart::Layout& l = m.layout;
     const double top = l.legend;
     const double bottom = height() - l.axis;
     const double laneHeight = (bottom - top) / static_cast<double>(ls.size());
     // Short lanes (a low dock, five lanes) draw their title inside the plot instead of above it.
-    const double title = compactTitles() ? 0.0 : l.title;
+    const double title = m.compact ? 0.0 : l.title;
     const double y0 = top + index * laneHeight + title;
     const double h = std::max(10.0, laneHeight - title - l.gap);
     return QRectF(l.left, y0, std::max(10.0, width() - l.left - l.right), h);
 }
 
-bool ChartView::compactTitles() const {
+bool ChartView::compactTitles() const { return metrics().compact; }
+
+const ChartView::Metrics& ChartView::metrics() const {
     QFont f = font();
     f.setPointSizeF(f.pointSizeF() * scale());
+    const std::size_t laneCount = std::max<std::size_t>(1, lanes().size());
+    if (m_metrics && m_metrics->size == size() && m_metrics->lanes == laneCount && m_metrics->font == f)
+        return *m_metrics;
     const QFontMetricsF fm(f);
-    const Layout l = layoutFor(fm);
-    const double laneHeight = (height() - l.axis - l.legend) / static_cast<double>(std::max<std::size_t>(1, lanes().size()));
-    return laneHeight < 5.0 * fm.height();
+    Metrics m;
+    m.layout = chart::layoutFor(fm);
+    const double laneHeight = (height() - m.layout.axis - m.layout.legend) / static_cast<double>(laneCount);
+    m.compact = laneHeight < 5.0 * fm.height();
+    m.font = f;
+    m.size = size();
+    m.lanes = laneCount;
+    m_metrics = std::move(m);
+    return *m_metrics;
 }
 
 std::pair<double, double> ChartView::angleRange(int index) const {
@@ -409,7 +429,7 @@ void ChartView::mouseMoveEvent(QMouseEvent* event) {
                 else dt = 0.0;
             }
             previewCurve(movedKeys(m_edit->atPress, m_selectedKeys, keyTimeDelta(dt), dv));
-            update();
+            updateAfterEdit();
             break;
         }
     }

@@ -31,9 +31,11 @@
 #include <set>
 #include <vector>
 
+#include <QFont>
 #include <QImage>
 #include <QPointF>
 #include <QSize>
+#include <QTimer>
 #include <QRectF>
 #include <QWidget>
 
@@ -48,6 +50,13 @@ namespace kinema::ui {
 class Document;
 class GaitModel;
 class ViewState;
+
+namespace chart {
+/// Margins and rows of the chart, from its font (chart::layoutFor, ChartSupport.h).
+struct Layout {
+    double legend = 0.0, axis = 0.0, left = 0.0, right = 0.0, title = 0.0, gap = 0.0;
+};
+}  // namespace chart
 
 class ChartView : public QWidget {
     Q_OBJECT
@@ -243,6 +252,11 @@ private:
     void setMessage(const QString& message);
     /// A drag that previews a change of the edited curve (keys or a handle).
     bool draggingCurve() const { return m_drag == Drag::MoveKeys || m_drag == Drag::MoveHandle; }
+    /// A step of a key or handle drag changed the curve: repainted with the step's analysis, which follows
+    /// within milliseconds (onEditsOrAnalysis), or after kEditRepaintWaitMs without one, so that the chart,
+    /// the 3D view and the table reach the screen in one window update per step (docs/performance.md).
+    void updateAfterEdit();
+    static constexpr int kEditRepaintWaitMs = 40;
     /// Starts a previewed curve drag (atPress, the gesture id).
     void beginCurveDrag(Drag drag);
     /// The selected key's handle under `p`.
@@ -260,6 +274,17 @@ private:
     double scale() const;
     /// Whether the lanes are too short for a title row above each (the titles go inside the plots).
     bool compactTitles() const;
+    /// The margins and rows of the chart (chart::layoutFor of the scaled font) and compactTitles(), measured
+    /// once per font, size and lane count: toPixel() and plotRect() run for every gait event of every lane
+    /// of every repaint, and measuring text each time made the gait marks of a long walk 15 % of a drag step.
+    struct Metrics {
+        QFont font;
+        QSize size;
+        std::size_t lanes = 0;
+        chart::Layout layout;
+        bool compact = false;
+    };
+    const Metrics& metrics() const;
 
     void paintLane(class QPainter& p, int index, const Lane& lane) const;
     /// The current frame's line in lane `index` and the angles where it crosses the curves.
@@ -313,6 +338,8 @@ private:
         }
     };
     mutable LayerKey m_layerKey;
+    mutable std::optional<Metrics> m_metrics;
+    QTimer m_editRepaint;  ///< updateAfterEdit's repaint, when no analysis comes
     std::uint64_t m_analysisGeneration = 0;  ///< counts the analyses (and contents) shown
     mutable QImage m_layer;
     std::unique_ptr<EditState> m_edit;

@@ -33,7 +33,14 @@ std::shared_ptr<const core::GaitBandSet> shippedBands() {
 
 GaitModel::GaitModel(Document* document, QObject* parent)
     : QObject(parent), m_document(document), m_bands(shippedBands()) {
+    m_start.setSingleShot(true);
+    connect(&m_start, &QTimer::timeout, this, [this] {
+        m_pending = false;
+        startJob();
+    });
+    connect(document, &Document::framesChanged, this, [this] { m_sinceEdit.start(); });
     connect(document, &Document::contentReset, this, [this] {
+        m_sinceEdit.invalidate();
         ++m_generation;  // a running job's result belongs to the old content
         m_jobReadsDocument = false;  // it keeps the old motion and poses alive through its shared pointers
         m_analysis.reset();
@@ -207,13 +214,14 @@ std::optional<bool> GaitModel::footInContact(core::Side side, double frame) cons
 }
 
 void GaitModel::schedule() {
-    if (m_pending) return;
+    const bool editing = m_sinceEdit.isValid() && m_sinceEdit.elapsed() < kEditPauseMs;
+    if (m_pending) {
+        if (editing) m_start.start(kEditPauseMs);  // still editing: wait for the pause again
+        return;
+    }
     const bool wasBusy = isBusy();
     m_pending = true;
-    QTimer::singleShot(0, this, [this] {
-        m_pending = false;
-        startJob();
-    });
+    m_start.start(editing ? kEditPauseMs : 0);
     if (!wasBusy) emit busyChanged(true);
 }
 

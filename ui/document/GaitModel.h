@@ -3,16 +3,21 @@
 // whenever the clinical analysis changes, from the events the motion shows, or those the user saved beside
 // the capture ("<capture>.events.json", read when the file opens) or edited (undoable; saved beside the
 // capture at once, never into the BVH). The Gait panel, the chart's cycle view, the timeline and the 3D
-// view's contact marks read it; a second session can be set to compare with.
+// view's contact marks read it; a second session can be set to compare with. While edits come in (a key
+// dragged in the chart, a joint editor's field scrubbed) the analysis waits until they pause for
+// kEditPauseMs, so that it neither competes with each step of the gesture nor makes the next step wait for
+// a job reading the poses (docs/performance.md, BM_DragStepInWindow).
 
 #include <cstdint>
 #include <memory>
 #include <optional>
 #include <vector>
 
+#include <QElapsedTimer>
 #include <QFutureWatcher>
 #include <QObject>
 #include <QString>
+#include <QTimer>
 
 class QMenu;
 
@@ -25,6 +30,9 @@ class Document;
 class GaitModel : public QObject {
     Q_OBJECT
 public:
+    /// How long edits must pause before the gait is analysed again.
+    static constexpr int kEditPauseMs = 250;
+
     GaitModel(Document* document, QObject* parent = nullptr);
     ~GaitModel() override;
 
@@ -101,6 +109,8 @@ private:
     std::uint64_t m_generation = 0, m_jobGeneration = 0;
     bool m_jobReadsDocument = false;
     bool m_jobRunning = false;  ///< a job started and its result is not installed yet
+    QTimer m_start;             ///< starts the scheduled job: at once, or once edits pause
+    QElapsedTimer m_sinceEdit;  ///< since the last edit of the motion (invalid: none since the content came)
     QFutureWatcher<std::shared_ptr<const core::GaitAnalysis>> m_watcher;
 };
 

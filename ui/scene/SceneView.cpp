@@ -72,8 +72,10 @@ SceneView::SceneView(Document* document, ViewState* viewState, QWidget* parent)
     connect(document, &Document::contentReset, this, &SceneView::onContentReset);
     connect(document, &Document::analysisChanged, this, &SceneView::showCurrentFrame);
     connect(document, &Document::framesChanged, this, [this](int first, int last) {
-        if (m_viewState->frame() >= first && m_viewState->frame() <= last) showCurrentFrame();
+        if (m_viewState->frame() >= first && m_viewState->frame() <= last) showEditedFrame();
     });
+    m_editRender.setSingleShot(true);
+    connect(&m_editRender, &QTimer::timeout, this, &SceneView::render);
     connect(viewState, &ViewState::frameChanged, this, &SceneView::showCurrentFrame);
     connect(viewState, &ViewState::selectionChanged, this, &SceneView::onSelectionChanged);
 }
@@ -110,9 +112,22 @@ void SceneView::onSelectionChanged() {
 
 void SceneView::showCurrentFrame() {
     if (!showsDocument()) return;
+    m_editRender.stop();
     showDocumentFrame(m_scene, *m_document, m_gait, m_viewState->frame());
     updateCaption();
     render();
+}
+
+void SceneView::showEditedFrame() {
+    if (!showsDocument()) return;
+    showDocumentFrame(m_scene, *m_document, m_gait, m_viewState->frame());
+    updateCaption();
+    // AnalysisUpdater brings the edit's analysis (analysisChanged: showCurrentFrame renders); live suit
+    // frames and a document without an analysis bring none.
+    if (m_document->analysis() && !m_document->isLive())
+        m_editRender.start(kEditRenderWaitMs);
+    else
+        render();
 }
 
 void SceneView::setGaitModel(GaitModel* model) {

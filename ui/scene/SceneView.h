@@ -9,6 +9,7 @@
 #include <string>
 
 #include <QPoint>
+#include <QTimer>
 #include <QWidget>
 
 #include "core/ForwardKinematics.h"
@@ -79,6 +80,11 @@ private:
     void onSelectionChanged();
     /// Draws the view state's frame: pose, joint colours, caption; renders.
     void showCurrentFrame();
+    /// An edit changed the frame shown: the pose now, the render with the analysis of the edit that
+    /// follows within milliseconds (its joint colours and caption), or after kEditRenderWaitMs without one.
+    /// One render and one window update per step of a drag instead of two (docs/performance.md).
+    void showEditedFrame();
+    static constexpr int kEditRenderWaitMs = 40;
     void updateCaption();
     void updateTrails();
     /// True once the scene shows the document's content (during a content reset the view state may
@@ -93,6 +99,7 @@ private:
     Scene m_scene;
     std::shared_ptr<const core::PoseCache> m_poses;  ///< the poses the scene draws (kept alive with it)
     std::string m_caption;
+    QTimer m_editRender;  ///< showEditedFrame's render, when no analysis comes
     QVTKOpenGLNativeWidget* m_vtk = nullptr;
     QPoint m_pressPos;
     bool m_pressed = false;
