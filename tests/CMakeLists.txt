@@ -166,7 +166,8 @@ if(KINEMA_BUILD_UI)
     UiTestSupport.cpp
     UiTestSupport.h
     ViewStateTest.cpp
-    WindowFitTest.cpp)
+    WindowFitTest.cpp
+    WindowTestSupport.h)
 endif()
 
 # The install test (tests/install/install-test.sh): cmake --install into a temporary prefix, moved elsewhere,

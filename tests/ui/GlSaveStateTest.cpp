@@ -14,6 +14,7 @@
 #include <gtest/gtest.h>
 
 #include "UiTestSupport.h"
+#include "WindowTestSupport.h"
 #include "support/TestData.h"
 #include "ui/app/MainWindow.h"
 #include "ui/document/Document.h"
@@ -55,15 +56,8 @@ TEST(GlSaveStateTest, TitleFileInfoAndClosePromptAgreeAfterUndoingPastASave) {
     english.load(QStringLiteral("en"));
     english.install();
     ui::MainWindow w;
-    w.resize(1280, 860);
-    w.show();
-    ASSERT_TRUE(QTest::qWaitForWindowExposed(&w));
-    w.openFile(QString::fromStdString(test::realWalkingFiles().front().string()));
-    ASSERT_TRUE(test::waitUntil([&] { return !w.isBusy(); }, 60000));
-    ui::Document& doc = w.document();
-    ASSERT_TRUE(doc.analysis());
-    w.viewState().selectJoint(doc.analysis()->jointOf(core::ClinicalJoint::Knee, core::Side::Left));
-    w.jointEditor().field(0)->setValue(w.jointEditor().field(0)->value() - 5.0);
+    ASSERT_TRUE(test::showRealWalk(w));
+    test::lowerLeftKnee(w, 5.0);
     EXPECT_TRUE(w.isWindowModified());
     const auto out = test::scratchDir("ui-save-state") / "edited.bvh";
     ASSERT_TRUE(w.saveEditedMotion(QString::fromStdString(out.string())));

@@ -4,7 +4,6 @@
 
 #include <QAbstractButton>
 #include <QApplication>
-#include <QDoubleSpinBox>
 #include <QMessageBox>
 #include <QPushButton>
 #include <QTest>
@@ -12,15 +11,8 @@
 
 #include <gtest/gtest.h>
 
-#include "UiTestSupport.h"
-#include "support/TestData.h"
-#include "ui/app/MainWindow.h"
+#include "WindowTestSupport.h"
 #include "ui/app/SettingsDialog.h"
-#include "ui/document/Document.h"
-#include "ui/document/Language.h"
-#include "ui/document/MotionAnalysis.h"
-#include "ui/document/ViewState.h"
-#include "ui/panels/JointEditor.h"
 
 using namespace kinema;
 
@@ -70,12 +62,8 @@ TEST(GlSettingsRestartTest, RestartNowIsOfferedOnlyForAnotherLanguage) {
 
 TEST(GlSettingsRestartTest, RestartClosesTheWindowAndStartsKinemaOnTheOpenFile) {
     ui::MainWindow w;
-    w.resize(1280, 860);
-    w.show();
-    ASSERT_TRUE(QTest::qWaitForWindowExposed(&w));
+    ASSERT_TRUE(test::showRealWalk(w));
     const QString file = QString::fromStdString(test::realWalkingFiles().front().string());
-    w.openFile(file);
-    ASSERT_TRUE(test::waitUntil([&] { return !w.isBusy(); }, 60000));
     Launched launched;
     EXPECT_TRUE(ui::restartProgram(w, launched.launcher()));
     EXPECT_FALSE(w.isVisible());
@@ -86,16 +74,9 @@ TEST(GlSettingsRestartTest, RestartClosesTheWindowAndStartsKinemaOnTheOpenFile) 
 
 TEST(GlSettingsRestartTest, UnsavedEditsKeptOpenMeanNoRestart) {
     ui::MainWindow w;
-    w.resize(1280, 860);
-    w.show();
-    ASSERT_TRUE(QTest::qWaitForWindowExposed(&w));
-    w.openFile(QString::fromStdString(test::realWalkingFiles().front().string()));
-    ASSERT_TRUE(test::waitUntil([&] { return !w.isBusy(); }, 60000));
-    ui::Document& doc = w.document();
-    ASSERT_TRUE(doc.analysis());
-    w.viewState().selectJoint(doc.analysis()->jointOf(core::ClinicalJoint::Knee, core::Side::Left));
-    w.jointEditor().field(0)->setValue(w.jointEditor().field(0)->value() - 5.0);
-    ASSERT_TRUE(doc.isModified());
+    ASSERT_TRUE(test::showRealWalk(w));
+    test::lowerLeftKnee(w, 5.0);
+    ASSERT_TRUE(w.document().isModified());
     Launched launched;
     CancelUnsavedQuestion cancel;
     EXPECT_FALSE(ui::restartProgram(w, launched.launcher()));
