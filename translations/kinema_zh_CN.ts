@@ -1656,6 +1656,38 @@
         <source>%1: its curves are over a gait cycle; they edit a gait made from curves (a demo gait or a .cset opened as the motion), not a capture</source>
         <translation>%1：其曲线以步态周期为时间基准；只能编辑由曲线生成的步态（示例步态或作为运动打开的 .cset），不能编辑捕捉数据</translation>
     </message>
+    <message>
+        <source>The following argument was not expected: %1</source>
+        <translation>多余的参数：%1</translation>
+    </message>
+    <message>
+        <source>The following arguments were not expected: %1</source>
+        <translation>多余的参数：%1</translation>
+    </message>
+    <message>
+        <source>Could not convert: %1</source>
+        <translation>无法转换：%1</translation>
+    </message>
+    <message>
+        <source>File does not exist: %1</source>
+        <translation>文件不存在：%1</translation>
+    </message>
+    <message>
+        <source>A subcommand is required</source>
+        <translation>需要一个命令</translation>
+    </message>
+    <message>
+        <source>%1 is required</source>
+        <translation>缺少 %1</translation>
+    </message>
+    <message>
+        <source>%1: Value %2 not in range %3 to %4</source>
+        <translation>%1：值 %2 不在 %3 到 %4 的范围内</translation>
+    </message>
+    <message>
+        <source>%1: %2 required %3 missing</source>
+        <translation>%1：缺少 %2 个 %3 值</translation>
+    </message>
 </context>
 <context>
     <name>kinema::cli::CmdAnalyze</name>

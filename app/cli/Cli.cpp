@@ -1,5 +1,7 @@
 #include "app/cli/Cli.h"
 
+#include <string_view>
+
 #include <CLI/CLI.hpp>
 
 #include "app/cli/Translate.h"
@@ -56,6 +58,52 @@ std::vector<std::pair<std::string, std::string>> commandList(const std::vector<R
     return list;
 }
 
+namespace {
+
+/// CLI11's message of a usage error in the user's language: its common sentences are looked up with CLI11's
+/// own English as the pattern (so English stays CLI11's text); others stay as CLI11 wrote them.
+std::string shownParseError(const std::string& what) {
+    const auto startsWith = [&](std::string_view prefix) { return what.compare(0, prefix.size(), prefix) == 0; };
+    const auto endsWith = [&](std::string_view suffix) {
+        return what.size() >= suffix.size() && what.compare(what.size() - suffix.size(), suffix.size(), suffix) == 0;
+    };
+    const auto rest = [&](std::string_view prefix) { return what.substr(prefix.size()); };
+    constexpr std::string_view kOneExtra = "The following argument was not expected: ";
+    constexpr std::string_view kExtras = "The following arguments were not expected: ";
+    constexpr std::string_view kRequired = " is required";
+    constexpr std::string_view kConvert = "Could not convert: ";
+    constexpr std::string_view kNoFile = "File does not exist: ";
+    if (startsWith(kOneExtra))
+        return format(translate("kinema::cli", "The following argument was not expected: %1"), {rest(kOneExtra)});
+    if (startsWith(kExtras))
+        return format(translate("kinema::cli", "The following arguments were not expected: %1"), {rest(kExtras)});
+    if (startsWith(kConvert)) return format(translate("kinema::cli", "Could not convert: %1"), {rest(kConvert)});
+    if (startsWith(kNoFile)) return format(translate("kinema::cli", "File does not exist: %1"), {rest(kNoFile)});
+    if (what == "A subcommand is required") return translate("kinema::cli", "A subcommand is required");
+    if (endsWith(kRequired) && what.find(' ') == what.size() - kRequired.size())
+        return format(translate("kinema::cli", "%1 is required"), {what.substr(0, what.size() - kRequired.size())});
+    // "--cycles: Value abc not in range 1 to 1000"
+    const std::size_t value = what.find(": Value ");
+    const std::size_t range = what.find(" not in range ");
+    const std::size_t to = range == std::string::npos ? range : what.find(" to ", range + 14);
+    if (value != std::string::npos && range != std::string::npos && to != std::string::npos && value < range)
+        return format(translate("kinema::cli", "%1: Value %2 not in range %3 to %4"),
+                      {what.substr(0, value), what.substr(value + 8, range - value - 8),
+                       what.substr(range + 14, to - range - 14), what.substr(to + 4)});
+    // "--norms: 1 required TEXT missing"
+    const std::size_t colon = what.find(": ");
+    if (colon != std::string::npos && endsWith(" missing")) {
+        const std::string detail = what.substr(colon + 2, what.size() - colon - 2 - 8);
+        const std::size_t required = detail.find(" required ");
+        if (required != std::string::npos)
+            return format(translate("kinema::cli", "%1: %2 required %3 missing"),
+                          {what.substr(0, colon), detail.substr(0, required), detail.substr(required + 10)});
+    }
+    return what;
+}
+
+}  // namespace
+
 int runCli(const std::vector<std::string>& args, std::ostream& out, std::ostream& err,
            const std::vector<Registrar>& more) {
     CLI::App app{"Kinema: clinical joint angles from motion capture (BVH)", "kinema"};
@@ -86,7 +134,7 @@ int runCli(const std::vector<std::string>& args, std::ostream& out, std::ostream
             out << app.help();
             return kExitOk;
         }
-        err << "kinema: " << core::printableBytes(e.what(), core::LineBreaks::Keep) << "\n";
+        err << "kinema: " << core::printableBytes(shownParseError(e.what()), core::LineBreaks::Keep) << "\n";
         for (const auto& [sub, action] : commands.actions)
             if (sub->parsed()) {
                 err << format(translate("kinema::cli", "Run 'kinema %1 --help' for usage."), {sub->get_name()}) << "\n";

@@ -113,6 +113,18 @@ TEST(DesktopStartCli, AReadersErrorIsInTheUsersLanguage) {
     EXPECT_EQ(chinese.err.find("expected"), std::string::npos) << chinese.err;
 }
 
+// A usage error that CLI11 words is in the user's language too, and stays CLI11's English in English.
+TEST(DesktopStartCli, AUsageErrorIsInTheUsersLanguage) {
+    const auto dir = kinema::test::scratchDir("DesktopStartChineseUsage");
+    const std::string fresh = "XDG_CONFIG_HOME='" + (dir / "config").string() + "' LC_ALL= LC_MESSAGES= LANGUAGE= ";
+    const ProgramRun chinese = runWithoutDisplay(dir, "demo --cycles abc", fresh + "LANG=zh_CN.UTF-8");
+    const ProgramRun english = runWithoutDisplay(dir, "demo --cycles abc", fresh + "LANG=C");
+    EXPECT_EQ(chinese.code, 2) << chinese.err;
+    EXPECT_EQ(english.code, 2) << english.err;
+    EXPECT_EQ(english.err.rfind("kinema: --cycles: Value abc not in range 1 to 1000\n", 0), 0u) << english.err;
+    EXPECT_EQ(chinese.err.rfind("kinema: --cycles：值 abc 不在 1 到 1000 的范围内\n", 0), 0u) << chinese.err;
+}
+
 TEST(DesktopStartCli, ACommandStillRunsWithoutADisplay) {
     const auto dir = kinema::test::scratchDir("DesktopStartCommand");
     const ProgramRun r = runWithoutDisplay(dir, "demo --list");
