@@ -1,18 +1,20 @@
 #include "core/Translate.h"
 
+#include <atomic>
 #include <vector>
 
 namespace kinema::core {
 namespace {
 
-TranslateHook g_hook = nullptr;
+// Atomic: a test installs a hook while a suit session's or an analysis' worker may be looking a text up.
+std::atomic<TranslateHook> g_hook{nullptr};
 
 }  // namespace
 
-void setTranslateHook(TranslateHook hook) { g_hook = hook; }
+void setTranslateHook(TranslateHook hook) { g_hook.store(hook); }
 
 std::string translate(const char* context, const char* text, const char* disambiguation, int n) {
-    if (g_hook) return g_hook(context, text, disambiguation, n);
+    if (const TranslateHook hook = g_hook.load(std::memory_order_acquire)) return hook(context, text, disambiguation, n);
     std::string out(text);
     if (n >= 0)
         for (std::size_t at = out.find("%n"); at != std::string::npos; at = out.find("%n", at))

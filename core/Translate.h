@@ -15,8 +15,8 @@ namespace kinema::core {
 /// Looks `text` of `context` up ("%n" replaced by `n` when n >= 0) and returns it in UTF-8.
 using TranslateHook = std::string (*)(const char* context, const char* text, const char* disambiguation, int n);
 
-/// Installs the look-up (main() does, before anything is read); null: English. Not thread-safe: install it
-/// before the first worker thread starts.
+/// Installs the look-up (main() does, before anything is read); null: English. May be called while other
+/// threads look texts up.
 void setTranslateHook(TranslateHook hook);
 /// `text` in the user's language (UTF-8); the same signature as QCoreApplication::translate.
 std::string translate(const char* context, const char* text, const char* disambiguation = nullptr, int n = -1);
