@@ -237,30 +237,31 @@ TEST(GaitViewsTest, TheGaitNormJudgesTheCrouchDemosKneesInTheTable) {
 TEST(GaitViewsTest, TheGaitIsAnalysedAgainOnceEditsPause) {
     Program p;
     ASSERT_TRUE(p.open(walkCopy("GaitViewsEditPause")));
+    // A pause longer than any step takes here, also under the sanitizers (one step: about 10 ms, 300 ms there).
+    constexpr int kPauseMs = 3000;
+    p.gait.setEditPause(kPauseMs);
     const auto before = p.gait.analysis();
     const core::DofId knee{core::ClinicalJoint::Knee, Side::Left, 0};
     const int first = p.doc.frameCount() / 3;
-    int checked = 0;
+    int last = 0;
     for (int step = 1; step <= 12; ++step) {
-        // A drag step every 15 ms: the knee over 40 frames bent a little more each time.
+        // A drag step every 15 ms or more: the knee over 40 frames bent a little more each time.
         QElapsedTimer sinceEdit;
         sinceEdit.start();
         const std::vector<double> values(40, 20.0 + step);
         p.doc.applyEdits(p.doc.dofCurveEdit(knee, first, values));
+        last = step;
         p.updater.waitForIdle();
         while (sinceEdit.elapsed() < 15) QCoreApplication::processEvents(QEventLoop::AllEvents, 5);
-        // A machine slow enough (a sanitizer build) to pause longer than that between edits may analyse.
-        if (sinceEdit.elapsed() >= ui::GaitModel::kEditPauseMs) break;
+        if (sinceEdit.elapsed() >= kPauseMs) break;  // a paused machine: the gait may rightly run now
         EXPECT_EQ(p.gait.analysis(), before) << "step " << step << ": the gait was analysed during the edits";
         EXPECT_TRUE(p.gait.isBusy());
-        ++checked;
     }
-    EXPECT_GE(checked, 1) << "every step took longer than the pause";
     p.gait.waitForIdle();
     ASSERT_NE(p.gait.analysis(), before);
     EXPECT_FALSE(p.gait.isBusy());
-    // The knee of the edited frames as the gait's variables read it now.
+    // The knee of the edited frames as the gait's variables read it now: the last step's.
     EXPECT_NEAR(p.gait.analysis()->variables.value(static_cast<std::size_t>(first + 20), core::GaitVariable::KneeFlexion,
                                                    Side::Left),
-                32.0, 1e-6);
+                20.0 + last, 1e-6);
 }

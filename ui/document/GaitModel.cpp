@@ -214,14 +214,14 @@ std::optional<bool> GaitModel::footInContact(core::Side side, double frame) cons
 }
 
 void GaitModel::schedule() {
-    const bool editing = m_sinceEdit.isValid() && m_sinceEdit.elapsed() < kEditPauseMs;
+    const bool editing = m_sinceEdit.isValid() && m_sinceEdit.elapsed() < m_editPauseMs;
     if (m_pending) {
-        if (editing) m_start.start(kEditPauseMs);  // still editing: wait for the pause again
+        if (editing) m_start.start(m_editPauseMs);  // still editing: wait for the pause again
         return;
     }
     const bool wasBusy = isBusy();
     m_pending = true;
-    m_start.start(editing ? kEditPauseMs : 0);
+    m_start.start(editing ? m_editPauseMs : 0);
     if (!wasBusy) emit busyChanged(true);
 }
 

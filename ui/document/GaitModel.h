@@ -32,6 +32,8 @@ class GaitModel : public QObject {
 public:
     /// How long edits must pause before the gait is analysed again.
     static constexpr int kEditPauseMs = 250;
+    /// Another pause (tests on slow sanitizer builds, where one step can take longer than kEditPauseMs).
+    void setEditPause(int milliseconds) { m_editPauseMs = milliseconds; }
 
     GaitModel(Document* document, QObject* parent = nullptr);
     ~GaitModel() override;
@@ -111,6 +113,7 @@ private:
     bool m_jobRunning = false;  ///< a job started and its result is not installed yet
     QTimer m_start;             ///< starts the scheduled job: at once, or once edits pause
     QElapsedTimer m_sinceEdit;  ///< since the last edit of the motion (invalid: none since the content came)
+    int m_editPauseMs = kEditPauseMs;
     QFutureWatcher<std::shared_ptr<const core::GaitAnalysis>> m_watcher;
 };
 
